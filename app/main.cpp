@@ -1,0 +1,34 @@
+// proreff: the ProReFF Studio command line. Verbs register themselves from cmd_*.cpp.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <exception>
+
+#include "app/commands.h"
+
+namespace proreff::app {
+
+std::vector<std::pair<std::string, VerbSetup>>& registeredVerbs() {
+    static std::vector<std::pair<std::string, VerbSetup>> verbs;
+    return verbs;
+}
+
+}  // namespace proreff::app
+
+int main(int argc, char** argv) {
+    CLI::App root{"ProReFF Studio: probabilistic relative feature fields for robotic object search"};
+    root.require_subcommand(1);
+    auto verbs = proreff::app::registeredVerbs();
+    std::sort(verbs.begin(), verbs.end());
+    for (const auto& [name, setup] : verbs) setup(root);
+    try {
+        root.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return root.exit(e);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "proreff: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,17 @@
+# core: the method, GL-free. Every .cpp under core/ except core/torch/ goes into proreff_core.
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER CORE_SOURCES EXCLUDE REGEX "/core/torch/")
+add_library(proreff_core STATIC ${CORE_SOURCES})
+target_include_directories(proreff_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(proreff_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
+                      ${OpenCV_LIBS} Threads::Threads)
+target_compile_definitions(proreff_core PUBLIC PROREFF_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# LibTorch is confined to core/torch/ (one slow translation unit per file).
+file(GLOB TORCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/torch/*.cpp)
+if(PROREFF_WITH_TORCH AND TORCH_SOURCES)
+  add_library(proreff_torch STATIC ${TORCH_SOURCES})
+  target_link_libraries(proreff_torch PUBLIC proreff_core ${TORCH_LIBRARIES})
+  target_compile_options(proreff_torch PRIVATE ${TORCH_CXX_FLAGS})
+  target_compile_definitions(proreff_torch PUBLIC PROREFF_HAS_TORCH=1)
+endif()

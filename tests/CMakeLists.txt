@@ -1,0 +1,35 @@
+# Test binaries, one per layer; every .cpp in a folder joins that folder's binary.
+include(GoogleTest)
+set(PROREFF_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(proreff_test_binary name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PROREFF_SHARED_DATA="${PROREFF_SHARED_DATA}"
+    PROREFF_TEST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    PROREFF_BINARY="$<TARGET_FILE:proreff>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+proreff_test_binary(proreff_core_tests core proreff_core)
+proreff_test_binary(proreff_renderer_tests renderer proreff_renderer)
+proreff_test_binary(proreff_app_tests app proreff_core)
+if(TARGET proreff_torch)
+  proreff_test_binary(proreff_torch_tests torch proreff_torch)
+endif()
+
+if(PROREFF_FUZZ)
+  file(GLOB fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+  foreach(f ${fuzzers})
+    get_filename_component(n ${f} NAME_WE)
+    add_executable(${n} ${f})
+    target_link_libraries(${n} PRIVATE proreff_core)
+    target_compile_options(${n} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${n} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()
