@@ -1,0 +1,65 @@
+#include "core/io/float16.h"
+
+#include <cstring>
+
+namespace proreff {
+
+uint16_t floatToHalf(float value) {
+    uint32_t f;
+    std::memcpy(&f, &value, 4);
+    const uint32_t sign = (f >> 16) & 0x8000u;
+    const uint32_t absf = f & 0x7fffffffu;
+    if (absf >= 0x7f800000u) {  // inf or NaN
+        return static_cast<uint16_t>(sign | 0x7c00u | (absf > 0x7f800000u ? 0x200u : 0u));
+    }
+    if (absf >= 0x477ff000u) return static_cast<uint16_t>(sign | 0x7c00u);  // rounds to inf
+    if (absf < 0x38800000u) {  // subnormal half or zero
+        if (absf < 0x33000000u) return static_cast<uint16_t>(sign);
+        const uint32_t exp = absf >> 23;
+        const uint32_t mant = (absf & 0x7fffffu) | 0x800000u;
+        const uint32_t shift = 126u - exp;  // 14..24
+        uint32_t h = mant >> shift;
+        const uint32_t rem = mant & ((1u << shift) - 1u);
+        const uint32_t half = 1u << (shift - 1u);
+        if (rem > half || (rem == half && (h & 1u))) ++h;
+        return static_cast<uint16_t>(sign | h);
+    }
+    uint32_t h = ((absf >> 13) - (112u << 10));
+    const uint32_t rem = absf & 0x1fffu;
+    if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) ++h;
+    return static_cast<uint16_t>(sign | h);
+}
+
+float halfToFloat(uint16_t half) {
+    const uint32_t sign = (static_cast<uint32_t>(half) & 0x8000u) << 16;
+    uint32_t exp = (half >> 10) & 0x1fu;
+    uint32_t mant = half & 0x3ffu;
+    uint32_t f;
+    if (exp == 0x1f) {
+        f = sign | 0x7f800000u | (mant << 13);
+    } else if (exp != 0) {
+        f = sign | ((exp + 112u) << 23) | (mant << 13);
+    } else if (mant == 0) {
+        f = sign;
+    } else {  // subnormal: normalise
+        exp = 113;
+        while (!(mant & 0x400u)) {
+            mant <<= 1;
+            --exp;
+        }
+        f = sign | (exp << 23) | ((mant & 0x3ffu) << 13);
+    }
+    float out;
+    std::memcpy(&out, &f, 4);
+    return out;
+}
+
+void floatsToHalves(const float* in, uint16_t* out, size_t n) {
+    for (size_t i = 0; i < n; ++i) out[i] = floatToHalf(in[i]);
+}
+
+void halvesToFloats(const uint16_t* in, float* out, size_t n) {
+    for (size_t i = 0; i < n; ++i) out[i] = halfToFloat(in[i]);
+}
+
+}  // namespace proreff
