@@ -49,19 +49,25 @@ void ProgressBar::finish() {
     draw(true);
 }
 
-void ProgressBar::draw(bool final) {
-    const double elapsed = elapsedSeconds();
-    const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
-    const double frac = total_ ? std::min(1.0, static_cast<double>(done_) / total_) : 1.0;
-    const double eta = rate > 0 ? static_cast<double>(total_ - std::min(done_, total_)) / rate : -1;
+std::string ProgressBar::formatLine(const std::string& label, const std::string& unit,
+                                    size_t done, size_t total, double elapsed, bool final,
+                                    const std::string& status) {
+    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+    const double frac = total ? std::min(1.0, static_cast<double>(done) / total) : 1.0;
+    const double eta = rate > 0 ? static_cast<double>(total - std::min(done, total)) / rate : -1;
     constexpr int width = 28;
-    const int filled = static_cast<int>(frac * width);
-    std::string bar(filled, '#');
+    std::string bar(static_cast<size_t>(frac * width), '#');
     bar.resize(width, '.');
-    std::string line = fmt::format("{} [{}] {}/{} {} {:.1f}/s {} ETA {}", label_, bar, done_, total_,
-                                   unit_, rate, formatDuration(elapsed),
+    std::string line = fmt::format("{} [{}] {}/{} {} {:.1f}/s {} ETA {}", label, bar, done, total,
+                                   unit, rate, formatDuration(elapsed),
                                    final ? "00:00" : formatDuration(eta));
-    if (!status_.empty()) line += "  " + status_;
+    if (!status.empty()) line += "  " + status;
+    return line;
+}
+
+void ProgressBar::draw(bool final) {
+    const std::string line =
+        formatLine(label_, unit_, done_, total_, elapsedSeconds(), final, status_);
     if (tty_) {
         fmt::print(stderr, "\r{}\033[K{}", line, final ? "\n" : "");
     } else if (final) {

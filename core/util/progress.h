@@ -21,6 +21,11 @@ public:
     void finish();
     double elapsedSeconds() const;
 
+    /// The line drawn for `done` of `total` after `elapsed` seconds (final: no ETA estimate).
+    static std::string formatLine(const std::string& label, const std::string& unit, size_t done,
+                                  size_t total, double elapsed, bool final,
+                                  const std::string& status = {});
+
 private:
     void draw(bool final);
 

@@ -21,9 +21,13 @@ TEST(ParallelFor, RethrowsTheWorkersException) {
     }, 2), std::runtime_error);
 }
 
-TEST(ProgressBar, CountsAndTimes) {
-    ProgressBar bar("test", 10, "steps");
-    for (int i = 0; i < 10; ++i) bar.advance();
-    bar.finish();
-    EXPECT_GE(bar.elapsedSeconds(), 0.0);
+TEST(ProgressBar, LineShowsCountRateAndEta) {
+    const std::string half = ProgressBar::formatLine("gen", "images", 50, 100, 10.0, false, "ok");
+    EXPECT_NE(half.find("50/100 images"), std::string::npos) << half;
+    EXPECT_NE(half.find("5.0/s"), std::string::npos) << half;
+    EXPECT_NE(half.find("ETA 00:10"), std::string::npos) << half;
+    EXPECT_NE(half.find("[##############..............]"), std::string::npos) << half;
+    EXPECT_NE(half.find("  ok"), std::string::npos) << half;
+    const std::string slow = ProgressBar::formatLine("gen", "images", 1, 7201, 1.0, false);
+    EXPECT_NE(slow.find("ETA 2:00:00"), std::string::npos) << slow;
 }
