@@ -1,0 +1,30 @@
+// The spec "torchscript:PATH" hook, kept apart from the LibTorch translation unit (no torch
+// headers).
+#include <mutex>
+
+#include "core/errors.h"
+#include "core/torch/torchscript_encoder.h"
+
+#if __has_include("core/features/encoder_factory.h")
+#include "core/features/encoder_factory.h"
+#define PROREFF_HAS_ENCODER_FACTORY 1
+#endif
+
+namespace proreff {
+
+std::unique_ptr<Encoder> makeTorchScriptEncoder(const std::string& path) {
+    if (path.empty()) throw UsageError("torchscript:PATH needs the path of a TorchScript module");
+    return loadTorchScriptEncoder(path);
+}
+
+void registerTorchScriptEncoder() {
+#ifdef PROREFF_HAS_ENCODER_FACTORY
+    static std::once_flag once;
+    std::call_once(once, [] {
+        registerTorchScriptFactory(
+            [](const std::string& path) { return makeTorchScriptEncoder(path); });
+    });
+#endif
+}
+
+}  // namespace proreff
