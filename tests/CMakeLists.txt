@@ -2,25 +2,33 @@
 include(GoogleTest)
 set(PROREFF_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
+# Tests of a binary are discovered one by one; WHOLE runs the binary as one CTest test (for
+# binaries whose start-up is expensive, like LibTorch's ~3 s).
 function(proreff_test_binary name dir)
+  cmake_parse_arguments(T "WHOLE" "" "" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)
     return()
   endif()
   add_executable(${name} ${srcs})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     PROREFF_SHARED_DATA="${PROREFF_SHARED_DATA}"
     PROREFF_TEST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     PROREFF_BINARY="$<TARGET_FILE:proreff>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(T_WHOLE)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 proreff_test_binary(proreff_core_tests core proreff_core)
 proreff_test_binary(proreff_renderer_tests renderer proreff_renderer)
 proreff_test_binary(proreff_app_tests app proreff_core)
 if(TARGET proreff_torch)
-  proreff_test_binary(proreff_torch_tests torch proreff_torch)
+  proreff_test_binary(proreff_torch_tests torch WHOLE proreff_torch)
 endif()
 
 if(PROREFF_FUZZ)
