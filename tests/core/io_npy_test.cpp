@@ -220,14 +220,14 @@ TEST_F(NpyTest, MappedReadPointsIntoTheMap) {
     std::vector<float> v(1000);
     for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(i);
     writeNpy(file("m.npy"), {10, 100}, v);
-    const NpyArray a = readNpy(file("m.npy"));
+    NpyArray a = readNpy(file("m.npy"));
     ASSERT_TRUE(a.isMapped());
     EXPECT_TRUE(a.mappedFile().contains(a.data()));
     EXPECT_EQ(static_cast<const uint8_t*>(a.data()), a.mappedFile().data() + 128);
     EXPECT_EQ(a.mappedFile().size(), 128 + 4000u);
     EXPECT_EQ(a.values<float>()[999], 999.f);
 
-    NpyArray moved = std::move(const_cast<NpyArray&>(a));
+    const NpyArray moved = std::move(a);
     EXPECT_TRUE(moved.mappedFile().contains(moved.data()));
     EXPECT_EQ(moved.values<float>()[5], 5.f);
 
