@@ -149,8 +149,7 @@ std::string formatCameraConf(const CameraConf& conf, const std::string& nameForE
     auto token = [&](const std::string& s, std::string_view what) -> const std::string& {
         if (s.empty()) throw DataError(nameForErrors, fmt::format("empty {}", what));
         for (char c : s)
-            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f' ||
-                c == '\0')
+            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f')
                 throw DataError(nameForErrors, fmt::format("{} '{}' contains whitespace", what, s));
         return s;
     };

@@ -292,8 +292,7 @@ class HouseWriter {
     std::string token(const std::string& s, std::string_view what) const {
         if (s.empty()) return "-";
         for (char c : s)
-            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f' ||
-                c == '\0')
+            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f')
                 fail(fmt::format("{} '{}' contains whitespace", what, s));
         return s;
     }
