@@ -1,0 +1,33 @@
+#pragma once
+// Encoders by name: "synth-dino", "synth-clip", "torchscript:PATH". The TorchScript encoder lives
+// in core/torch/ (LibTorch); it registers itself here so proreff_core never links LibTorch.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/features/encoder.h"
+#include "core/features/synth_encoder.h"
+
+namespace proreff {
+
+struct EncoderOptions {
+    int gridRows = 0;             ///< 0 (default): the encoder's own grid
+    int gridCols = 0;             ///< 0 (default): the encoder's own grid
+    CategoryRooms categoryRooms;  ///< prior for the synth encoders' text side; default empty
+};
+
+using TorchScriptFactory = std::function<std::unique_ptr<Encoder>(const std::string& path)>;
+
+/// Sets (or, with an empty function, clears) the maker of "torchscript:PATH" encoders.
+void registerTorchScriptFactory(TorchScriptFactory factory);
+
+/// The spec forms createEncoder accepts: {"synth-dino", "synth-clip", "torchscript:PATH"}.
+std::vector<std::string> knownEncoderSpecs();
+
+/// Throws UsageError for an unknown spec (listing the known ones), a negative grid, a grid
+/// override on a TorchScript encoder, or "torchscript encoder not built" when no TorchScript
+/// factory is registered.
+std::unique_ptr<Encoder> createEncoder(const std::string& spec, const EncoderOptions& options = {});
+
+}  // namespace proreff
