@@ -68,6 +68,13 @@ SynthEncoder::SynthEncoder(SynthEncoderConfig config, CategoryRooms categoryRoom
     : config_(std::move(config)) {
     if (config_.dim <= 0 || config_.rows <= 0 || config_.cols <= 0)
         throw std::invalid_argument("SynthEncoder: dim and grid must be positive");
+    if (!(config_.familyShare >= 0.f && config_.familyShare <= 1.f))
+        throw std::invalid_argument("SynthEncoder: familyShare must lie in [0, 1]");
+    for (float w : {config_.instanceWeight, config_.roomWeight, config_.noiseWeight,
+                    config_.typicalitySpread, config_.viewJitter, config_.textConcept,
+                    config_.textRoom, config_.textGap, config_.textNoise})
+        if (!(w >= 0.f) || !std::isfinite(w))
+            throw std::invalid_argument("SynthEncoder: weights must be finite and >= 0");
     for (auto& [category, rooms] : categoryRooms) {
         auto& dst = categoryRooms_[normalizeCategoryName(category)];
         for (auto& [room, weight] : rooms)

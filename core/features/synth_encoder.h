@@ -67,7 +67,8 @@ struct SynthEncoderConfig {
 
 class SynthEncoder : public Encoder {
   public:
-    /// Throws std::invalid_argument on a non-positive dim or grid. Prior keys are normalised
+    /// Throws std::invalid_argument on a non-positive dim or grid, a familyShare outside [0, 1]
+    /// or a negative weight. Prior keys are normalised
     /// with normalizeCategoryName; rooms with weight <= 0 are ignored.
     explicit SynthEncoder(SynthEncoderConfig config, CategoryRooms categoryRooms = {});
 

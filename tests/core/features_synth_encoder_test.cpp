@@ -172,6 +172,12 @@ TEST(SynthEncoder, BadInputsThrowDataError) {
     SynthEncoderConfig bad = SynthEncoderConfig::dino();
     bad.rows = 0;
     EXPECT_THROW(SynthEncoder{bad}, std::invalid_argument);
+    bad = SynthEncoderConfig::dino();
+    bad.familyShare = 1.5f;
+    EXPECT_THROW(SynthEncoder{bad}, std::invalid_argument);
+    bad = SynthEncoderConfig::dino();
+    bad.noiseWeight = -0.1f;
+    EXPECT_THROW(SynthEncoder{bad}, std::invalid_argument);
 }
 
 TEST(SynthEncoder, VoidPixelsNeedNoInfo) {
