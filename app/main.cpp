@@ -6,6 +6,9 @@
 #include <exception>
 
 #include "app/commands.h"
+#ifdef PROREFF_HAS_TORCH
+#include "core/torch/torchscript_encoder.h"
+#endif
 
 namespace proreff::app {
 
@@ -19,6 +22,9 @@ std::vector<std::pair<std::string, VerbSetup>>& registeredVerbs() {
 int main(int argc, char** argv) {
     CLI::App root{"ProReFF Studio: probabilistic relative feature fields for robotic object search"};
     root.require_subcommand(1);
+#ifdef PROREFF_HAS_TORCH
+    proreff::registerTorchScriptEncoder();
+#endif
     auto verbs = proreff::app::registeredVerbs();
     std::sort(verbs.begin(), verbs.end());
     for (const auto& [name, setup] : verbs) setup(root);

@@ -6,6 +6,10 @@ target_include_directories(proreff_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(proreff_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
                       ${OpenCV_LIBS} Threads::Threads)
 target_compile_definitions(proreff_core PUBLIC PROREFF_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+if(PROREFF_FUZZ)
+  # Instrument the parsers themselves, or libFuzzer gets no coverage from them.
+  target_compile_options(proreff_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined -g)
+endif()
 
 # LibTorch is confined to core/torch/ (one slow translation unit per file).
 file(GLOB TORCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/torch/*.cpp)
