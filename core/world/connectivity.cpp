@@ -15,6 +15,10 @@ namespace {
 
 using nlohmann::json;
 
+/// Sanity bounds that keep every distance computed from a pose finite and meaningful.
+constexpr double kMaxCoordinate = 1e6;
+constexpr double kMaxHeight = 100;
+
 /// "viewpoint 3 (abc)" or "viewpoint 3" before the id is known.
 std::string where(size_t index, const std::string& id) {
     return id.empty() ? fmt::format("viewpoint {}", index)
@@ -68,6 +72,9 @@ Eigen::Matrix4d poseOf(const json& object, const std::string& name, const std::s
         const double x = entry.get<double>();
         if (!std::isfinite(x))
             throw DataError(name, fmt::format("{}: \"pose\"[{}] is not finite", at, k));
+        if (std::abs(x) > kMaxCoordinate)
+            throw DataError(name, fmt::format("{}: \"pose\"[{}] = {} is beyond {} m", at, k, x,
+                                              kMaxCoordinate));
         pose(k / 4, k % 4) = x;
     }
     const Eigen::RowVector4d bottom(0, 0, 0, 1);
@@ -88,9 +95,13 @@ void checkWritable(const std::vector<Viewpoint>& viewpoints, const std::string& 
         if (!ids.insert(v.id).second)
             throw DataError(name, fmt::format("{}: duplicate image_id", at));
         if (!v.pose.allFinite()) throw DataError(name, at + ": pose is not finite");
+        if (v.pose.cwiseAbs().maxCoeff() > kMaxCoordinate)
+            throw DataError(name, fmt::format("{}: pose entries beyond {} m", at, kMaxCoordinate));
         if ((v.pose.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6)
             throw DataError(name, at + ": pose bottom row is not 0 0 0 1");
         if (!std::isfinite(v.height)) throw DataError(name, at + ": height is not finite");
+        if (std::abs(v.height) > kMaxHeight)
+            throw DataError(name, fmt::format("{}: height beyond {} m", at, kMaxHeight));
         if (v.visible.size() != n || v.unobstructed.size() != n)
             throw DataError(name, fmt::format("{}: visible/unobstructed have {}/{} entries, "
                                               "expected {}",
@@ -152,6 +163,9 @@ std::vector<Viewpoint> parseConnectivity(std::string_view text, const std::strin
             v.height = height.get<double>();
             if (!std::isfinite(v.height))
                 throw DataError(name, fmt::format("{}: \"height\" is not finite", at));
+            if (std::abs(v.height) > kMaxHeight)
+                throw DataError(name, fmt::format("{}: \"height\" = {} is beyond {} m", at,
+                                                  v.height, kMaxHeight));
         }
     } catch (const json::exception& e) {
         throw DataError(name, "unexpected JSON content: " + jsonMessage(e));

@@ -13,8 +13,9 @@
 namespace proreff {
 
 /// Parses a connectivity file's text. Validates everything: JSON syntax, an array of objects,
-/// a non-empty unique `image_id` string, 16 finite `pose` numbers with bottom row 0 0 0 1,
-/// `included` bool, `visible`/`unobstructed` bool arrays as long as the file, finite `height`.
+/// a non-empty unique `image_id` string, 16 finite `pose` numbers (|x| <= 1e6) with bottom row
+/// 0 0 0 1, `included` bool, `visible`/`unobstructed` bool arrays as long as the file, finite
+/// `height` (|h| <= 100).
 /// Unknown keys are ignored. Throws DataError(nameForErrors, "viewpoint <i> (<id>): <problem>").
 std::vector<Viewpoint> parseConnectivity(std::string_view json, const std::string& nameForErrors);
 

@@ -132,6 +132,8 @@ TEST(WorldConnectivity, WriteRejectsWhatWouldNotReadBack) {
         [](auto& v) { v[0].unobstructed.push_back(true); },
         [](auto& v) { v[1].visible.clear(); },
         [](auto& v) { v[0].pose(3, 0) = 2; },
+        [](auto& v) { v[0].pose(0, 3) = -2e6; },
+        [](auto& v) { v[1].height = 1e3; },
         [](auto& v) { v.clear(); },
     };
     for (size_t k = 0; k < breakers.size(); ++k) {
@@ -196,6 +198,8 @@ TEST(WorldConnectivity, FieldErrorsNameFileViewpointAndProblem) {
         {[](json& j) { j[7]["pose"][4] = nullptr; }, "\"pose\"[4] is not a number"},
         {[inf](json& j) { j[7]["pose"][11] = inf; }, "\"pose\"[11] is not"},  // dumps as null
         {[](json& j) { j[7]["pose"][15] = 0.5; }, "bottom row"},
+        {[](json& j) { j[7]["pose"][3] = 3e6; }, "\"pose\"[3] = 3000000 is beyond"},
+        {[](json& j) { j[7]["height"] = -250; }, "\"height\" = -250 is beyond"},
         {[](json& j) { j[7].erase("included"); }, "missing \"included\""},
         {[](json& j) { j[7]["included"] = 1; }, "\"included\" is not a boolean"},
         {[](json& j) { j[7].erase("visible"); }, "missing \"visible\""},
