@@ -1,5 +1,10 @@
 // libFuzzer target: parseConnectivity must either return viewpoints that satisfy its promises or
 // throw DataError; anything else (a crash, another exception, a sanitizer report) is a bug.
+// Seeds (from the real 8-viewpoint gZ6f7yhEvPG graph) in tests/fuzz/connectivity_corpus/; run:
+//   build-fuzz/tests/connectivity_fuzz -max_total_time=180 -max_len=4096
+//       -dict=tests/fuzz/connectivity.dict CORPUS_COPY_DIR
+// (build-fuzz configured with -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined so
+// that proreff_core is instrumented too).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
