@@ -10,7 +10,9 @@
 
 #include "app/commands.h"
 #include "core/errors.h"
+#include "core/matterport/house_file.h"
 #include "core/world/connectivity.h"
+#include "core/matterport/images.h"  // houseFilePath
 #include "core/world/data_folder.h"
 #include "core/world/floors.h"
 #include "core/world/graph_stats.h"
@@ -67,10 +69,8 @@ std::vector<ScanSource> sourcesOf(const fs::path& path) {
 /// Floor per viewpoint and where it came from ("inferred" or "house").
 std::pair<std::vector<int>, std::string> floorsOf(const std::vector<Viewpoint>& viewpoints,
                                                   const ScanSource& source) {
-    // HOUSE PLUG-IN POINT (the only one): once core/matterport/house_file.h provides
-    // `House readHouseFile(const fs::path&)`, use the .house levels when the file exists:
-    //   if (source.house && fs::exists(*source.house))
-    //       return {floorsFromHouse(viewpoints, readHouseFile(*source.house)), "house"};
+    if (source.house && fs::exists(*source.house))
+        return {floorsFromHouse(viewpoints, readHouseFile(*source.house)), "house"};
     return {inferFloors(viewpoints), "inferred"};
 }
 

@@ -12,6 +12,7 @@ function(proreff_test_binary name dir)
   endif()
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${T_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
+  add_dependencies(${name} proreff)  # tests may run the command line
   target_compile_definitions(${name} PRIVATE
     PROREFF_SHARED_DATA="${PROREFF_SHARED_DATA}"
     PROREFF_TEST_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -22,7 +22,13 @@ std::string errnoText(const char* what) {
 
 }  // namespace
 
-AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path) : path_(path) {
+AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path, bool durable)
+    : path_(path), durable_(durable) {
+    if (path.has_parent_path()) {
+        std::error_code ec;
+        std::filesystem::create_directories(path.parent_path(), ec);
+        if (ec) throw DataError(path.string(), "cannot create folder: " + ec.message());
+    }
     temp_ = path;
     temp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(tempCounter++);
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -58,7 +64,7 @@ void AtomicFileWriter::writeAt(uint64_t offset, const void* data, size_t n) {
 
 void AtomicFileWriter::commit() {
     if (fd_ < 0) throw DataError(path_.string(), "commit twice");
-    if (::fsync(fd_) != 0) throw DataError(path_.string(), errnoText("cannot flush"));
+    if (durable_ && ::fsync(fd_) != 0) throw DataError(path_.string(), errnoText("cannot flush"));
     const int fd = fd_;
     fd_ = -1;
     if (::close(fd) != 0) {

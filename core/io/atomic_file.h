@@ -10,8 +10,9 @@ namespace proreff {
 
 class AtomicFileWriter {
   public:
-    /// Creates "<path>.tmp-<pid>-<n>". Throws DataError naming path if it cannot be created.
-    explicit AtomicFileWriter(const std::filesystem::path& path);
+    /// Creates "<path>.tmp-<pid>-<n>" (and missing parent folders). `durable` fsyncs on commit
+    /// (survives power loss; costs milliseconds). Throws DataError naming path on failure.
+    explicit AtomicFileWriter(const std::filesystem::path& path, bool durable = true);
     /// Removes the temporary file unless commit() succeeded.
     ~AtomicFileWriter();
     AtomicFileWriter(const AtomicFileWriter&) = delete;
@@ -32,6 +33,7 @@ class AtomicFileWriter {
     std::filesystem::path path_;
     std::filesystem::path temp_;
     int fd_ = -1;
+    bool durable_ = true;
     uint64_t written_ = 0;
 };
 

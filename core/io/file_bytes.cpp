@@ -1,15 +1,10 @@
 #include "core/io/file_bytes.h"
 
-#include <unistd.h>  // getpid
 
-#include <atomic>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
-#include <system_error>
 
 #include "core/errors.h"
+#include "core/io/atomic_file.h"
 
 namespace proreff {
 
@@ -32,30 +27,9 @@ std::string readFileBytes(const std::filesystem::path& path) {
 }
 
 void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
-    static std::atomic<unsigned> counter{0};
-    std::error_code ec;
-    if (path.has_parent_path()) {
-        std::filesystem::create_directories(path.parent_path(), ec);
-        if (ec) throw DataError(path.string(), "cannot create folder: " + ec.message());
-    }
-    std::filesystem::path tmp = path;
-    tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw DataError(path.string(), std::string("cannot write: ") + std::strerror(errno));
-    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    const bool flushed = std::fflush(f) == 0;
-    const bool closed = std::fclose(f) == 0;
-    if (!written || !flushed || !closed) {
-        std::filesystem::remove(tmp, ec);
-        throw DataError(path.string(), "cannot write (disk full?)");
-    }
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw DataError(path.string(), "cannot replace file: " + ec.message());
-    }
+    AtomicFileWriter out(path, /*durable=*/false);
+    out.write(bytes.data(), bytes.size());
+    out.commit();
 }
 
 }  // namespace proreff

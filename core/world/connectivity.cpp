@@ -7,7 +7,7 @@
 #include <unordered_set>
 
 #include "core/errors.h"
-#include "core/io/atomic_write.h"
+#include "core/io/file_bytes.h"
 
 namespace proreff {
 
@@ -174,7 +174,7 @@ std::vector<Viewpoint> parseConnectivity(std::string_view text, const std::strin
 }
 
 std::vector<Viewpoint> readConnectivity(const std::filesystem::path& file) {
-    return parseConnectivity(readWholeFile(file), file.string());
+    return parseConnectivity(readFileBytes(file), file.string());
 }
 
 std::string formatConnectivity(const std::vector<Viewpoint>& viewpoints, const std::string& name) {
@@ -209,7 +209,7 @@ std::string formatConnectivity(const std::vector<Viewpoint>& viewpoints, const s
 
 void writeConnectivity(const std::filesystem::path& file,
                        const std::vector<Viewpoint>& viewpoints) {
-    writeFileAtomically(file, formatConnectivity(viewpoints, file.string()));
+    writeFileAtomic(file, formatConnectivity(viewpoints, file.string()));
 }
 
 }  // namespace proreff

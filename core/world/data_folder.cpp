@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "core/io/atomic_write.h"
+#include "core/io/file_bytes.h"
 
 namespace proreff {
 
@@ -32,7 +32,7 @@ std::string scanNameProblem(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> readScanList(const fs::path& file) {
-    std::istringstream in(readWholeFile(file));
+    std::istringstream in(readFileBytes(file));
     std::vector<std::string> scans;
     std::set<std::string> seen;
     std::string line;
@@ -62,7 +62,7 @@ void writeScanList(const fs::path& file, const std::vector<std::string>& scans) 
         text += scan;
         text += '\n';
     }
-    writeFileAtomically(file, text);
+    writeFileAtomic(file, text);
 }
 
 fs::path scanListPath(const fs::path& root) {
@@ -75,10 +75,6 @@ fs::path splitListPath(const fs::path& root, const std::string& split) {
 
 fs::path connectivityPath(const fs::path& root, const std::string& scan) {
     return root / "connectivity" / (scan + "_connectivity.json");
-}
-
-fs::path houseFilePath(const fs::path& root, const std::string& scan) {
-    return root / scan / "house_segmentations" / (scan + ".house");
 }
 
 bool isDataFolder(const fs::path& root) {

@@ -37,6 +37,5 @@ bool isDataFolder(const std::filesystem::path& root);
 std::filesystem::path scanListPath(const std::filesystem::path& root);
 std::filesystem::path splitListPath(const std::filesystem::path& root, const std::string& split);
 std::filesystem::path connectivityPath(const std::filesystem::path& root, const std::string& scan);
-std::filesystem::path houseFilePath(const std::filesystem::path& root, const std::string& scan);
 
 }  // namespace proreff

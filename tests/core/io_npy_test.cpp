@@ -313,7 +313,9 @@ TEST_F(NpyTest, WriteReplacesAtomicallyAndReportsFailures) {
     writeNpy(file("r.npy"), {3}, v);
     EXPECT_EQ(readNpy(file("r.npy")).values<uint8_t>()[2], 3);
     EXPECT_EQ(entries(), 1u);
-    const fs::path bad = dir_ / "no_such_dir" / "x.npy";
+    writeNpy(dir_ / "new_dir" / "y.npy", {3}, v);  // missing folders are created
+    EXPECT_EQ(readNpy(dir_ / "new_dir" / "y.npy").count(), 3u);
+    const fs::path bad = dir_ / "r.npy" / "x.npy";  // a folder that cannot exist: r.npy is a file
     const std::string msg = dataErrorOf([&] { writeNpy(bad, {3}, v); }, bad.string());
     EXPECT_NE(msg.find("cannot create"), std::string::npos) << msg;
 }

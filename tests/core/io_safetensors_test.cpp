@@ -177,7 +177,8 @@ TEST_F(SafeTensorsTest, WriterRejectsBadArguments) {
     EXPECT_THROW(writeSafeTensors(file("x"), {namedTensor("__metadata__", {2}, w)}),
                  std::invalid_argument);
     EXPECT_FALSE(fs::exists(file("x")));
-    EXPECT_THROW(writeSafeTensors(dir_ / "no_dir" / "x", {namedTensor("w", {2}, w)}), DataError);
+    writeSafeTensors(file("plain"), {namedTensor("w", {2}, w)});
+    EXPECT_THROW(writeSafeTensors(file("plain") / "x", {namedTensor("w", {2}, w)}), DataError);
 }
 
 TEST_F(SafeTensorsTest, EmptyTensorSetRoundTrips) {

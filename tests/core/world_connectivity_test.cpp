@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
-#include "core/io/atomic_write.h"
+#include "core/io/file_bytes.h"
 #include "core/world/connectivity.h"
 #include "tests/core/world_test_util.h"
 
@@ -20,7 +20,7 @@ namespace {
 const std::string kSmallScan = "17DRP5sb8fy";  // 48 viewpoints, 4 excluded
 
 json smallRealJson() {
-    return json::parse(readWholeFile(realConnectivityFile(kSmallScan)));
+    return json::parse(readFileBytes(realConnectivityFile(kSmallScan)));
 }
 
 /// Writes `text` to a temp file, reads it, and returns the DataError's message ("" if none).
@@ -97,7 +97,7 @@ TEST(WorldConnectivity, RoundTripIsExact) {
     writeConnectivity(file, original);
     const auto back = readConnectivity(file);
     expectSame(original, back);
-    EXPECT_EQ(formatConnectivity(back), readWholeFile(file));
+    EXPECT_EQ(formatConnectivity(back), readFileBytes(file));
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "sub"), {}), 1)
         << "the temporary file must be gone";
 }
@@ -151,7 +151,7 @@ TEST(WorldConnectivity, WriteRejectsWhatWouldNotReadBack) {
 
 TEST(WorldConnectivity, SyntaxErrorsNameTheFile) {
     TempDir dir;
-    const std::string text = readWholeFile(realConnectivityFile(kSmallScan));
+    const std::string text = readFileBytes(realConnectivityFile(kSmallScan));
     EXPECT_NE(errorOf(text.substr(0, text.size() / 2), dir).find("invalid JSON"),
               std::string::npos);
     EXPECT_NE(errorOf("", dir).find("invalid JSON"), std::string::npos);

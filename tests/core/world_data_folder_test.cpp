@@ -3,8 +3,9 @@
 #include <fstream>
 
 #include "core/errors.h"
-#include "core/io/atomic_write.h"
+#include "core/io/file_bytes.h"
 #include "core/world/connectivity.h"
+#include "core/matterport/images.h"  // houseFilePath
 #include "core/world/data_folder.h"
 #include "tests/core/world_test_util.h"
 
@@ -61,7 +62,7 @@ TEST(WorldDataFolder, ScanListTrimsAndSkipsCommentsAndBlankLines) {
     writeText(dir / "s.txt", "# header\r\n  alpha \r\n\n\tbeta\n#gamma\ndelta");
     EXPECT_EQ(readScanList(dir / "s.txt"), (std::vector<std::string>{"alpha", "beta", "delta"}));
     writeScanList(dir / "out.txt", {"x", "y"});
-    EXPECT_EQ(readWholeFile(dir / "out.txt"), "x\ny\n");
+    EXPECT_EQ(readFileBytes(dir / "out.txt"), "x\ny\n");
     EXPECT_EQ(readScanList(dir / "out.txt"), (std::vector<std::string>{"x", "y"}));
 }
 
