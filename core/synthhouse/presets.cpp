@@ -1,0 +1,82 @@
+#include "core/synthhouse/presets.h"
+
+#include "core/errors.h"
+#include "core/synthhouse/rng.h"
+
+namespace proreff {
+
+namespace {
+
+BuildingSpec small(int floors) {
+    BuildingSpec s;
+    s.floors = floors;
+    s.minWidth = floors > 1 ? 9.0 : 7.0;
+    s.maxWidth = floors > 1 ? 9.5 : 8.5;
+    s.minBand = 2.8;
+    s.maxBand = 3.4;
+    s.minHall = 1.3;
+    s.maxHall = 1.4;
+    s.garageChance = 0.0;
+    return s;
+}
+
+BuildingSpec medium(int floors) {
+    BuildingSpec s;
+    s.floors = floors;
+    s.minWidth = floors > 1 ? 9.5 : 10.0;
+    s.maxWidth = floors > 1 ? 10.5 : 12.0;
+    s.minBand = 3.2;
+    s.maxBand = 4.0;
+    s.garageChance = 0.0;
+    return s;
+}
+
+BuildingSpec large(int floors, Rng& rng) {
+    BuildingSpec s;
+    s.floors = floors;
+    s.minWidth = 11.0;
+    s.maxWidth = rng.chance(0.3) ? 17.0 : 14.5;
+    s.minBand = 3.4;
+    s.maxBand = 5.0;
+    s.minHall = 1.3;
+    s.maxHall = 1.8;
+    s.garageChance = 0.3;
+    return s;
+}
+
+uint64_t planSeed(uint64_t seed, uint64_t preset, size_t i) {
+    return mix64(seed * 0x9E3779B97F4A7C15ull + preset * 1000003ull + i);
+}
+
+}  // namespace
+
+std::vector<std::string> presetNames() {
+    return {"tiny", "default", "paper"};
+}
+
+std::vector<BuildingPlan> presetPlan(const std::string& name, uint64_t seed) {
+    std::vector<BuildingPlan> out;
+    if (name == "tiny") {
+        out.push_back({small(1), planSeed(seed, 1, 0), "train"});
+        out.push_back({small(2), planSeed(seed, 1, 1), "val"});
+        out.push_back({small(1), planSeed(seed, 1, 2), "test"});
+    } else if (name == "default") {
+        const int floors[5] = {1, 2, 1, 2, 1};
+        const char* splits[5] = {"train", "train", "train", "val", "test"};
+        for (size_t i = 0; i < 5; ++i)
+            out.push_back({medium(floors[i]), planSeed(seed, 2, i), splits[i]});
+    } else if (name == "paper") {
+        Rng rng(planSeed(seed, 3, 999));
+        for (size_t i = 0; i < 46; ++i) {
+            const double u = rng.uniform();
+            const int floors = u < 0.12 ? 1 : u < 0.50 ? 2 : u < 0.82 ? 3 : 4;
+            const std::string split = i < 20 ? "train" : i < 26 ? "val" : "test";
+            out.push_back({large(floors, rng), planSeed(seed, 3, i), split});
+        }
+    } else {
+        throw UsageError("unknown SynthHouse preset '" + name + "' (known: tiny, default, paper)");
+    }
+    return out;
+}
+
+}  // namespace proreff

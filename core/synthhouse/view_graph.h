@@ -1,0 +1,46 @@
+#pragma once
+// The viewpoint graph of a SynthHouse building: viewpoints on free floor about `spacing` apart
+// (a jittered grid per room, away from walls and furniture), a landing viewpoint per floor and
+// two on every stair flight; unobstructed links = straight walkable lines, thinned to the sparse
+// neighbour graph of the real Matterport3D graphs; extra viewpoints where a target would not be
+// seen from nearby or where the graph would fall apart; visible links = line of sight at camera
+// height.
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "core/synthhouse/rng.h"
+#include "core/synthhouse/scene.h"
+
+namespace proreff {
+
+struct GraphViewpoint {
+    Eigen::Vector3d camera = Eigen::Vector3d::Zero();  ///< camera position, world
+    double height = 1.5;                               ///< camera height above its floor
+    int level = 0;
+    int room = -1;  ///< scene room
+    bool stairs = false;
+};
+
+struct ViewGraph {
+    std::vector<GraphViewpoint> viewpoints;
+    std::vector<std::vector<char>> unobstructed;  ///< symmetric
+    std::vector<std::vector<char>> visible;       ///< symmetric, includes unobstructed
+    int goalAdded = 0, repairAdded = 0, targetsWithoutGoal = 0;
+};
+
+/// Line-of-sight predicate between two world points, ignoring one object (-1 none).
+using SightFn = std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&, int)>;
+
+struct GraphOptions {
+    double spacing = 2.0;       ///< grid spacing of the viewpoints
+    double maxLink = 4.8;       ///< longest unobstructed link
+    double maxVisible = 15.0;   ///< longest visible link
+    double goalDistance = 2.5;  ///< a target must be seen from a viewpoint this close
+};
+
+/// Builds the graph; `targets` = scene objects that must get a goal viewpoint.
+ViewGraph buildViewGraph(const Scene& scene, const std::vector<int>& targets, const SightFn& sight,
+                         const GraphOptions& options, Rng& rng);
+
+}  // namespace proreff
