@@ -60,7 +60,7 @@ class Furnisher {
         for (const Rect& k : keepOut_)
             if (fp.overlaps(k)) return -1;
         for (const auto& [r, idx] : placed_)
-            if (idx != ignore && fp.overlaps(r, 0.02)) return -1;
+            if (idx != ignore && fp.overlaps(r, gap_)) return -1;
         std::vector<Rect> all;
         for (const auto& p : placed_) all.push_back(p.first);
         all.push_back(fp);
@@ -165,6 +165,17 @@ class Furnisher {
         return sides;
     }
     Rng& rng() { return rng_; }
+    /// Clearance demanded between footprints (negative: pieces may touch).
+    void setGap(double g) { gap_ = g; }
+    size_t mark() const { return s_.objects.size(); }
+    /// Removes every object added since `mark`.
+    void rollback(size_t mark) {
+        s_.objects.resize(mark);
+        placed_.erase(
+            std::remove_if(placed_.begin(), placed_.end(),
+                           [&](const auto& p) { return p.second >= static_cast<int>(mark); }),
+            placed_.end());
+    }
 
   private:
     Scene& s_;
@@ -175,6 +186,7 @@ class Furnisher {
     int level_ = 0;
     std::vector<Rect> keepOut_;
     std::vector<std::pair<Rect, int>> placed_;
+    double gap_ = 0.02;
 };
 
 void kitchen(Furnisher& f) {
@@ -196,6 +208,7 @@ void kitchen(Furnisher& f) {
             const double stoveAt = rng.uniform(0.45, counterLen - 0.9);
             const double depth = rng.uniform(0.58, 0.65), height = rng.uniform(0.88, 0.93);
             const double c0 = fridgeLow ? start + fridgeW : start;
+            const size_t mark = f.mark();
             std::vector<int> made;
             auto place = [&](const std::string& cat, double t0, double w, double h) {
                 if (w < 0.15) return true;
@@ -205,10 +218,17 @@ void kitchen(Furnisher& f) {
                 return true;
             };
             const double fridgeT = fridgeLow ? start : start + counterLen;
-            if (!place("counter", c0, stoveAt, height)) continue;
-            if (!place("stove", c0 + stoveAt, 0.6, height)) continue;
-            if (!place("counter", c0 + stoveAt + 0.6, counterLen - stoveAt - 0.6, height)) continue;
-            place("refrigerator", fridgeT, fridgeW, rng.uniform(1.7, 1.95));
+            f.setGap(-1e-6);
+            const bool ok =
+                place("counter", c0, stoveAt, height) &&
+                place("stove", c0 + stoveAt, 0.6, height) &&
+                place("counter", c0 + stoveAt + 0.6, counterLen - stoveAt - 0.6, height) &&
+                place("refrigerator", fridgeT, fridgeW, rng.uniform(1.7, 1.95));
+            f.setGap(0.02);
+            if (!ok) {
+                f.rollback(mark);
+                continue;
+            }
             done = true;
         }
     }

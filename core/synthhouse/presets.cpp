@@ -10,12 +10,14 @@ namespace {
 BuildingSpec small(int floors) {
     BuildingSpec s;
     s.floors = floors;
-    s.minWidth = floors > 1 ? 9.0 : 7.0;
-    s.maxWidth = floors > 1 ? 9.5 : 8.5;
-    s.minBand = 2.8;
-    s.maxBand = 3.4;
-    s.minHall = 1.3;
-    s.maxHall = 1.4;
+    s.minWidth = floors > 1 ? 6.0 : 7.0;
+    s.maxWidth = floors > 1 ? 6.5 : 8.0;
+    s.minBand = floors > 1 ? 2.6 : 2.8;
+    s.maxBand = floors > 1 ? 2.8 : 3.2;
+    s.minHall = 1.2;
+    s.maxHall = 1.3;
+    // The stairwell makes a two-floor house at least 9.3 m long: sparser viewpoints keep it small.
+    s.viewpointSpacing = floors > 1 ? 3.0 : 2.3;
     s.garageChance = 0.0;
     return s;
 }
@@ -23,10 +25,11 @@ BuildingSpec small(int floors) {
 BuildingSpec medium(int floors) {
     BuildingSpec s;
     s.floors = floors;
-    s.minWidth = floors > 1 ? 9.5 : 10.0;
-    s.maxWidth = floors > 1 ? 10.5 : 12.0;
-    s.minBand = 3.2;
-    s.maxBand = 4.0;
+    s.minWidth = floors > 1 ? 6.0 : 8.5;
+    s.maxWidth = floors > 1 ? 7.0 : 9.5;
+    s.minBand = floors > 1 ? 2.8 : 3.0;
+    s.maxBand = floors > 1 ? 3.2 : 3.6;
+    s.viewpointSpacing = floors > 1 ? 2.6 : 2.2;
     s.garageChance = 0.0;
     return s;
 }

@@ -11,6 +11,8 @@ namespace proreff {
 
 namespace {
 
+constexpr double kLookAlikeChance = 0.3;
+
 bool contains(const std::vector<std::string>& v, const std::string& s) {
     return std::find(v.begin(), v.end(), s) != v.end();
 }
@@ -169,6 +171,27 @@ std::vector<int> objectsIn(const Scene& s, int room, const std::string& category
     return out;
 }
 
+/// With some chance a tableware look-alike (the catalogue's first family: cup, mug, bowl, vase)
+/// joins `category` on the same support.
+void addLookAlike(Placer& placer, const std::string& category, int support, Rng& rng) {
+    const Catalogue& cat = synthCatalogue();
+    for (const auto& family : {cat.families.front()}) {
+        if (std::find(family.begin(), family.end(), category) == family.end()) continue;
+        if (!rng.chance(kLookAlikeChance)) return;
+        std::vector<std::string> others;
+        for (const auto& name : family) {
+            const CategoryInfo& c = cat.category(name);
+            if (name != category && c.homeRooms.empty() && c.size.maxCoeff() < 0.8)
+                others.push_back(name);
+        }
+        if (others.empty()) return;
+        placer.onSupport(
+            others[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(others.size()) - 1))],
+            support, nullptr, -1);
+        return;
+    }
+}
+
 void applyRule(Scene& s, Placer& placer, const ObjectRule& rule, int room, Rng& rng) {
     int anchor = -1;
     if (!rule.anchor.empty()) {
@@ -187,7 +210,9 @@ void applyRule(Scene& s, Placer& placer, const ObjectRule& rule, int room, Rng& 
         for (int support : objectsIn(s, room, sup)) {
             if (!rng.chance(rule.probability)) continue;
             const int n = rng.uniformInt(rule.minCount, rule.maxCount);
-            for (int i = 0; i < n; ++i) placer.onSupport(rule.category, support, &rule, anchor);
+            for (int i = 0; i < n; ++i)
+                if (placer.onSupport(rule.category, support, &rule, anchor))
+                    addLookAlike(placer, rule.category, support, rng);
         }
     }
 }

@@ -11,7 +11,7 @@ namespace proreff {
 
 namespace {
 
-constexpr double kRobot = 0.25;
+constexpr double kRobot = 0.2;  // links: a straight walk keeps this clear of obstacles
 constexpr double kComfort = 0.42;
 
 class Builder {
@@ -26,6 +26,7 @@ class Builder {
     }
 
     void sample() {
+        sampleDoors();
         for (size_t r = 0; r < s_.rooms.size(); ++r)
             if (s_.rooms[r].code != "s") sampleRoom(static_cast<int>(r));
         if (s_.levels > 1) {
@@ -90,33 +91,6 @@ class Builder {
             }
     }
 
-    /// Removes links for which a detour through a common neighbour is barely longer.
-    void prune() {
-        struct E {
-            size_t a, b;
-            double len;
-        };
-        std::vector<E> edges;
-        const size_t n = vps_.size();
-        for (size_t a = 0; a < n; ++a)
-            for (size_t b = a + 1; b < n; ++b)
-                if (link_[a][b] && !isChain(a, b)) edges.push_back({a, b, dist(a, b)});
-        std::sort(edges.begin(), edges.end(), [](const E& x, const E& y) {
-            return x.len != y.len ? x.len > y.len : (x.a != y.a ? x.a < y.a : x.b < y.b);
-        });
-        for (const E& e : edges) {
-            const double l2 = e.len * e.len;
-            for (size_t c = 0; c < n; ++c) {
-                if (c == e.a || c == e.b || !link_[e.a][c] || !link_[c][e.b]) continue;
-                const double ac = dist(e.a, c), cb = dist(c, e.b);
-                if (ac * ac + cb * cb < kGabriel * l2) {
-                    setLink(e.a, e.b, 0);
-                    break;
-                }
-            }
-        }
-    }
-
     ViewGraph finish(ViewGraph g) {
         const size_t n = vps_.size();
         g.viewpoints = vps_;
@@ -134,7 +108,7 @@ class Builder {
     }
 
   private:
-    static constexpr double kGabriel = 1.0;
+    static constexpr double kGridSep = 0.6;  // grid viewpoints keep this share of the spacing apart
 
     int mainComponentOf(int level) const {
         const WalkGrid& w = *walk_[static_cast<size_t>(level)];
@@ -170,6 +144,42 @@ class Builder {
         return true;
     }
 
+    /// Viewpoints in line with every door: on the hallway's centre line on the hallway side and
+    /// 1.1-1.6 m inside a room (operators scan on both sides of a doorway).
+    void sampleDoors() {
+        for (const Door& d : s_.doors) {
+            if (!d.frame && !rng_.chance(0.5)) continue;
+            const double mid = 0.5 * (d.lo + d.hi);
+            for (int room : {d.roomA, d.roomB}) {
+                const SceneRoom& rm = s_.rooms[static_cast<size_t>(room)];
+                if (rm.code == "s") continue;
+                const bool hall = rm.code == "h" || rm.code == "e";
+                const Eigen::Vector2d c = rm.rect.center();
+                const Eigen::Vector2d at =
+                    d.alongY ? Eigen::Vector2d(d.coord, mid) : Eigen::Vector2d(mid, d.coord);
+                const Eigen::Vector2d n = d.alongY ? Eigen::Vector2d(c.x() > d.coord ? 1 : -1, 0)
+                                                   : Eigen::Vector2d(0, c.y() > d.coord ? 1 : -1);
+                const double across = d.alongY ? rm.rect.width() : rm.rect.depth();
+                const double want =
+                    hall ? 0.5 * across : std::min(rng_.uniform(1.1, 1.6), 0.6 * across);
+                if (!farFromOthers(at + n * want, rm.level, hall ? 1.4 : 1.2)) continue;
+                bool done = false;
+                for (double off : {0.0, 0.15, -0.15, 0.3, -0.3}) {
+                    if (done) break;
+                    for (double dist : {want, want + 0.2, want - 0.2}) {
+                        const Eigen::Vector2d p =
+                            at + n * dist + Eigen::Vector2d(n.y(), n.x()) * off;
+                        if (usable(p, rm.level, rm.rect, true) && farFromOthers(p, rm.level, 1.0)) {
+                            add(p, rm.level, room, false);
+                            done = true;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     void sampleRoom(int r) {
         const SceneRoom& room = s_.rooms[static_cast<size_t>(r)];
         const Rect& q = room.rect;
@@ -178,6 +188,7 @@ class Builder {
         const int ny = std::max(1, static_cast<int>(std::lround(q.depth() / sp)));
         const double cx = q.width() / nx, cy = q.depth() / ny;
         int placed = 0;
+        for (const auto& v : vps_) placed += v.room == r;
         for (int j = 0; j < ny; ++j)
             for (int i = 0; i < nx; ++i) {
                 const Eigen::Vector2d c(q.x0 + (i + 0.5) * cx + rng_.uniform(-0.2, 0.2) * cx,
@@ -192,7 +203,7 @@ class Builder {
                         const Eigen::Vector2d p =
                             c + rad * Eigen::Vector2d(std::cos(a), std::sin(a));
                         if (usable(p, room.level, q, true) &&
-                            farFromOthers(p, room.level, 0.6 * sp)) {
+                            farFromOthers(p, room.level, kGridSep * sp)) {
                             add(p, room.level, r, false);
                             done = true;
                             ++placed;
@@ -235,14 +246,6 @@ class Builder {
 
     double dist(size_t a, size_t b) const { return (vps_[a].camera - vps_[b].camera).norm(); }
     void setLink(size_t a, size_t b, char v) { link_[a][b] = link_[b][a] = v; }
-    bool isChain(size_t a, size_t b) const {
-        for (const auto& [x, y] : chain_)
-            if ((static_cast<size_t>(x) == a && static_cast<size_t>(y) == b) ||
-                (static_cast<size_t>(x) == b && static_cast<size_t>(y) == a))
-                return true;
-        return false;
-    }
-
     bool walkable(size_t a, size_t b) const {
         const GraphViewpoint &va = vps_[a], &vb = vps_[b];
         if (va.level != vb.level || va.stairs || vb.stairs) return false;
@@ -429,7 +432,6 @@ ViewGraph buildViewGraph(const Scene& scene, const std::vector<int>& targets, co
     b.candidates();
     b.goals(targets, g);
     b.repair(g);
-    b.prune();
     return b.finish(std::move(g));
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // The viewpoint graph of a SynthHouse building: viewpoints on free floor about `spacing` apart
-// (a jittered grid per room, away from walls and furniture), a landing viewpoint per floor and
-// two on every stair flight; unobstructed links = straight walkable lines, thinned to the sparse
-// neighbour graph of the real Matterport3D graphs; extra viewpoints where a target would not be
-// seen from nearby or where the graph would fall apart; visible links = line of sight at camera
-// height.
+// (in line with every door, then a jittered grid per room, away from walls and furniture), a
+// landing viewpoint per floor and two on every stair flight. Unobstructed links are every
+// straight walkable line up to maxLink keeping 0.2 m clear of obstacles (not thinned: with ~2 m
+// spacing this gives the real graphs' edge lengths and degrees); extra viewpoints go where a
+// target would not be seen from nearby or where a floor's graph would fall apart. Visible links
+// are lines of sight at camera height.
 #include <Eigen/Core>
 #include <functional>
 #include <vector>
