@@ -7,6 +7,15 @@ target_link_libraries(proreff_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_
                       ${OpenCV_LIBS} Threads::Threads)
 target_compile_definitions(proreff_core PUBLIC PROREFF_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
+# The field's hot loops: only this file gets -O3 -march=native and OpenMP (it renames Eigen's
+# namespace so its wide-vector code never mixes with the rest). Users link the OpenMP runtime.
+# -Wno-maybe-uninitialized: GCC 12 false positives inside avx512fintrin.h.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/field/field_kernel.cpp PROPERTIES
+                            COMPILE_OPTIONS
+                            "-O3;-march=native;${OpenMP_CXX_FLAGS};-Wno-maybe-uninitialized")
+target_link_libraries(proreff_core PUBLIC ${OpenMP_CXX_LIBRARIES})
+
 # LibTorch is confined to core/torch/ (one slow translation unit per file).
 file(GLOB TORCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/torch/*.cpp)
 if(PROREFF_WITH_TORCH AND TORCH_SOURCES)

@@ -1,0 +1,84 @@
+// proreff bench train: fwd + loss + bwd + Adam of the field (and alignment) on random triplets.
+#include <fmt/core.h>
+#include <malloc.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <random>
+
+#include "app/bench.h"
+#include "core/field/field_trainer.h"
+
+namespace proreff::app {
+namespace {
+
+/// Process CPU time (user + system) in seconds: with other jobs on the machine, triplets per
+/// CPU-second x threads estimates the unloaded speed.
+double cpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Options {
+    int batch = 4096;
+    int align = 1;
+    int steps = 20;
+    int points = 64;
+    int dim = 768;
+    int threads = 0;
+    int chunk = 1024;
+};
+
+void run(const Options& o) {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_TOP_PAD, 256 << 20);
+    std::mt19937 rng(7);
+    const int perView = o.points * o.points;
+    TripletBatch batch =
+        randomTripletBatch(o.dim, (o.batch + perView - 1) / perView, o.points, rng);
+    batch.qIndex.resize(o.batch);
+    batch.tIndex.resize(o.batch);
+    batch.offsets.conservativeResize(3, o.batch);
+    FieldModel field(o.dim, 1);
+    AlignModel align(o.dim, 2);
+    TrainerOptions topt;
+    topt.threads = o.threads;
+    topt.chunk = o.chunk;
+    FieldTrainer trainer(field, o.align ? &align : nullptr, topt);
+    trainer.step(batch);  // warm-up: first-touch of the work buffers
+    const double c0 = cpuSeconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    float loss = 0;
+    for (int s = 0; s < o.steps; ++s) loss = trainer.step(batch);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = cpuSeconds() - c0;
+    fmt::print(
+        "{{\"bench\":\"train\",\"triplets_per_s\":{:.0f},\"ms_per_step\":{:.2f},\"batch\":{},"
+        "\"align\":{},\"threads\":{},\"points\":{},\"dim\":{},\"cpu_ms_per_step\":{:.2f},"
+        "\"loss\":{:.4f}}}\n",
+        double(o.batch) * o.steps / sec, 1000.0 * sec / o.steps, o.batch, o.align,
+        trainer.threads(), o.points, o.dim, 1000.0 * cpu / o.steps, loss);
+}
+
+void setup(CLI::App& bench) {
+    auto* cmd = bench.add_subcommand("train", "Field training speed (triplets per second)");
+    auto o = std::make_shared<Options>();
+    cmd->add_option("--batch", o->batch, "Triplets per step")->check(CLI::PositiveNumber);
+    cmd->add_option("--align", o->align, "1: with the alignment network, 0: without")
+        ->check(CLI::Range(0, 1));
+    cmd->add_option("--steps", o->steps, "Timed steps")->check(CLI::PositiveNumber);
+    cmd->add_option("--points", o->points, "Points per viewpoint (points^2 triplets each)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--dim", o->dim, "Embedding size E")->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", o->threads, "Threads (0: OpenMP default)");
+    cmd->add_option("--chunk", o->chunk, "Triplets per GEMM block")->check(CLI::PositiveNumber);
+    cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+PROREFF_BENCH(train, setup);
+}  // namespace proreff::app

@@ -1,0 +1,37 @@
+#pragma once
+// Adam over one flat parameter buffer, PyTorch semantics (bias-corrected, eps added after the
+// square root, no weight decay).
+#include <cstddef>
+#include <vector>
+
+namespace proreff {
+
+struct AdamOptions {
+    float lr =
+        1e-4f;  ///< Default 1e-4 (PyTorch's is 1e-3; 1e-4 is stable for the 1M-parameter field).
+    float beta1 = 0.9f;
+    float beta2 = 0.999f;
+    float eps = 1e-8f;
+};
+
+class Adam {
+  public:
+    Adam(std::size_t size, AdamOptions options = {});
+
+    /// One update of params (size() floats) with grad. Increments step().
+    void step(float* params, const float* grad);
+
+    std::size_t size() const { return m_.size(); }
+    long stepCount() const { return step_; }
+    AdamOptions& options() { return options_; }
+    /// First and second moment estimates (for checkpoints).
+    std::vector<float>& firstMoment() { return m_; }
+    std::vector<float>& secondMoment() { return v_; }
+
+  private:
+    AdamOptions options_;
+    std::vector<float> m_, v_;
+    long step_ = 0;
+};
+
+}  // namespace proreff

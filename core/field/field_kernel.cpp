@@ -1,0 +1,446 @@
+// Built with -O3 -march=native -fopenmp (see core/CMakeLists.txt). Eigen is renamed here so its
+// wide-vector instantiations and 64-byte allocator never meet the rest of the project's Eigen.
+#define Eigen proreff_field_eigen
+#define EIGEN_DONT_PARALLELIZE
+#include "core/field/field_kernel.h"
+
+#include <omp.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/field/param_layout.h"
+#include "core/field/rodrigues.h"
+
+namespace proreff {
+namespace {
+
+using Mat = Eigen::MatrixXf;
+using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using WMap = Eigen::Map<const RowMat>;
+using GMap = Eigen::Map<RowMat>;
+using BMap = Eigen::Map<const Eigen::VectorXf>;
+using GBMap = Eigen::Map<Eigen::VectorXf>;
+
+constexpr int kW = kFieldWidth;
+
+struct LinearSpec {
+    std::size_t w = 0, b = 0;
+    int out = 0, in = 0;
+};
+
+std::vector<LinearSpec> linears(const std::vector<TensorSpec>& specs) {
+    std::vector<LinearSpec> out;
+    for (std::size_t i = 0; i + 1 < specs.size(); i += 2) {
+        out.push_back({specs[i].offset, specs[i + 1].offset, specs[i].shape[0], specs[i].shape[1]});
+    }
+    return out;
+}
+
+WMap weight(const float* p, const LinearSpec& l) {
+    return WMap(p + l.w, l.out, l.in);
+}
+BMap bias(const float* p, const LinearSpec& l) {
+    return BMap(p + l.b, l.out);
+}
+GMap gweight(float* p, const LinearSpec& l) {
+    return GMap(p + l.w, l.out, l.in);
+}
+GBMap gbias(float* p, const LinearSpec& l) {
+    return GBMap(p + l.b, l.out);
+}
+
+inline float softplus(float s) {
+    return s > 20.f ? s : std::log1p(std::exp(s));
+}
+inline float sigmoid(float s) {
+    return 1.f / (1.f + std::exp(-s));
+}
+
+template <class M>
+void relu(M&& m) {
+    m = m.cwiseMax(0.f);
+}
+
+template <class D, class H>
+void reluBackward(D&& d, const H& h) {
+    d.array() *= (h.array() > 0.f).template cast<float>();
+}
+
+struct Work {
+    std::vector<Mat> h;         // kFieldDepth activations, 256 x C
+    Mat o;                      // (E+1) x C: head output, then its gradient
+    Mat d, d2;                  // 256 x C gradients
+    Mat hg1, hg2;               // 256 x C alignment activations
+    Mat r, vr, dv, dr;          // 3 x C: rotation, rotated offsets, their gradients
+    Mat s1, s6, sgq, sgt;       // 256 x P per-point sums of pre-activation gradients
+    std::vector<float> gf, ga;  // gradient buffers of threads other than 0
+    double loss = 0;
+
+    /// Sizes the chunk buffers for c columns (grows only).
+    void reserve(int c, int dim) {
+        if (o.cols() >= c && o.rows() == dim + 1) return;
+        h.assign(kFieldDepth, Mat(kW, c));
+        o.resize(dim + 1, c);
+        for (Mat* m : {&d, &d2, &hg1, &hg2}) m->resize(kW, c);
+        for (Mat* m : {&r, &vr, &dv, &dr}) m->resize(3, c);
+    }
+};
+
+}  // namespace
+
+struct FieldKernel::Impl {
+    int dim = 0, threads = 1, chunk = 1024;
+    std::vector<LinearSpec> fl, al;
+    std::size_t fieldSize = 0, alignSize = 0;
+    Mat a1, a6, g1q, g1t, qn;  // per-point precomputations
+    std::vector<Work> work;
+
+    void precompute(const float* f, const float* a, const TripletBatchView& b);
+    void forwardChunk(Work& w, const float* f, const float* a, const TripletBatchView& b, int begin,
+                      int c, double invT, bool grad, const TripletOutputView* out);
+    void backwardChunk(Work& w, const float* f, const float* a, float* gf, float* ga,
+                       const TripletBatchView& b, int begin, int c);
+};
+
+FieldKernel::FieldKernel(int embeddingDim, int threads, int chunk) : impl_(new Impl) {
+    impl_->dim = embeddingDim;
+    impl_->threads = threads > 0 ? threads : omp_get_max_threads();
+    impl_->chunk = std::max(16, chunk);
+    const auto fs = fieldTensorSpecs(embeddingDim);
+    const auto as = alignTensorSpecs(embeddingDim);
+    impl_->fl = linears(fs);
+    impl_->al = linears(as);
+    impl_->fieldSize = totalSize(fs);
+    impl_->alignSize = totalSize(as);
+    impl_->work.resize(impl_->threads);
+}
+
+FieldKernel::~FieldKernel() = default;
+
+int FieldKernel::threads() const {
+    return impl_->threads;
+}
+
+void FieldKernel::Impl::precompute(const float* f, const float* a, const TripletBatchView& b) {
+    const int E = dim, P = b.numPoints;
+    Eigen::Map<const Mat> q(b.points, E, P);
+    a1.resize(kW, P);
+    a6.resize(kW, P);
+    a1.noalias() = weight(f, fl[0]).leftCols(E) * q;
+    a1.colwise() += bias(f, fl[0]);
+    a6.noalias() = weight(f, fl[kFieldSkipLayer]).leftCols(E) * q;
+    a6.colwise() += bias(f, fl[kFieldSkipLayer]);
+    if (a) {
+        const auto w0 = weight(a, al[0]);
+        g1q.resize(kW, P);
+        g1t.resize(kW, P);
+        g1q.noalias() = w0.leftCols(E) * q;
+        g1q.colwise() += bias(a, al[0]);
+        g1t.noalias() = w0.rightCols(E) * q;
+    }
+    qn = q;
+    for (int p = 0; p < P; ++p) {
+        const float n = qn.col(p).norm();
+        if (n > 0) qn.col(p) /= n;
+    }
+}
+
+void FieldKernel::Impl::forwardChunk(Work& w, const float* f, const float* a,
+                                     const TripletBatchView& b, int begin, int c, double invT,
+                                     bool grad, const TripletOutputView* out) {
+    const int E = dim;
+    const int* qi = b.qIndex + begin;
+    const int* ti = b.tIndex + begin;
+    Eigen::Map<const Mat> v(b.offsets + 3 * std::size_t(begin), 3, c);
+    auto vr = w.vr.leftCols(c);
+    if (a) {
+        auto hg1 = w.hg1.leftCols(c);
+        auto hg2 = w.hg2.leftCols(c);
+        const auto w0 = weight(a, al[0]);
+        hg1.noalias() = w0.middleCols(E, 3) * v;
+        for (int k = 0; k < c; ++k) hg1.col(k) += g1q.col(qi[k]) + g1t.col(ti[k]);
+        relu(hg1);
+        hg2.noalias() = weight(a, al[1]) * hg1;
+        hg2.colwise() += bias(a, al[1]);
+        relu(hg2);
+        auto r = w.r.leftCols(c);
+        r.noalias() = weight(a, al[2]) * hg2;
+        r.colwise() += bias(a, al[2]);
+        for (int k = 0; k < c; ++k) rodriguesRotate(&r(0, k), v.data() + 3 * k, &vr(0, k));
+    } else {
+        vr = v;
+    }
+    auto& h = w.h;
+    {
+        auto h0 = h[0].leftCols(c);
+        h0.noalias() = weight(f, fl[0]).rightCols(3) * vr;
+        for (int k = 0; k < c; ++k) h0.col(k) += a1.col(qi[k]);
+        relu(h0);
+    }
+    for (int l = 1; l < kFieldDepth; ++l) {
+        auto hl = h[l].leftCols(c);
+        const auto wl = weight(f, fl[l]);
+        if (l == kFieldSkipLayer) {
+            hl.noalias() = wl.rightCols(kW) * h[l - 1].leftCols(c);
+            hl.noalias() += wl.middleCols(E, 3) * vr;
+            for (int k = 0; k < c; ++k) hl.col(k) += a6.col(qi[k]);
+        } else {
+            hl.noalias() = wl * h[l - 1].leftCols(c);
+            hl.colwise() += bias(f, fl[l]);
+        }
+        relu(hl);
+    }
+    const auto& head = fl[kFieldDepth];
+    auto o = w.o.leftCols(c);
+    o.noalias() = weight(f, head) * h[kFieldDepth - 1].leftCols(c);
+    o.colwise() += bias(f, head);
+    double lossSum = 0;
+    for (int k = 0; k < c; ++k) {
+        auto m = o.col(k).head(E);
+        const float norm = std::max(m.norm(), 1e-12f);
+        const float invNorm = 1.f / norm;
+        const float cosine = qn.col(ti[k]).dot(m) * invNorm;
+        const float s = o(E, k);
+        const float var = softplus(s) + 1e-4f;
+        const float e = 1.f - cosine;
+        const float loss = e * e / (2.f * var) + 0.5f * std::log(var);
+        lossSum += loss;
+        if (out) {
+            const std::size_t t = std::size_t(begin) + k;
+            if (out->mu) Eigen::Map<Eigen::VectorXf>(out->mu + t * E, E) = m * invNorm;
+            if (out->var) out->var[t] = var;
+            if (out->loss) out->loss[t] = loss;
+            if (out->rotation) {
+                for (int i = 0; i < 3; ++i) out->rotation[3 * t + i] = a ? w.r(i, k) : 0.f;
+            }
+        }
+        if (grad) {
+            const float dCos = float(-e / var * invT);
+            const float dVar = float((-e * e / (2.f * var * var) + 0.5f / var) * invT);
+            // d cos / d m = (qn - cos * mu) / |m|
+            const float kq = dCos * invNorm;
+            const float km = -dCos * cosine * invNorm * invNorm;
+            m = kq * qn.col(ti[k]) + km * m;
+            o(E, k) = dVar * sigmoid(s);
+        }
+    }
+    w.loss += lossSum;
+}
+
+void FieldKernel::Impl::backwardChunk(Work& w, const float* f, const float* a, float* gf, float* ga,
+                                      const TripletBatchView& b, int begin, int c) {
+    const int E = dim;
+    const int* qi = b.qIndex + begin;
+    const int* ti = b.tIndex + begin;
+    auto& h = w.h;
+    const auto& head = fl[kFieldDepth];
+    auto o = w.o.leftCols(c);
+    gweight(gf, head).noalias() += o * h[kFieldDepth - 1].leftCols(c).transpose();
+    gbias(gf, head) += o.rowwise().sum();
+    Mat* d = &w.d;
+    Mat* d2 = &w.d2;
+    d->leftCols(c).noalias() = weight(f, head).transpose() * o;
+    auto vr = w.vr.leftCols(c);
+    auto dv = w.dv.leftCols(c);
+    for (int l = kFieldDepth - 1; l >= 1; --l) {
+        auto dl = d->leftCols(c);
+        reluBackward(dl, h[l].leftCols(c));
+        const auto wl = weight(f, fl[l]);
+        auto gw = gweight(gf, fl[l]);
+        auto next = d2->leftCols(c);
+        if (l == kFieldSkipLayer) {
+            gw.rightCols(kW).noalias() += dl * h[l - 1].leftCols(c).transpose();
+            gw.middleCols(E, 3).noalias() += dl * vr.transpose();
+            for (int k = 0; k < c; ++k) w.s6.col(qi[k]) += dl.col(k);
+            dv.noalias() = wl.middleCols(E, 3).transpose() * dl;
+            next.noalias() = wl.rightCols(kW).transpose() * dl;
+        } else {
+            gw.noalias() += dl * h[l - 1].leftCols(c).transpose();
+            gbias(gf, fl[l]) += dl.rowwise().sum();
+            next.noalias() = wl.transpose() * dl;
+        }
+        std::swap(d, d2);
+    }
+    auto d0 = d->leftCols(c);
+    reluBackward(d0, h[0].leftCols(c));
+    gweight(gf, fl[0]).rightCols(3).noalias() += d0 * vr.transpose();
+    for (int k = 0; k < c; ++k) w.s1.col(qi[k]) += d0.col(k);
+    if (!a) return;
+    // d0 lives in w.d or w.d2; the alignment backward below reuses both after this line.
+    dv.noalias() += weight(f, fl[0]).rightCols(3).transpose() * d0;
+    Eigen::Map<const Mat> v(b.offsets + 3 * std::size_t(begin), 3, c);
+    auto dr = w.dr.leftCols(c);
+    for (int k = 0; k < c; ++k)
+        rodriguesRotateBackward(&w.r(0, k), v.data() + 3 * k, &dv(0, k), &dr(0, k));
+    auto hg1 = w.hg1.leftCols(c);
+    auto hg2 = w.hg2.leftCols(c);
+    gweight(ga, al[2]).noalias() += dr * hg2.transpose();
+    gbias(ga, al[2]) += dr.rowwise().sum();
+    auto dg = w.d.leftCols(c);
+    auto dg2 = w.d2.leftCols(c);
+    dg.noalias() = weight(a, al[2]).transpose() * dr;
+    reluBackward(dg, hg2);
+    gweight(ga, al[1]).noalias() += dg * hg1.transpose();
+    gbias(ga, al[1]) += dg.rowwise().sum();
+    dg2.noalias() = weight(a, al[1]).transpose() * dg;
+    reluBackward(dg2, hg1);
+    gweight(ga, al[0]).middleCols(E, 3).noalias() += dg2 * v.transpose();
+    for (int k = 0; k < c; ++k) {
+        w.sgq.col(qi[k]) += dg2.col(k);
+        w.sgt.col(ti[k]) += dg2.col(k);
+    }
+}
+
+double FieldKernel::run(const float* field, const float* align, const TripletBatchView& batch,
+                        float* fieldGrad, float* alignGrad, const TripletOutputView* out) {
+    Impl& m = *impl_;
+    const bool grad = fieldGrad != nullptr;
+    const int T = batch.numTriplets, P = batch.numPoints, E = m.dim;
+    if (grad) {
+        std::fill(fieldGrad, fieldGrad + m.fieldSize, 0.f);
+        if (align) std::fill(alignGrad, alignGrad + m.alignSize, 0.f);
+    }
+    if (T == 0) return 0.0;
+    m.precompute(field, align, batch);
+    const int nt = std::min(m.threads, std::max(1, T / 64));
+    const double invT = 1.0 / T;
+    const int width = std::min(m.chunk, (T + nt - 1) / nt);
+    for (int t = 0; t < nt; ++t) m.work[t].reserve(width, E);
+#pragma omp parallel num_threads(nt)
+    {
+        const int t = omp_get_thread_num();
+        Work& w = m.work[t];
+        w.loss = 0;
+        float* gf = fieldGrad;
+        float* ga = alignGrad;
+        if (grad) {
+            if (t > 0) {
+                w.gf.assign(m.fieldSize, 0.f);
+                gf = w.gf.data();
+                if (align) {
+                    w.ga.assign(m.alignSize, 0.f);
+                    ga = w.ga.data();
+                }
+            }
+            for (Mat* s : {&w.s1, &w.s6, &w.sgq, &w.sgt}) s->setZero(kW, P);
+        }
+        const int begin = int(std::int64_t(T) * t / nt);
+        const int end = int(std::int64_t(T) * (t + 1) / nt);
+        for (int b = begin; b < end; b += m.chunk) {
+            const int c = std::min(m.chunk, end - b);
+            m.forwardChunk(w, field, align, batch, b, c, invT, grad, out);
+            if (grad) m.backwardChunk(w, field, align, gf, ga, batch, b, c);
+        }
+    }
+    double loss = 0;
+    for (int t = 0; t < nt; ++t) loss += m.work[t].loss;
+    if (!grad) return loss * invT;
+    for (int t = 1; t < nt; ++t) {
+        Work& w = m.work[t];
+        Work& w0 = m.work[0];
+        w0.s1 += w.s1;
+        w0.s6 += w.s6;
+        if (align) {
+            w0.sgq += w.sgq;
+            w0.sgt += w.sgt;
+        }
+    }
+#pragma omp parallel for num_threads(nt) schedule(static)
+    for (std::int64_t i = 0; i < std::int64_t(m.fieldSize); ++i) {
+        for (int t = 1; t < nt; ++t) fieldGrad[i] += m.work[t].gf[i];
+    }
+    if (align) {
+#pragma omp parallel for num_threads(nt) schedule(static)
+        for (std::int64_t i = 0; i < std::int64_t(m.alignSize); ++i) {
+            for (int t = 1; t < nt; ++t) alignGrad[i] += m.work[t].ga[i];
+        }
+    }
+    Eigen::Map<const Mat> q(batch.points, E, P);
+    const Work& w0 = m.work[0];
+    gweight(fieldGrad, m.fl[0]).leftCols(E).noalias() += w0.s1 * q.transpose();
+    gbias(fieldGrad, m.fl[0]) += w0.s1.rowwise().sum();
+    const auto& skip = m.fl[kFieldSkipLayer];
+    gweight(fieldGrad, skip).leftCols(E).noalias() += w0.s6 * q.transpose();
+    gbias(fieldGrad, skip) += w0.s6.rowwise().sum();
+    if (align) {
+        gweight(alignGrad, m.al[0]).leftCols(E).noalias() += w0.sgq * q.transpose();
+        gweight(alignGrad, m.al[0]).rightCols(E).noalias() += w0.sgt * q.transpose();
+        gbias(alignGrad, m.al[0]) += w0.sgq.rowwise().sum();
+    }
+    return loss * invT;
+}
+
+void fieldPredict(int embeddingDim, const float* f, const float* q, int n, const float* offsets,
+                  float* mu, float* var) {
+    const int E = embeddingDim;
+    const auto fl = linears(fieldTensorSpecs(E));
+    Eigen::Map<const Eigen::VectorXf> qv(q, E);
+    const Eigen::VectorXf a1 = weight(f, fl[0]).leftCols(E) * qv + bias(f, fl[0]);
+    const auto& skip = fl[kFieldSkipLayer];
+    const Eigen::VectorXf a6 = weight(f, skip).leftCols(E) * qv + bias(f, skip);
+    constexpr int kBlock = 256;
+    const int blocks = (n + kBlock - 1) / kBlock;
+    const int nt = std::max(1, std::min(omp_get_max_threads(), blocks));
+#pragma omp parallel num_threads(nt)
+    {
+        Mat h0(kW, kBlock), h1(kW, kBlock), o(E + 1, kBlock);
+#pragma omp for schedule(static)
+        for (int blk = 0; blk < blocks; ++blk) {
+            const int begin = blk * kBlock, c = std::min(kBlock, n - begin);
+            Eigen::Map<const Mat> v(offsets + 3 * std::size_t(begin), 3, c);
+            Mat* px = &h0;
+            Mat* py = &h1;
+            auto x0 = px->leftCols(c);
+            x0.noalias() = weight(f, fl[0]).rightCols(3) * v;
+            x0.colwise() += a1;
+            relu(x0);
+            for (int l = 1; l < kFieldDepth; ++l) {
+                const auto wl = weight(f, fl[l]);
+                auto x = px->leftCols(c);
+                auto y = py->leftCols(c);
+                if (l == kFieldSkipLayer) {
+                    y.noalias() = wl.rightCols(kW) * x;
+                    y.noalias() += wl.middleCols(E, 3) * v;
+                    y.colwise() += a6;
+                } else {
+                    y.noalias() = wl * x;
+                    y.colwise() += bias(f, fl[l]);
+                }
+                relu(y);
+                std::swap(px, py);
+            }
+            auto oc = o.leftCols(c);
+            oc.noalias() = weight(f, fl[kFieldDepth]) * px->leftCols(c);
+            oc.colwise() += bias(f, fl[kFieldDepth]);
+            for (int k = 0; k < c; ++k) {
+                const std::size_t t = std::size_t(begin) + k;
+                const auto m = oc.col(k).head(E);
+                Eigen::Map<Eigen::VectorXf>(mu + t * E, E) = m / std::max(m.norm(), 1e-12f);
+                var[t] = softplus(oc(E, k)) + 1e-4f;
+            }
+        }
+    }
+}
+
+void adamUpdate(float* p, const float* g, float* m, float* v, std::size_t n, float lr, float beta1,
+                float beta2, float eps, long step) {
+    const float c1 = 1.f - std::pow(beta1, float(step));
+    const float c2 = 1.f - std::pow(beta2, float(step));
+    const float stepSize = lr / c1;
+    const float invSqrtC2 = 1.f / std::sqrt(c2);
+#pragma omp parallel for simd schedule(static)
+    for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
+        m[i] = beta1 * m[i] + (1.f - beta1) * g[i];
+        v[i] = beta2 * v[i] + (1.f - beta2) * g[i] * g[i];
+        p[i] -= stepSize * m[i] / (std::sqrt(v[i]) * invSqrtC2 + eps);
+    }
+}
+
+float varianceFromLogit(float s) {
+    return softplus(s) + 1e-4f;
+}
+
+}  // namespace proreff

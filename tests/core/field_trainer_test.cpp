@@ -1,0 +1,231 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "core/errors.h"
+#include "core/field/field_trainer.h"
+#include "core/field/rodrigues.h"
+#include "field_reference.h"
+
+using namespace proreff;
+
+namespace {
+
+/// An alignment network whose output is large enough to rotate v noticeably (~0.1-1 rad).
+AlignModel rotatingAlign(int E, uint32_t seed) {
+    AlignModel g(E, seed);
+    std::mt19937 rng(seed + 100);
+    std::uniform_real_distribution<float> u(-0.1f, 0.1f);
+    auto w = g.tensor("layers.2.weight");
+    for (int i = 0; i < w.size(); ++i) w.data()[i] = u(rng);
+    g.tensor("layers.2.bias") << 0.2f, -0.1f, 0.3f;
+    return g;
+}
+
+}  // namespace
+
+TEST(TripletBatch, AllPairsOfAViewpoint) {
+    Eigen::MatrixXf f = Eigen::MatrixXf::Random(4, 3);
+    Eigen::Matrix3Xf p(3, 3);
+    p << 0, 1, 2, 0, 0, 0, 0, 0, 5;
+    TripletBatch b;
+    b.addViewpoint(f, p);
+    b.addViewpoint(f, p);
+    ASSERT_EQ(b.numTriplets(), 18);
+    EXPECT_EQ(b.numPoints(), 6);
+    EXPECT_EQ(b.qIndex[5], 1);
+    EXPECT_EQ(b.tIndex[5], 2);
+    EXPECT_TRUE(b.offsets.col(5).isApprox(Eigen::Vector3f(1, 0, 5)));
+    EXPECT_EQ(b.qIndex[9], 3);
+    b.validate();
+    b.tIndex[4] = 6;
+    EXPECT_THROW(b.validate(), UsageError);
+    EXPECT_THROW(b.addViewpoint(f, Eigen::Matrix3Xf(3, 2)), UsageError);
+}
+
+TEST(FieldTrainer, BatchedForwardMatchesNaivePerTriplet) {
+    const int E = 16;
+    FieldModel f(E, 11);
+    AlignModel g = rotatingAlign(E, 12);
+    std::mt19937 rng(13);
+    TripletBatch b = randomTripletBatch(E, 3, 9, rng);  // 243 triplets
+    TrainerOptions o;
+    o.chunk = 50;  // several chunks per thread, a ragged last one
+    FieldTrainer trainer(f, &g, o);
+    TripletOutputs out;
+    const float mean = trainer.evaluate(b, &out);
+    double sum = 0;
+    for (int t = 0; t < b.numTriplets(); ++t) {
+        const float* q = b.points.col(b.qIndex[t]).data();
+        const float* tq = b.points.col(b.tIndex[t]).data();
+        const Eigen::Vector3f v = b.offsets.col(t);
+        const Eigen::Vector3f r = g.forward(q, v, tq);
+        EXPECT_LT((out.rotation.col(t) - r).norm(), 1e-5f);
+        const Eigen::Vector3f vr = rodriguesMatrix(r) * v;
+        Eigen::VectorXf mu;
+        const float var = f.forward(q, vr, mu);
+        EXPECT_NEAR(out.var(t), var, 1e-5f * (1 + var)) << t;
+        EXPECT_LT((out.mu.col(t) - mu).norm(), 1e-4f) << t;
+        const float c = b.points.col(b.tIndex[t]).normalized().dot(mu);
+        const float loss = (1 - c) * (1 - c) / (2 * var) + 0.5f * std::log(var);
+        EXPECT_NEAR(out.loss(t), loss, 1e-4f * (1 + std::abs(loss)));
+        sum += loss;
+    }
+    EXPECT_NEAR(mean, sum / b.numTriplets(), 1e-4);
+    EXPECT_GT(out.rotation.colwise().norm().minCoeff(), 0.05f);
+}
+
+TEST(FieldTrainer, WithoutAlignmentOffsetsAreUnrotated) {
+    const int E = 8;
+    FieldModel f(E, 1);
+    std::mt19937 rng(2);
+    TripletBatch b = randomTripletBatch(E, 1, 5, rng);
+    FieldTrainer trainer(f, nullptr);
+    TripletOutputs out;
+    trainer.evaluate(b, &out);
+    EXPECT_EQ(out.rotation.cwiseAbs().maxCoeff(), 0.f);
+    Eigen::VectorXf mu;
+    f.forward(b.points.col(b.qIndex[7]).data(), b.offsets.col(7), mu);
+    EXPECT_LT((out.mu.col(7) - mu).norm(), 1e-5f);
+}
+
+TEST(FieldTrainer, GradientsMatchCentralFiniteDifferences) {
+    const int E = 8;
+    FieldModel f(E, 21);
+    AlignModel g = rotatingAlign(E, 22);
+    std::mt19937 rng(23);
+    TripletBatch b = randomTripletBatch(E, 2, 2, rng);  // 8 triplets
+    TrainerOptions o;
+    o.chunk = 16;
+    FieldTrainer trainer(f, &g, o);
+    const float loss = trainer.computeGradients(b);
+    auto fp = test::toDouble(f.parameters());
+    auto gp = test::toDouble(g.parameters());
+    EXPECT_NEAR(loss, test::batchLoss(b, fp, gp), 1e-4);
+
+    double maxAbs = 0;
+    for (float x : trainer.fieldGradient()) maxAbs = std::max(maxAbs, double(std::abs(x)));
+    for (float x : trainer.alignGradient()) maxAbs = std::max(maxAbs, double(std::abs(x)));
+    ASSERT_GT(maxAbs, 0);
+    auto check = [&](std::vector<double>& params, const std::vector<float>& grad,
+                     const std::vector<TensorSpec>& specs, bool isField) {
+        std::mt19937 pick(isField ? 1 : 2);
+        int checked = 0, nonTrivial = 0;
+        for (const auto& s : specs) {  // every tensor, 6 random entries each
+            std::uniform_int_distribution<std::size_t> u(0, s.size - 1);
+            for (int k = 0; k < 6; ++k) {
+                const std::size_t i = s.offset + u(pick);
+                const double h = 1e-5, keep = params[i];
+                params[i] = keep + h;
+                const double lp =
+                    isField ? test::batchLoss(b, params, gp) : test::batchLoss(b, fp, params);
+                params[i] = keep - h;
+                const double lm =
+                    isField ? test::batchLoss(b, params, gp) : test::batchLoss(b, fp, params);
+                params[i] = keep;
+                const double fd = (lp - lm) / (2 * h);
+                const double an = grad[i];
+                const double scale = std::max({std::abs(fd), std::abs(an), 1e-3 * maxAbs});
+                EXPECT_LT(std::abs(fd - an) / scale, 1e-2)
+                    << s.name << "[" << i - s.offset << "] fd " << fd << " analytic " << an;
+                ++checked;
+                if (std::abs(fd) > 1e-3 * maxAbs) ++nonTrivial;
+            }
+        }
+        EXPECT_GT(nonTrivial, checked / 3) << (isField ? "field" : "align");
+    };
+    check(fp, trainer.fieldGradient(), f.tensors(), true);
+    check(gp, trainer.alignGradient(), g.tensors(), false);
+}
+
+TEST(FieldTrainer, GradientDoesNotDependOnChunkingOrThreads) {
+    const int E = 8;
+    FieldModel f(E, 31);
+    AlignModel g = rotatingAlign(E, 32);
+    std::mt19937 rng(33);
+    TripletBatch b = randomTripletBatch(E, 2, 12, rng);  // 288 triplets
+    TrainerOptions one;
+    one.threads = 1;
+    one.chunk = 1024;
+    TrainerOptions many;
+    many.threads = 2;
+    many.chunk = 40;
+    FieldTrainer a(f, &g, one), c(f, &g, many);
+    EXPECT_NEAR(a.computeGradients(b), c.computeGradients(b), 1e-5);
+    auto close = [](const std::vector<float>& x, const std::vector<float>& y) {
+        double d = 0, n = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            d += double(x[i] - y[i]) * (x[i] - y[i]);
+            n += double(x[i]) * x[i];
+        }
+        return std::sqrt(d / n);
+    };
+    EXPECT_LT(close(a.fieldGradient(), c.fieldGradient()), 1e-4);
+    EXPECT_LT(close(a.alignGradient(), c.alignGradient()), 1e-4);
+}
+
+TEST(Adam, FirstStepsFollowPyTorchFormula) {
+    Adam adam(2, {0.1f, 0.9f, 0.999f, 1e-8f});
+    std::vector<float> p = {1.f, -2.f};
+    const std::vector<float> g1 = {0.5f, -4.f}, g2 = {-1.f, 2.f};
+    adam.step(p.data(), g1.data());
+    EXPECT_NEAR(p[0], 0.9f, 1e-6f);  // first step moves by lr * sign(g)
+    EXPECT_NEAR(p[1], -1.9f, 1e-6f);
+    adam.step(p.data(), g2.data());
+    for (int i = 0; i < 2; ++i) {
+        const double m = 0.9 * 0.1 * g1[i] + 0.1 * g2[i];
+        const double v = 0.999 * 0.001 * g1[i] * g1[i] + 0.001 * g2[i] * g2[i];
+        const double mhat = m / (1 - 0.81), vhat = v / (1 - 0.999 * 0.999);
+        const double want = (i == 0 ? 0.9 : -1.9) - 0.1 * mhat / (std::sqrt(vhat) + 1e-8);
+        EXPECT_NEAR(p[i], want, 1e-5) << i;
+    }
+    EXPECT_EQ(adam.stepCount(), 2);
+}
+
+TEST(FieldTrainer, LearnsADirectionThatDependsOnTheSignOfVx) {
+    const int E = 8;
+    std::mt19937 rng(41);
+    std::normal_distribution<float> gauss(0, 1);
+    std::uniform_real_distribution<float> uni(-2, 2);
+    TripletBatch b;
+    const int queries = 16;
+    b.points.resize(E, queries + 2);
+    for (int i = 0; i < queries + 2; ++i) {
+        for (int e = 0; e < E; ++e) b.points(e, i) = gauss(rng);
+        b.points.col(i).normalize();
+    }
+    const int T = 256;
+    b.offsets.resize(3, T);
+    for (int t = 0; t < T; ++t) {
+        b.offsets.col(t) << uni(rng), uni(rng), uni(rng);
+        b.qIndex.push_back(t % queries);
+        b.tIndex.push_back(b.offsets(0, t) > 0 ? queries : queries + 1);
+    }
+    FieldModel f(E, 42);
+    TrainerOptions o;
+    o.adam.lr = 1e-3f;
+    FieldTrainer trainer(f, nullptr, o);
+    const float before = trainer.evaluate(b);
+    for (int s = 0; s < 120; ++s) trainer.step(b);
+    TripletOutputs out;
+    const float after = trainer.evaluate(b, &out);
+    EXPECT_LT(after, before - 1.5f) << "before " << before << " after " << after;
+    double meanCos = 0;
+    for (int t = 0; t < T; ++t) meanCos += out.mu.col(t).dot(b.points.col(b.tIndex[t]));
+    EXPECT_GT(meanCos / T, 0.9);
+}
+
+TEST(FieldTrainer, RejectsMismatchedInput) {
+    FieldModel f(8);
+    AlignModel g(16);
+    EXPECT_THROW(FieldTrainer(f, &g), UsageError);
+    FieldTrainer trainer(f, nullptr);
+    std::mt19937 rng(1);
+    TripletBatch wrongDim = randomTripletBatch(16, 1, 3, rng);
+    EXPECT_THROW(trainer.step(wrongDim), UsageError);
+    TripletBatch empty;
+    empty.points.resize(8, 0);
+    EXPECT_EQ(trainer.evaluate(empty), 0.f);
+}
