@@ -7,15 +7,6 @@
 
 namespace proreff {
 
-double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const double pos = q * (v.size() - 1);
-    const size_t i = static_cast<size_t>(pos);
-    if (i + 1 >= v.size()) return v.back();
-    return v[i] + (pos - i) * (v[i + 1] - v[i]);
-}
-
 double SynthGraphFigures::edgeMean() const {
     return edgeLengths.empty()
                ? 0

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/synthhouse/synth_building.h"
+#include "core/world/graph_stats.h"  // quantile
 
 namespace proreff {
 
@@ -29,8 +30,5 @@ struct SynthGraphFigures {
 
 /// Figures over a set of buildings (from the unobstructed flags and viewpoint heights).
 SynthGraphFigures graphFigures(const std::vector<const SynthBuilding*>& buildings);
-
-/// Quantile (0..1) of values by linear interpolation; 0 for none.
-double quantile(std::vector<double> values, double q);
 
 }  // namespace proreff
