@@ -46,6 +46,8 @@ public:
     virtual PatchGrid encode(const EncoderInput& input) const = 0;
     /// Unit text embedding of an object name. Throws UsageError if the encoder has no text side.
     virtual Eigen::VectorXf encodeText(const std::string& text) const = 0;
+    /// True for stand-ins that encode instance images (then `rgb` need not be read).
+    virtual bool readsInstances() const { return false; }
 };
 
 }  // namespace proreff

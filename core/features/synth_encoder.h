@@ -85,6 +85,7 @@ class SynthEncoder : public Encoder {
 
     /// Any text works; names are normalised with normalizeCategoryName first.
     Eigen::VectorXf encodeText(const std::string& text) const override;
+    bool readsInstances() const override { return true; }
 
   private:
     void unitVector(const std::string& key, float* out) const;

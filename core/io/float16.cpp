@@ -1,5 +1,7 @@
 #include "core/io/float16.h"
 
+#include <immintrin.h>
+
 #include <cstring>
 
 namespace proreff {
@@ -54,11 +56,40 @@ float halfToFloat(uint16_t half) {
     return out;
 }
 
+namespace {
+
+// F16C converts 8 values per instruction, with the same round-to-nearest-even as floatToHalf.
+__attribute__((target("avx,f16c"))) void floatsToHalvesF16c(const float* in, uint16_t* out,
+                                                            size_t n) {
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        const __m128i h = _mm256_cvtps_ph(_mm256_loadu_ps(in + i), _MM_FROUND_TO_NEAREST_INT);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), h);
+    }
+    for (; i < n; ++i) out[i] = floatToHalf(in[i]);
+}
+
+__attribute__((target("avx,f16c"))) void halvesToFloatsF16c(const uint16_t* in, float* out,
+                                                            size_t n) {
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        const __m128i h = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
+        _mm256_storeu_ps(out + i, _mm256_cvtph_ps(h));
+    }
+    for (; i < n; ++i) out[i] = halfToFloat(in[i]);
+}
+
+const bool hasF16c = __builtin_cpu_supports("f16c") && __builtin_cpu_supports("avx");
+
+}  // namespace
+
 void floatsToHalves(const float* in, uint16_t* out, size_t n) {
+    if (hasF16c) return floatsToHalvesF16c(in, out, n);
     for (size_t i = 0; i < n; ++i) out[i] = floatToHalf(in[i]);
 }
 
 void halvesToFloats(const uint16_t* in, float* out, size_t n) {
+    if (hasF16c) return halvesToFloatsF16c(in, out, n);
     for (size_t i = 0; i < n; ++i) out[i] = halfToFloat(in[i]);
 }
 

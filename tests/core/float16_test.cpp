@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "core/io/float16.h"
 
@@ -37,5 +38,20 @@ TEST(Float16, RoundingErrorWithinHalfUlp) {
         const float back = halfToFloat(floatToHalf(x));
         const float ulp = std::fabs(x) < 6.1e-5f ? 5.96e-8f : std::ldexp(1.f, std::ilogb(x) - 10);
         ASSERT_LE(std::fabs(back - x), 0.5f * ulp + 1e-12f) << x;
+    }
+}
+
+TEST(Float16, BulkConversionsMatchScalar) {
+    std::vector<float> in;
+    for (int i = 0; i < 5003; ++i) in.push_back(std::ldexp(std::sin(0.37f * i), (i % 40) - 25));
+    in.push_back(std::numeric_limits<float>::infinity());
+    in.push_back(1.f + 1.f / 2048.f);
+    std::vector<uint16_t> halves(in.size());
+    floatsToHalves(in.data(), halves.data(), in.size());
+    std::vector<float> back(in.size());
+    halvesToFloats(halves.data(), back.data(), in.size());
+    for (size_t i = 0; i < in.size(); ++i) {
+        ASSERT_EQ(halves[i], floatToHalf(in[i])) << i << " " << in[i];
+        ASSERT_EQ(back[i], halfToFloat(halves[i])) << i;
     }
 }

@@ -1,0 +1,85 @@
+// proreff extract: feature point clouds for every viewpoint of a data folder.
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "app/commands.h"
+#include "core/errors.h"
+#include "core/features/extract_scan.h"
+#include "core/features/feature_store.h"
+#include "core/synthhouse/synth_encoders.h"
+#include "core/util/progress.h"
+#include "core/world/data_folder.h"
+
+namespace proreff::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExtractOptions {
+    fs::path data;
+    std::vector<std::string> encoders{"synth-dino", "synth-clip"};
+    int grid = 0;
+    std::vector<std::string> scans;
+    int threads = 0;
+    bool force = false;
+};
+
+/// True when the scan already has a complete cloud from this encoder at this grid.
+bool upToDate(const fs::path& dir, const Encoder& encoder) {
+    if (!fs::exists(dir / "meta.json")) return false;
+    try {
+        const StoredFeatureCloud stored(dir);
+        return stored.dim() == encoder.dim() && stored.meta().gridRows == encoder.gridRows() &&
+               stored.meta().gridCols == encoder.gridCols();
+    } catch (const DataError&) {
+        return false;
+    }
+}
+
+void run(const ExtractOptions& o) {
+    const DataFolder folder = openDataFolder(o.data);
+    const std::vector<std::string> scans = o.scans.empty() ? folder.scans : o.scans;
+    for (const std::string& spec : o.encoders) {
+        const auto encoder = createWorldEncoder(spec, o.grid);
+        std::vector<std::string> todo;
+        size_t images = 0;
+        for (const std::string& scan : scans) {
+            if (!o.force && upToDate(featureDir(o.data, scan, encoder->name()), *encoder)) continue;
+            todo.push_back(scan);
+            images += countScanImages(o.data, scan);
+        }
+        if (todo.empty()) {
+            fmt::print("{}: all {} scans up to date (--force re-extracts)\n", encoder->name(),
+                       scans.size());
+            continue;
+        }
+        ProgressBar bar(fmt::format("extract {} {}x{}x{}", encoder->name(), encoder->gridRows(),
+                                    encoder->gridCols(), encoder->dim()),
+                        images, "images");
+        size_t points = 0;
+        for (const std::string& scan : todo)
+            points += extractScan(o.data, scan, *encoder, [&] { bar.advance(); }, o.threads).points;
+        bar.finish();
+        fmt::print("{}: {} scans, {} points, {:.2f} GB of float16 embeddings\n", encoder->name(),
+                   todo.size(), points, points * encoder->dim() * 2 / 1e9);
+    }
+}
+
+void setup(CLI::App& root) {
+    auto o = std::make_shared<ExtractOptions>();
+    auto* cmd = root.add_subcommand("extract", "Feature point clouds for every viewpoint");
+    cmd->add_option("--data", o->data, "Data folder (Matterport3D layout)")->required();
+    cmd->add_option("--encoder", o->encoders,
+                    "synth-dino | synth-clip | torchscript:PATH (repeatable; default: both "
+                    "stand-ins)");
+    cmd->add_option("--grid", o->grid, "Patch grid side (0 = the encoder's default)");
+    cmd->add_option("--scans", o->scans, "Only these scans")->delimiter(',');
+    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
+    cmd->add_flag("--force", o->force, "Re-extract scans that are up to date");
+    cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+PROREFF_VERB(extract, setup);
+}  // namespace proreff::app

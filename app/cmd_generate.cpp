@@ -1,0 +1,106 @@
+// proreff generate: SynthHouse buildings in the Matterport3D layout, images rendered headlessly.
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/io/file_bytes.h"
+#include "core/matterport/images.h"
+#include "core/synthhouse/generate_building.h"
+#include "core/synthhouse/presets.h"
+#include "core/synthhouse/synth_writer.h"
+#include "core/util/parallel.h"
+#include "core/util/progress.h"
+#include "renderer/gl_context.h"
+#include "renderer/scene_renderer.h"
+
+namespace proreff::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GenerateOptions {
+    std::string preset = "default";
+    fs::path out;
+    uint64_t seed = 1;
+    int width = 320, height = 256;
+    std::string backend = "osmesa";
+    bool images = true;
+};
+
+void renderImages(const fs::path& root, const SynthBuilding& b, const Intrinsics& k,
+                  SceneRenderer& renderer, ProgressBar& bar) {
+    renderer.upload(b.mesh);
+    for (size_t v = 0; v < b.viewpoints.size(); ++v) {
+        const std::vector<CameraView> rig = b.rig(v, k);
+        std::vector<RigImages> shots;
+        for (const CameraView& cam : rig) shots.push_back(renderer.render(cam));
+        const std::string& pano = b.viewpoints[v].id;
+        parallelFor(shots.size(), [&](size_t i) {
+            const int cam = int(i / 6), yaw = int(i % 6);
+            writeColorImage(colorImagePath(root, b.scan, pano, cam, yaw), shots[i].rgb);
+            writeDepthImage(depthImagePath(root, b.scan, pano, cam, yaw), shots[i].depth);
+            writeInstanceImage(instanceImagePath(root, b.scan, pano, cam, yaw), shots[i].instance);
+        });
+        bar.advance(shots.size());
+    }
+}
+
+void run(const GenerateOptions& o) {
+    const std::vector<BuildingPlan> plans = presetPlan(o.preset, o.seed);
+    const Intrinsics k = synthIntrinsics(o.width, o.height);
+    std::unique_ptr<GlContext> context;
+    std::unique_ptr<SceneRenderer> renderer;
+    if (o.images) {
+        context = createContext(o.backend, 16, 16);
+        renderer = std::make_unique<SceneRenderer>();
+    }
+    std::vector<ScanSplit> scans;
+    nlohmann::ordered_json buildings = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < plans.size(); ++i) {
+        const SynthBuilding b = generateBuilding(plans[i].spec, plans[i].seed);
+        writeBuildingFiles(o.out, b, k);
+        if (o.images) {
+            ProgressBar bar(fmt::format("{} {}/{} {}", o.preset, i + 1, plans.size(), b.scan),
+                            b.viewpoints.size() * 18, "images");
+            renderImages(o.out, b, k, *renderer, bar);
+        }
+        scans.push_back({b.scan, plans[i].split});
+        buildings.push_back({{"scan", b.scan},
+                             {"split", plans[i].split},
+                             {"seed", plans[i].seed},
+                             {"viewpoints", b.viewpoints.size()},
+                             {"floors", b.house.levels.size()},
+                             {"objects", b.house.objects.size()}});
+    }
+    writeSplitLists(o.out, scans);
+    nlohmann::ordered_json meta{{"generator", "synthhouse"},
+                                {"preset", o.preset},
+                                {"seed", o.seed},
+                                {"image_size", {o.width, o.height}},
+                                {"images", o.images},
+                                {"buildings", buildings}};
+    writeFileAtomic(o.out / "synthhouse.json", meta.dump(1) + "\n");
+    fmt::print("wrote {} buildings ({} preset, seed {}) to {}\n", plans.size(), o.preset, o.seed,
+               o.out.string());
+}
+
+void setup(CLI::App& root) {
+    auto o = std::make_shared<GenerateOptions>();
+    auto* cmd = root.add_subcommand(
+        "generate", "Generate SynthHouse buildings in the Matterport3D layout (+ split lists)");
+    cmd->add_option("--preset", o->preset, "tiny | default | paper")->capture_default_str();
+    cmd->add_option("--out", o->out, "Output data folder")->required();
+    cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")->capture_default_str();
+    cmd->add_option("--width", o->width, "Rig image width in pixels")->capture_default_str();
+    cmd->add_option("--height", o->height, "Rig image height in pixels")->capture_default_str();
+    cmd->add_option("--backend", o->backend, "GL context: osmesa | glfw | auto")
+        ->capture_default_str();
+    cmd->add_flag("!--no-images", o->images, "Write only the graphs and annotations");
+    cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+PROREFF_VERB(generate, setup);
+}  // namespace proreff::app

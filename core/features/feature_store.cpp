@@ -1,0 +1,113 @@
+#include "core/features/feature_store.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "core/io/file_bytes.h"
+#include "core/io/float16.h"
+
+namespace proreff {
+
+namespace fs = std::filesystem;
+
+fs::path featureDir(const fs::path& root, const std::string& scan, const std::string& encoder) {
+    const std::string name = encoder.rfind("torchscript:", 0) == 0 ? "torchscript" : encoder;
+    return root / scan / "features" / name;
+}
+
+FeatureCloudWriter::FeatureCloudWriter(const fs::path& dir, FeatureMeta meta)
+    : dir_(dir), meta_(std::move(meta)) {
+    fs::create_directories(dir_);
+    fs::remove(dir_ / "meta.json");  // the folder is incomplete until finish()
+    const auto dim = static_cast<size_t>(meta_.dim);
+    positions_ = std::make_unique<NpyStreamWriter>(dir_ / "positions.npy", DType::F32,
+                                                   std::vector<size_t>{3});
+    embeddings_ = std::make_unique<NpyStreamWriter>(dir_ / "embeddings.npy", DType::F16,
+                                                    std::vector<size_t>{dim});
+    viewpoint_ = std::make_unique<NpyStreamWriter>(dir_ / "viewpoint.npy", DType::I32,
+                                                   std::vector<size_t>{});
+    camera_ = std::make_unique<NpyStreamWriter>(dir_ / "camera.npy", DType::U8,
+                                                std::vector<size_t>{});
+}
+
+FeatureCloudWriter::~FeatureCloudWriter() = default;
+
+void FeatureCloudWriter::append(const FeatureCloud& chunk) {
+    if (chunk.size() == 0) return;
+    if (chunk.dim != meta_.dim)
+        throw DataError(dir_.string(), "embedding width " + std::to_string(chunk.dim) +
+                                           " does not match the cloud's " +
+                                           std::to_string(meta_.dim));
+    chunk.checkConsistent(dir_.string());
+    positions_->append(chunk.positions.data(), chunk.size());  // Vector3f is 3 packed floats
+    embeddings_->append(chunk.embeddings.data(), chunk.size());
+    viewpoint_->append(chunk.viewpoint.data(), chunk.size());
+    camera_->append(chunk.camera.data(), chunk.size());
+    meta_.points += chunk.size();
+}
+
+void FeatureCloudWriter::finish() {
+    positions_->finish();
+    embeddings_->finish();
+    viewpoint_->finish();
+    camera_->finish();
+    nlohmann::ordered_json j;
+    j["format"] = "proreff-features-1";
+    j["encoder"] = meta_.encoder;
+    j["dim"] = meta_.dim;
+    j["grid"] = {meta_.gridRows, meta_.gridCols};
+    j["points"] = meta_.points;
+    j["viewpoints"] = meta_.viewpoints;
+    writeFileAtomic(dir_ / "meta.json", j.dump(1));
+}
+
+namespace {
+
+FeatureMeta readMeta(const fs::path& file) {
+    const std::string text = readFileBytes(file);
+    FeatureMeta m;
+    try {
+        const auto j = nlohmann::json::parse(text);
+        m.encoder = j.at("encoder").get<std::string>();
+        m.dim = j.at("dim").get<int>();
+        m.gridRows = j.at("grid").at(0).get<int>();
+        m.gridCols = j.at("grid").at(1).get<int>();
+        m.points = j.at("points").get<size_t>();
+        m.viewpoints = j.at("viewpoints").get<std::vector<std::string>>();
+    } catch (const nlohmann::json::exception& e) {
+        throw DataError(file.string(), std::string("malformed feature metadata: ") + e.what());
+    }
+    if (m.dim <= 0) throw DataError(file.string(), "dim must be positive");
+    return m;
+}
+
+}  // namespace
+
+StoredFeatureCloud::StoredFeatureCloud(const fs::path& dir) : dir_(dir) {
+    if (!fs::exists(dir / "meta.json"))
+        throw DataError(dir.string(), "no feature cloud here (meta.json missing: run `proreff "
+                                      "extract`, or an extraction did not finish)");
+    meta_ = readMeta(dir / "meta.json");
+    positions_ = readNpy(dir / "positions.npy");
+    embeddings_ = readNpy(dir / "embeddings.npy");
+    viewpoint_ = readNpy(dir / "viewpoint.npy");
+    camera_ = readNpy(dir / "camera.npy");
+    const long n = static_cast<long>(meta_.points);
+    expectShape(positions_, DType::F32, {n, 3}, "positions");
+    expectShape(embeddings_, DType::F16, {n, meta_.dim}, "embeddings");
+    expectShape(viewpoint_, DType::I32, {n}, "viewpoint");
+    expectShape(camera_, DType::U8, {n}, "camera");
+    const auto nv = static_cast<int32_t>(meta_.viewpoints.size());
+    for (int32_t v : viewpoints())
+        if (v < 0 || v >= nv)
+            throw DataError((dir / "viewpoint.npy").string(),
+                            "viewpoint index " + std::to_string(v) + " outside the " +
+                                std::to_string(nv) + " viewpoints of meta.json");
+}
+
+void StoredFeatureCloud::embedding(size_t i, float* out) const {
+    halvesToFloats(embeddings().data() + i * static_cast<size_t>(meta_.dim), out,
+                   static_cast<size_t>(meta_.dim));
+}
+
+}  // namespace proreff

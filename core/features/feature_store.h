@@ -1,0 +1,71 @@
+#pragma once
+// Feature point clouds on disk, one folder per scan and encoder:
+//   DATA/<scan>/features/<encoder>/positions.npy   float32 [n, 3]   world frame, metres
+//                                  embeddings.npy  float16 [n, E]   unit patch embeddings
+//                                  viewpoint.npy   int32   [n]      index into meta.viewpoints
+//                                  camera.npy      uint8   [n]      rig image (camera * 6 + yaw)
+//                                  meta.json       encoder, dim, grid, viewpoint order, points
+// Written streaming (bounded memory) and atomically; read back memory-mapped (zero copy).
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/features/feature_cloud.h"
+#include "core/io/npy.h"
+
+namespace proreff {
+
+struct FeatureMeta {
+    std::string encoder;  ///< "synth-dino", "synth-clip", "torchscript:..."
+    int dim = 0;
+    int gridRows = 0, gridCols = 0;
+    std::vector<std::string> viewpoints;  ///< viewpoint ids, in the order viewpoint.npy indexes
+    size_t points = 0;
+};
+
+/// DATA/<scan>/features/<encoder name> (a "torchscript:PATH" spec is stored as "torchscript").
+std::filesystem::path featureDir(const std::filesystem::path& root, const std::string& scan,
+                                 const std::string& encoder);
+
+/// Streams chunks of points into the four arrays; finish() writes meta.json last, so a folder with
+/// a meta.json is complete. Without finish() nothing appears under the final names.
+class FeatureCloudWriter {
+public:
+    FeatureCloudWriter(const std::filesystem::path& dir, FeatureMeta meta);
+    ~FeatureCloudWriter();
+    /// Throws DataError when the chunk's dim differs from the meta's.
+    void append(const FeatureCloud& chunk);
+    void finish();
+
+private:
+    std::filesystem::path dir_;
+    FeatureMeta meta_;
+    std::unique_ptr<NpyStreamWriter> positions_, embeddings_, viewpoint_, camera_;
+};
+
+/// A stored feature cloud, memory-mapped. Throws DataError naming the file when a file is missing,
+/// has the wrong dtype or shape, or disagrees with meta.json (point count, dim, viewpoint index).
+class StoredFeatureCloud {
+public:
+    explicit StoredFeatureCloud(const std::filesystem::path& dir);
+
+    const FeatureMeta& meta() const { return meta_; }
+    size_t size() const { return meta_.points; }
+    int dim() const { return meta_.dim; }
+    std::span<const float> positions() const { return positions_.values<float>(); }  ///< 3n
+    std::span<const uint16_t> embeddings() const { return embeddings_.values<uint16_t>(); }
+    std::span<const int32_t> viewpoints() const { return viewpoint_.values<int32_t>(); }
+    std::span<const uint8_t> cameras() const { return camera_.values<uint8_t>(); }
+    /// Embedding of point i as floats (dim values written to out).
+    void embedding(size_t i, float* out) const;
+
+private:
+    std::filesystem::path dir_;
+    FeatureMeta meta_;
+    NpyArray positions_, embeddings_, viewpoint_, camera_;
+};
+
+}  // namespace proreff
