@@ -1,7 +1,18 @@
-# renderer: the only layer that touches OpenGL. OSMesa exports every gl* symbol, so the
-# renderer is built with GL_GLEXT_PROTOTYPES and links OSMesa; GLFW provides the window.
+# renderer: the only layer that touches OpenGL. Every GL call goes through our loader
+# (renderer/gl_api.h), so one binary drives both an OSMesa context and a GLFW window.
 file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(proreff_renderer STATIC ${RENDERER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
-set_target_properties(proreff_renderer PROPERTIES LINKER_LANGUAGE CXX)
+
+# Shaders: assets/shaders/*.glsl, embedded at build time as raw strings.
+file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/shaders/*.glsl)
+set(SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/renderer/embedded_shaders.h)
+add_custom_command(
+  OUTPUT ${SHADER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/assets/shaders -DOUT=${SHADER_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders"
+  VERBATIM)
+
+add_library(proreff_renderer STATIC ${RENDERER_SOURCES} ${SHADER_HEADER})
+target_include_directories(proreff_renderer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(proreff_renderer PUBLIC proreff_core PkgConfig::OSMESA glfw)
-target_compile_definitions(proreff_renderer PUBLIC GL_GLEXT_PROTOTYPES)
