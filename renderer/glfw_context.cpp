@@ -43,7 +43,6 @@ class GlfwContext final : public GlContext {
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
         glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-        glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
         window_ = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
         if (!window_) {
             if (liveWindows() == 0) glfwTerminate();

@@ -117,6 +117,9 @@ void ShaderProgram::use() const {
 void ShaderProgram::set(const char* name, const Eigen::Matrix4f& m) const {
     glUniformMatrix4fv(glGetUniformLocation(id_, name), 1, GL_FALSE, m.data());
 }
+void ShaderProgram::set(const char* name, const Eigen::Vector2f& v) const {
+    glUniform2f(glGetUniformLocation(id_, name), v.x(), v.y());
+}
 void ShaderProgram::set(const char* name, const Eigen::Vector3f& v) const {
     glUniform3f(glGetUniformLocation(id_, name), v.x(), v.y(), v.z());
 }

@@ -25,6 +25,7 @@ class ShaderProgram {
     unsigned id() const { return id_; }
     /// Uniform setters on the program in use; an unknown (or optimised-away) name is ignored.
     void set(const char* name, const Eigen::Matrix4f& m) const;
+    void set(const char* name, const Eigen::Vector2f& v) const;
     void set(const char* name, const Eigen::Vector3f& v) const;
     void set(const char* name, const Eigen::Vector4f& v) const;
     void set(const char* name, float v) const;
