@@ -11,6 +11,23 @@
 
 namespace proreff {
 
+namespace {
+GlContext*& currentContext() {
+    thread_local GlContext* current = nullptr;
+    return current;
+}
+}  // namespace
+
+void GlContext::becomeCurrent() {
+    GlContext*& current = currentContext();
+    if (current && current != this && current->name() != name()) current->releaseCurrent();
+    current = this;
+}
+
+void GlContext::forgetCurrent() {
+    if (currentContext() == this) currentContext() = nullptr;
+}
+
 std::string GlContext::description() {
     makeCurrent();
     auto str = [](GLenum e) {

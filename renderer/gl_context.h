@@ -39,6 +39,13 @@ class GlContext {
 
   protected:
     GlContext() = default;
+    /// Called by makeCurrent() implementations first: releases another backend's current
+    /// context (a GLX and an OSMesa context must not be current together on one thread).
+    void becomeCurrent();
+    /// Called by destructors.
+    void forgetCurrent();
+    /// Unbinds this context from the thread.
+    virtual void releaseCurrent() = 0;
 };
 
 /// The backend names createContext() accepts.

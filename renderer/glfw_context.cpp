@@ -54,6 +54,7 @@ class GlfwContext final : public GlContext {
         glfwSwapInterval(0);
     }
     ~GlfwContext() override {
+        forgetCurrent();
         glfwDestroyWindow(window_);
         // GLFW unloads libGL on terminate: the loaded pointers would dangle.
         if (gl::loadedBackend() == name_) gl::unloadFunctions();
@@ -61,6 +62,7 @@ class GlfwContext final : public GlContext {
     }
 
     void makeCurrent() override {
+        becomeCurrent();
         glfwMakeContextCurrent(window_);
         if (gl::loadedBackend() != name_) gl::loadFunctions(&glfwProc, name_);
     }
@@ -80,6 +82,9 @@ class GlfwContext final : public GlContext {
     void pollEvents() override { glfwPollEvents(); }
     const std::string& name() const override { return name_; }
     GLFWwindow* glfwWindow() const override { return window_; }
+
+  protected:
+    void releaseCurrent() override { glfwMakeContextCurrent(nullptr); }
 
   private:
     GLFWwindow* window_ = nullptr;

@@ -39,10 +39,12 @@ class OsMesaContext final : public GlContext {
         resize(w, h);
     }
     ~OsMesaContext() override {
+        forgetCurrent();
         if (ctx_) OSMesaDestroyContext(ctx_);
     }
 
     void makeCurrent() override {
+        becomeCurrent();
         if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
             throw std::runtime_error(
                 fmt::format("OSMesa: cannot make the {}x{} context current", width_, height_));
@@ -61,6 +63,9 @@ class OsMesaContext final : public GlContext {
     bool shouldClose() const override { return false; }
     void pollEvents() override {}
     const std::string& name() const override { return name_; }
+
+  protected:
+    void releaseCurrent() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 
   private:
     OSMesaContext ctx_ = nullptr;

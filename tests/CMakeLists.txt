@@ -33,3 +33,16 @@ if(PROREFF_FUZZ)
     target_link_options(${n} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
 endif()
+
+# Dear ImGui's OpenGL3 backend on our loader: it must draw in an OSMesa context and (under a
+# display, e.g. xvfb-run) in a GLFW window. Proves the app's ImGui build works headless.
+include(${PROJECT_SOURCE_DIR}/cmake/ImGuiBackend.cmake)
+file(GLOB IMGUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/renderer/imgui/*.cpp)
+add_executable(proreff_imgui_backend_tests ${IMGUI_TEST_SOURCES})
+target_link_libraries(proreff_imgui_backend_tests PRIVATE proreff_imgui_backend
+                      GTest::gtest GTest::gtest_main)
+gtest_discover_tests(proreff_imgui_backend_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_test(NAME RendererLinkage.NoDirectGlCalls
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                 "-DFILES=$<TARGET_FILE:proreff_renderer>;$<TARGET_FILE:proreff_imgui_backend>"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoDirectGl.cmake)
