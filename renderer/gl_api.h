@@ -96,9 +96,11 @@
     X(TexImage1D, 1)               \
     X(TexImage2D, 1)               \
     X(TexParameteri, 1)            \
+    X(TexSubImage2D, 1)            \
     X(Uniform1f, 1)                \
     X(Uniform1i, 1)                \
     X(Uniform2f, 1)                \
+    X(Uniform2i, 1)                \
     X(Uniform3f, 1)                \
     X(Uniform4f, 1)                \
     X(UniformMatrix4fv, 1)         \
@@ -192,9 +194,11 @@ PROREFF_GL_FUNCTIONS(PROREFF_GL_DECLARE)
 #define glTexImage1D proreff_gl_TexImage1D
 #define glTexImage2D proreff_gl_TexImage2D
 #define glTexParameteri proreff_gl_TexParameteri
+#define glTexSubImage2D proreff_gl_TexSubImage2D
 #define glUniform1f proreff_gl_Uniform1f
 #define glUniform1i proreff_gl_Uniform1i
 #define glUniform2f proreff_gl_Uniform2f
+#define glUniform2i proreff_gl_Uniform2i
 #define glUniform3f proreff_gl_Uniform3f
 #define glUniform4f proreff_gl_Uniform4f
 #define glUniformMatrix4fv proreff_gl_UniformMatrix4fv

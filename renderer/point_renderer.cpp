@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "core/viz/colormap.h"
 #include "renderer/gl_api.h"
+#include "renderer/point_splatter.h"
 #include "renderer/shader_program.h"
 
 namespace proreff {
@@ -45,6 +46,16 @@ PointRenderer::PointRenderer()
     glBindVertexArray(0);
     glGenTextures(1, &lutTexture_);
     uploadColormap();
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string name = renderer ? renderer : "";
+    softwareGl_ = name.find("llvmpipe") != std::string::npos ||
+                  name.find("softpipe") != std::string::npos ||
+                  name.find("swrast") != std::string::npos;
+}
+
+PointPath PointRenderer::activePath() const {
+    if (path_ != PointPath::Auto) return path_;
+    return softwareGl_ ? PointPath::CpuSplat : PointPath::GlPoints;
 }
 
 PointRenderer::~PointRenderer() {
@@ -65,9 +76,12 @@ void PointRenderer::setPositions(const std::vector<Eigen::Vector3f>& positions) 
     if (positions.size() != count_) {
         hasScalars_ = hasColors_ = hasMask_ = false;
         scalars_.clear();
+        colors_.clear();
+        visible_.clear();
         if (coloring_ != PointColoring::Uniform) coloring_ = PointColoring::Uniform;
     }
     count_ = positions.size();
+    positions_ = positions;
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     uploadArray(positionVbo_, positions);
     ++uploads_.positions;
@@ -85,6 +99,7 @@ void PointRenderer::setScalars(const std::vector<float>& values) {
 void PointRenderer::setColors(const std::vector<Eigen::Vector3f>& colors) {
     requireCount(colors.size(), "colour array");
     uploadArray(colorVbo_, colors);
+    colors_ = colors;
     hasColors_ = true;
     coloring_ = PointColoring::Rgb;
     ++uploads_.colors;
@@ -93,6 +108,7 @@ void PointRenderer::setColors(const std::vector<Eigen::Vector3f>& colors) {
 void PointRenderer::setVisibility(const std::vector<uint8_t>& visible) {
     requireCount(visible.size(), "visibility mask");
     uploadArray(visibleVbo_, visible);
+    visible_ = visible;
     hasMask_ = true;
     ++uploads_.visibility;
 }
@@ -145,12 +161,31 @@ void PointRenderer::draw(const Eigen::Matrix4f& view, const Eigen::Matrix4f& pro
         (mode == PointColoring::Rgb && !hasColors_)) {
         mode = PointColoring::Uniform;
     }
+    const float span = max_ - min_;
+    if (activePath() == PointPath::CpuSplat) {
+        if (!splatter_) splatter_ = std::make_unique<detail::PointSplatter>();
+        const auto lut = colormapLut(colormap_);
+        detail::SplatInput in;
+        in.positions = &positions_;
+        in.scalars = &scalars_;
+        in.colors = &colors_;
+        in.visible = hasMask_ ? &visible_ : nullptr;
+        in.lut = &lut;
+        in.mode = static_cast<int>(mode);
+        in.uniformColor = uniformColor_;
+        in.nanColor = nanColor_;
+        in.rangeMin = min_;
+        in.rangeScale = span != 0.f ? 1.f / span : 0.f;
+        in.pointSize = pointSize_;
+        in.round = round_;
+        splatter_->draw(in, projection * view);
+        return;
+    }
     program_->use();
     program_->set("uViewProjection", Eigen::Matrix4f(projection * view));
     program_->set("uMode", static_cast<int>(mode));
     program_->set("uColor", uniformColor_);
     program_->set("uNanColor", nanColor_);
-    const float span = max_ - min_;
     program_->set("uRange", Eigen::Vector2f(min_, span != 0.f ? 1.f / span : 0.f));
     program_->set("uPointSize", pointSize_);
     program_->set("uRound", round_ ? 1 : 0);

@@ -12,8 +12,15 @@
 namespace proreff {
 
 class ShaderProgram;
+namespace detail {
+class PointSplatter;
+}
 
 enum class PointColoring { Uniform, Scalar, Rgb };
+
+/// How points reach the framebuffer. Auto: CpuSplat on software rasterisers (llvmpipe, softpipe),
+/// where GL_POINTS cost ~0.5 us each, GlPoints on hardware. Both give the same image.
+enum class PointPath { Auto, GlPoints, CpuSplat };
 
 class PointRenderer {
   public:
@@ -50,6 +57,11 @@ class PointRenderer {
     /// Discs instead of squares. Default false.
     void setRound(bool round) { round_ = round; }
 
+    /// Default Auto.
+    void setPath(PointPath path) { path_ = path; }
+    /// The path draw() takes (Auto resolved for the current context).
+    PointPath activePath() const;
+
     /// Draws into the bound framebuffer with depth testing.
     void draw(const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
 
@@ -70,6 +82,11 @@ class PointRenderer {
     void uploadColormap();
 
     std::unique_ptr<ShaderProgram> program_;
+    std::unique_ptr<detail::PointSplatter> splatter_;
+    PointPath path_ = PointPath::Auto;
+    bool softwareGl_ = false;
+    std::vector<Eigen::Vector3f> positions_, colors_;
+    std::vector<uint8_t> visible_;
     unsigned vao_ = 0, positionVbo_ = 0, scalarVbo_ = 0, colorVbo_ = 0, visibleVbo_ = 0;
     unsigned lutTexture_ = 0;
     size_t count_ = 0;

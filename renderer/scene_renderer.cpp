@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <chrono>
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
@@ -144,7 +145,10 @@ RigImages SceneRenderer::render(const CameraView& cam) {
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
     // Rows top-down in GL, so the readback needs no flip.
+    const auto start = std::chrono::steady_clock::now();
     drawMesh(viewMatrix(cam), projectionFromIntrinsics(cam.intrinsics, near_, far_, true));
+    glFinish();
+    const auto drawn = std::chrono::steady_clock::now();
 
     RigImages out;
     cv::Mat rgba(h, w, CV_8UC4);
@@ -155,6 +159,9 @@ RigImages SceneRenderer::render(const CameraView& cam) {
     out.instance.create(h, w, CV_16UC1);
     fb_->read(2, out.instance.data);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const auto read = std::chrono::steady_clock::now();
+    timings_.drawMs = std::chrono::duration<double, std::milli>(drawn - start).count();
+    timings_.readbackMs = std::chrono::duration<double, std::milli>(read - drawn).count();
     return out;
 }
 

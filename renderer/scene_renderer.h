@@ -22,6 +22,11 @@ struct RigImages {
     cv::Mat instance;  ///< CV_16UC1, instance id, 0 = none
 };
 
+/// Wall-clock split of the last render(): drawing (until glFinish) and reading the three images.
+struct RenderTimings {
+    double drawMs = 0, readbackMs = 0;
+};
+
 class SceneRenderer {
   public:
     SceneRenderer();
@@ -36,6 +41,8 @@ class SceneRenderer {
 
     /// Renders offscreen at the camera's intrinsic size. Projection agrees with project().
     RigImages render(const CameraView& cam);
+
+    const RenderTimings& lastTimings() const { return timings_; }
 
     /// Draws the shaded mesh into the bound framebuffer (depth test on, no clearing).
     void draw(const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
@@ -54,6 +61,7 @@ class SceneRenderer {
     std::unique_ptr<detail::Framebuffer> fb_;
     unsigned vao_ = 0, vbo_ = 0, ebo_ = 0;
     size_t indexCount_ = 0;
+    RenderTimings timings_;
     float near_ = 0.05f, far_ = 100.f, ambient_ = 0.35f;
     Eigen::Vector3f light_ = Eigen::Vector3f(0.3f, 0.5f, 1.f).normalized();
 };

@@ -12,23 +12,24 @@ uniform vec3 uColor;
 uniform vec2 uRange;  // scalar mapped to [0, 1]: (min, 1 / (max - min))
 uniform vec3 uNanColor;
 uniform float uPointSize;
-uniform sampler1D uColormap;
 
 out vec3 vColor;
+out float vT;  // colour-map coordinate; < 0: use vColor
 
 void main() {
     if (aVisible < 0.5) {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume
         gl_PointSize = 1.0;
         vColor = vec3(0.0);
+        vT = -1.0;
         return;
     }
+    vT = -1.0;
     if (uMode == 1) {
         if (isnan(aScalar)) {
             vColor = uNanColor;
         } else {
-            float t = clamp((aScalar - uRange.x) * uRange.y, 0.0, 1.0);
-            vColor = texture(uColormap, (t * 255.0 + 0.5) / 256.0).rgb;
+            vT = clamp((aScalar - uRange.x) * uRange.y, 0.0, 1.0);
         }
     } else if (uMode == 2) {
         vColor = aColor;

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "core/errors.h"
 #include "core/geometry/view_math.h"
@@ -9,6 +11,7 @@
 #include "renderer/line_renderer.h"
 #include "renderer/point_renderer.h"
 #include "renderer/render_target.h"
+#include "renderer/scene_renderer.h"
 
 namespace proreff {
 namespace {
@@ -36,7 +39,7 @@ bool near(const cv::Vec3b& a, const cv::Vec3b& b, int tol = 2) {
     return true;
 }
 
-class PointRendererTest : public ::testing::Test {
+class PointRendererTest : public ::testing::TestWithParam<PointPath> {
   protected:
     void SetUp() override {
         ctx_ = createContext("osmesa", 16, 16);
@@ -44,6 +47,8 @@ class PointRendererTest : public ::testing::Test {
         points_ = std::make_unique<PointRenderer>();
         points_->setPositions(positions_);
         points_->setPointSize(5.f);
+        points_->setPath(GetParam());
+        ASSERT_EQ(points_->activePath(), GetParam());
     }
     cv::Mat render() {
         target_->bind();
@@ -58,7 +63,7 @@ class PointRendererTest : public ::testing::Test {
     std::vector<Eigen::Vector3f> positions_{{-0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {0.5f, -0.5f, 0}};
 };
 
-TEST_F(PointRendererTest, ScalarsGoThroughTheColormapRange) {
+TEST_P(PointRendererTest, ScalarsGoThroughTheColormapRange) {
     points_->setScalars({10.f, 20.f, 15.f});
     points_->setRange(10.f, 20.f);
     points_->setColormap("magma");
@@ -77,7 +82,7 @@ TEST_F(PointRendererTest, ScalarsGoThroughTheColormapRange) {
         near(again.at<cv::Vec3b>(TopView::pixel(0.5f, 0.5f)), toPixel(colormap("magma", 0.5f)), 4));
 }
 
-TEST_F(PointRendererTest, ChangingScalarsReuploadsOnlyScalars) {
+TEST_P(PointRendererTest, ChangingScalarsReuploadsOnlyScalars) {
     points_->setScalars({0.f, 1.f, 0.5f});
     points_->setScalars({1.f, 0.f, 0.5f});
     EXPECT_EQ(points_->uploads().positions, 1);
@@ -88,14 +93,14 @@ TEST_F(PointRendererTest, ChangingScalarsReuploadsOnlyScalars) {
         near(img.at<cv::Vec3b>(TopView::pixel(-0.5f, -0.5f)), toPixel(colormap("viridis", 1.f))));
 }
 
-TEST_F(PointRendererTest, NanScalarsUseTheNanColour) {
+TEST_P(PointRendererTest, NanScalarsUseTheNanColour) {
     points_->setScalars({std::nanf(""), 0.f, 0.f});
     points_->setNanColor({1.f, 0.f, 1.f});
     const cv::Mat img = render();
     EXPECT_EQ(img.at<cv::Vec3b>(TopView::pixel(-0.5f, -0.5f)), cv::Vec3b(255, 0, 255));
 }
 
-TEST_F(PointRendererTest, PerPointRgbAndVisibilityMask) {
+TEST_P(PointRendererTest, PerPointRgbAndVisibilityMask) {
     points_->setColors({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
     points_->setVisibility({1, 0, 1});
     cv::Mat img = render();
@@ -107,7 +112,7 @@ TEST_F(PointRendererTest, PerPointRgbAndVisibilityMask) {
     EXPECT_EQ(img.at<cv::Vec3b>(TopView::pixel(0.5f, 0.5f)), cv::Vec3b(0, 255, 0));
 }
 
-TEST_F(PointRendererTest, PointSizeAndShape) {
+TEST_P(PointRendererTest, PointSizeAndShape) {
     points_->setUniformColor({0, 0, 0});
     points_->setPointSize(9.f);
     cv::Mat img = render();
@@ -122,7 +127,7 @@ TEST_F(PointRendererTest, PointSizeAndShape) {
     EXPECT_EQ(img.at<cv::Vec3b>(c + cv::Point(2, 0)), cv::Vec3b(255, 255, 255));
 }
 
-TEST_F(PointRendererTest, RejectsMismatchedArraysAndUnknownMaps) {
+TEST_P(PointRendererTest, RejectsMismatchedArraysAndUnknownMaps) {
     EXPECT_THROW(points_->setScalars({1.f}), UsageError);
     EXPECT_THROW(points_->setColors({{1, 1, 1}}), UsageError);
     EXPECT_THROW(points_->setVisibility({1, 1}), UsageError);
@@ -136,19 +141,94 @@ TEST_F(PointRendererTest, RejectsMismatchedArraysAndUnknownMaps) {
     EXPECT_THROW(points_->setRange(0.f, std::nanf("")), UsageError);
 }
 
-TEST_F(PointRendererTest, FitRangeIgnoresNonFiniteValues) {
+TEST_P(PointRendererTest, FitRangeIgnoresNonFiniteValues) {
     points_->setScalars({3.f, std::nanf(""), -2.f});
     points_->fitRangeToScalars();
     EXPECT_FLOAT_EQ(points_->rangeMin(), -2.f);
     EXPECT_FLOAT_EQ(points_->rangeMax(), 3.f);
 }
 
-TEST_F(PointRendererTest, NewCountDropsQuantities) {
+TEST_P(PointRendererTest, NewCountDropsQuantities) {
     points_->setScalars({0.f, 1.f, 0.5f});
     points_->setPositions({{0, 0, 0}});
     EXPECT_EQ(points_->pointCount(), 1u);
     EXPECT_EQ(points_->coloring(), PointColoring::Uniform);
     EXPECT_NO_THROW(render());
+}
+
+TEST_P(PointRendererTest, DepthTestsAgainstWhatWasDrawnBefore) {
+    // A mesh square at z = 1 covers the left half; points at z = 0 hide behind it, z = 2 not.
+    SceneRenderer scene;
+    TriangleMesh m;
+    m.addBox({-0.5f, 0.f, 1.f}, {0.5f, 1.f, 0.01f}, 0.f, {0, 0, 0}, 1);
+    scene.upload(m);
+    points_->setPositions({{-0.5f, 0.5f, 0.f}, {-0.5f, -0.5f, 2.f}, {0.5f, 0.5f, 0.f}});
+    points_->setUniformColor({1, 0, 0});
+    target_->bind();
+    clearBound({1.f, 1.f, 1.f});
+    scene.setAmbient(1.f);
+    scene.draw(top_.view, top_.proj);
+    points_->draw(top_.view, top_.proj);
+    const cv::Mat img = target_->readRgb();
+    EXPECT_EQ(img.at<cv::Vec3b>(TopView::pixel(-0.5f, 0.5f)), cv::Vec3b(0, 0, 0));
+    EXPECT_EQ(img.at<cv::Vec3b>(TopView::pixel(-0.5f, -0.5f)), cv::Vec3b(255, 0, 0));
+    EXPECT_EQ(img.at<cv::Vec3b>(TopView::pixel(0.5f, 0.5f)), cv::Vec3b(255, 0, 0));
+}
+
+INSTANTIATE_TEST_SUITE_P(BothPaths, PointRendererTest,
+                         ::testing::Values(PointPath::GlPoints, PointPath::CpuSplat),
+                         [](const auto& info) {
+                             return info.param == PointPath::GlPoints ? std::string("GlPoints")
+                                                                      : std::string("CpuSplat");
+                         });
+
+TEST(PointPaths, AutoSplatsOnLlvmpipe) {
+    auto ctx = createContext("osmesa", 16, 16);
+    PointRenderer points;
+    EXPECT_EQ(points.activePath(), PointPath::CpuSplat);  // OSMesa is llvmpipe
+}
+
+TEST(PointPaths, SplatAndGlPointsGiveTheSameImage) {
+    auto ctx = createContext("osmesa", 16, 16);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+    std::vector<Eigen::Vector3f> pts(4000);
+    std::vector<float> values(pts.size());
+    std::vector<uint8_t> mask(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) {
+        pts[i] = {u(rng), u(rng), u(rng)};
+        values[i] = pts[i].x() + pts[i].z();
+        mask[i] = i % 7 != 0;
+    }
+    PointRenderer points;
+    points.setPositions(pts);
+    points.setScalars(values);
+    points.fitRangeToScalars();
+    points.setVisibility(mask);
+    RenderTarget target(160, 128);
+    const Eigen::Matrix4f view = lookAt({3, -4, 2.5f}, {0, 0, 0});
+    const Eigen::Matrix4f proj = perspective(0.9f, 160.f / 128.f, 0.1f, 20.f);
+    for (bool round : {false, true}) {
+        for (float size : {1.f, 3.f, 4.f}) {
+            points.setRound(round);
+            points.setPointSize(size);
+            cv::Mat images[2];
+            for (int k = 0; k < 2; ++k) {
+                points.setPath(k == 0 ? PointPath::GlPoints : PointPath::CpuSplat);
+                target.bind();
+                clearBound({1.f, 1.f, 1.f});
+                points.draw(view, proj);
+                images[k] = target.readRgb();
+            }
+            cv::Mat diff;
+            cv::absdiff(images[0], images[1], diff);
+            cv::Mat grey;
+            cv::cvtColor(diff, grey, cv::COLOR_RGB2GRAY);
+            const int differing = cv::countNonZero(grey > 6);
+            EXPECT_LE(differing, 160 * 128 / 100) << "round " << round << " size " << size;
+            EXPECT_GT(cv::countNonZero(images[1].reshape(1) != 255), 1000);
+        }
+    }
 }
 
 TEST(LineRenderer, DrawsColouredSegmentsAndMarkerShapes) {
