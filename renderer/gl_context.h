@@ -17,6 +17,7 @@ class GlContext {
     GlContext& operator=(const GlContext&) = delete;
 
     /// Makes this context current on the calling thread and points the GL loader at its backend.
+    /// Call it again after using or destroying another context: the loader is process-wide.
     virtual void makeCurrent() = 0;
     /// Size of the default framebuffer in pixels.
     virtual int width() const = 0;
