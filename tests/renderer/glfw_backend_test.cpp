@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "core/geometry/view_math.h"
+#include "core/viz/colorize.h"
+#include "golden.h"
+#include "golden_scenes.h"
 #include "renderer/gl_api.h"
 #include "renderer/gl_context.h"
 #include "renderer/render_target.h"
@@ -83,6 +86,21 @@ TEST(GlfwBackend, DrawsTheSceneIntoTheWindowAndSwaps) {
     }
     EXPECT_GT(hit, 5000);
     EXPECT_GE(agree, 160 * 128 - 40);
+}
+
+TEST(GlfwBackend, GoldenImagesMatchInAWindowContext) {
+    REQUIRE_DISPLAY();
+    auto ctx = createContext("glfw", 64, 64);
+    const RigImages rig = test::renderBoxScene();
+    test::expectMatchesGolden("box_scene_rgb", rig.rgb, test::kChannel, test::kMean, test::kBad);
+    test::expectMatchesGolden("box_scene_instance", colorizeInstances(rig.instance), 0, 0.3,
+                              test::kBad);
+    test::expectMatchesGolden("point_cloud_viridis", test::renderPointCloud(PointPath::Auto),
+                              test::kChannel, test::kMean, test::kBad);
+    test::expectMatchesGolden("point_cloud_viridis", test::renderPointCloud(PointPath::GlPoints),
+                              test::kChannel, test::kMean, 3 * test::kBad);
+    test::expectMatchesGolden("graph_lines", test::renderGraph(), test::kChannel, test::kMean,
+                              test::kBad);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "core/viz/colorize.h"
 #include "core/viz/image_ops.h"
 #include "golden.h"
+#include "golden_scenes.h"
 #include "renderer/gl_context.h"
 #include "renderer/line_renderer.h"
 #include "renderer/point_renderer.h"
@@ -22,10 +23,9 @@
 namespace proreff {
 namespace {
 
-// Rasterisers may round a few edge pixels differently; the figures stay tight otherwise.
-constexpr int kChannel = 8;
-constexpr double kMean = 0.6;
-constexpr int kBad = 60;  // of 20480 pixels
+using test::kBad;
+using test::kChannel;
+using test::kMean;
 
 class GoldenTest : public ::testing::Test {
   protected:
@@ -33,19 +33,8 @@ class GoldenTest : public ::testing::Test {
     std::unique_ptr<GlContext> ctx_;
 };
 
-OrbitCamera overview() {
-    OrbitCamera cam;
-    cam.target = {0, 0, 0.5f};
-    cam.distance = 7.f;
-    cam.yaw = -0.9f;
-    cam.pitch = 0.7f;
-    return cam;
-}
-
 TEST_F(GoldenTest, BoxSceneRgbDepthInstance) {
-    SceneRenderer r;
-    r.upload(test::boxScene());
-    const RigImages img = r.render(test::testCamera());
+    const RigImages img = test::renderBoxScene();
     test::expectNotBlank(img.rgb, 20, 0.3);
     test::expectMatchesGolden("box_scene_rgb", img.rgb, kChannel, kMean, kBad);
     const cv::Mat depth = colorizeScalar(img.depth, 0.f, 8.f, "turbo");
@@ -57,62 +46,16 @@ TEST_F(GoldenTest, BoxSceneRgbDepthInstance) {
 }
 
 TEST_F(GoldenTest, PointCloudWithColormap) {
-    std::vector<Eigen::Vector3f> pts;
-    std::vector<float> values;
-    for (int i = 0; i < 60; ++i) {
-        for (int j = 0; j < 30; ++j) {
-            const float a = static_cast<float>(i) / 60.f * 6.2832f;
-            const float b = static_cast<float>(j) / 29.f * 3.1416f;
-            const Eigen::Vector3f p(2.f * std::sin(b) * std::cos(a),
-                                    2.f * std::sin(b) * std::sin(a), 0.5f + 2.f * std::cos(b));
-            pts.push_back(p);
-            values.push_back(p.z());
-        }
-    }
-    PointRenderer points;
-    points.setPositions(pts);
-    points.setScalars(values);
-    points.fitRangeToScalars();
-    points.setColormap("viridis");
-    points.setPointSize(3.f);
-    RenderTarget target(160, 128);
-    target.bind();
-    clearBound({1.f, 1.f, 1.f});
-    const OrbitCamera cam = overview();
-    points.draw(cam.view(), cam.projection(160.f / 128.f));
-    const cv::Mat img = target.readRgb();
+    const cv::Mat img = test::renderPointCloud(PointPath::Auto);
     test::expectNotBlank(img, 20, 0.1);
     test::expectMatchesGolden("point_cloud_viridis", img, kChannel, kMean, kBad);
+    // The GL_POINTS path gives the same picture.
+    test::expectMatchesGolden("point_cloud_viridis", test::renderPointCloud(PointPath::GlPoints),
+                              kChannel, kMean, 3 * kBad);
 }
 
 TEST_F(GoldenTest, GraphLinesAndMarkers) {
-    std::vector<LineSegment> edges;
-    std::vector<Marker> nodes;
-    for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) {
-            const Eigen::Vector3f p(1.2f * (i - 1.5f), 1.2f * (j - 1.5f), 0.2f * (i + j) / 3.f);
-            nodes.push_back({p,
-                             {0.1f, 0.4f, 0.9f},
-                             9.f,
-                             (i + j) % 2 ? MarkerShape::Square : MarkerShape::Sphere});
-            if (i < 3) {
-                edges.push_back({p, p + Eigen::Vector3f(1.2f, 0, 0.2f / 3.f), {0.9f, 0.3f, 0.1f}});
-            }
-            if (j < 3) {
-                edges.push_back({p, p + Eigen::Vector3f(0, 1.2f, 0.2f / 3.f), {0.2f, 0.7f, 0.2f}});
-            }
-        }
-    }
-    LineRenderer lines;
-    lines.setSegments(edges);
-    lines.setMarkers(nodes);
-    lines.setLineWidth(2.f);
-    RenderTarget target(160, 128);
-    target.bind();
-    clearBound({1.f, 1.f, 1.f});
-    const OrbitCamera cam = overview();
-    lines.draw(cam.view(), cam.projection(160.f / 128.f));
-    const cv::Mat img = target.readRgb();
+    const cv::Mat img = test::renderGraph();
     test::expectNotBlank(img, 5, 0.03);
     test::expectMatchesGolden("graph_lines", img, kChannel, kMean, kBad);
 }
