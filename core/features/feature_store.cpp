@@ -16,21 +16,29 @@ fs::path featureDir(const fs::path& root, const std::string& scan, const std::st
 }
 
 FeatureCloudWriter::FeatureCloudWriter(const fs::path& dir, FeatureMeta meta)
-    : dir_(dir), meta_(std::move(meta)) {
-    fs::create_directories(dir_);
-    fs::remove(dir_ / "meta.json");  // the folder is incomplete until finish()
+    : dir_(dir), staging_(dir.string() + ".partial"), meta_(std::move(meta)) {
+    fs::remove_all(staging_);
+    fs::create_directories(staging_);
     const auto dim = static_cast<size_t>(meta_.dim);
-    positions_ = std::make_unique<NpyStreamWriter>(dir_ / "positions.npy", DType::F32,
+    positions_ = std::make_unique<NpyStreamWriter>(staging_ / "positions.npy", DType::F32,
                                                    std::vector<size_t>{3});
-    embeddings_ = std::make_unique<NpyStreamWriter>(dir_ / "embeddings.npy", DType::F16,
+    embeddings_ = std::make_unique<NpyStreamWriter>(staging_ / "embeddings.npy", DType::F16,
                                                     std::vector<size_t>{dim});
-    viewpoint_ = std::make_unique<NpyStreamWriter>(dir_ / "viewpoint.npy", DType::I32,
+    viewpoint_ = std::make_unique<NpyStreamWriter>(staging_ / "viewpoint.npy", DType::I32,
                                                    std::vector<size_t>{});
-    camera_ = std::make_unique<NpyStreamWriter>(dir_ / "camera.npy", DType::U8,
+    camera_ = std::make_unique<NpyStreamWriter>(staging_ / "camera.npy", DType::U8,
                                                 std::vector<size_t>{});
 }
 
-FeatureCloudWriter::~FeatureCloudWriter() = default;
+FeatureCloudWriter::~FeatureCloudWriter() {
+    if (finished_) return;
+    positions_.reset();  // close the streams before removing their folder
+    embeddings_.reset();
+    viewpoint_.reset();
+    camera_.reset();
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+}
 
 void FeatureCloudWriter::append(const FeatureCloud& chunk) {
     if (chunk.size() == 0) return;
@@ -58,7 +66,13 @@ void FeatureCloudWriter::finish() {
     j["grid"] = {meta_.gridRows, meta_.gridCols};
     j["points"] = meta_.points;
     j["viewpoints"] = meta_.viewpoints;
-    writeFileAtomic(dir_ / "meta.json", j.dump(1));
+    writeFileAtomic(staging_ / "meta.json", j.dump(1));
+    const fs::path old = dir_.string() + ".old";
+    fs::remove_all(old);
+    if (fs::exists(dir_)) fs::rename(dir_, old);
+    fs::rename(staging_, dir_);
+    fs::remove_all(old);
+    finished_ = true;
 }
 
 namespace {

@@ -30,8 +30,9 @@ struct FeatureMeta {
 std::filesystem::path featureDir(const std::filesystem::path& root, const std::string& scan,
                                  const std::string& encoder);
 
-/// Streams chunks of points into the four arrays; finish() writes meta.json last, so a folder with
-/// a meta.json is complete. Without finish() nothing appears under the final names.
+/// Streams chunks of points into the four arrays of a staging folder "<dir>.partial"; finish()
+/// writes meta.json and swaps the staging folder into place, so `dir` always holds either the
+/// previous complete cloud or the new one. Without finish() the staging folder is removed.
 class FeatureCloudWriter {
 public:
     FeatureCloudWriter(const std::filesystem::path& dir, FeatureMeta meta);
@@ -41,8 +42,9 @@ public:
     void finish();
 
 private:
-    std::filesystem::path dir_;
+    std::filesystem::path dir_, staging_;
     FeatureMeta meta_;
+    bool finished_ = false;
     std::unique_ptr<NpyStreamWriter> positions_, embeddings_, viewpoint_, camera_;
 };
 

@@ -1,0 +1,202 @@
+// End to end on the tiny preset: generate -> the real loaders read it back -> extract -> the
+// stored feature clouds answer a text query where the objects are.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/features/feature_store.h"
+#include "core/geometry/camera.h"
+#include "core/matterport/camera_conf.h"
+#include "core/matterport/house_file.h"
+#include "core/matterport/images.h"
+#include "core/synthhouse/generate_building.h"
+#include "core/synthhouse/presets.h"
+#include "core/synthhouse/synth_encoders.h"
+#include "core/world/connectivity.h"
+#include "core/world/data_folder.h"
+#include "run_cli.h"
+
+using namespace proreff;
+using namespace proreff::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// One generated + extracted tiny world shared by the tests of this file (it takes seconds).
+class TinyWorld : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = new TempDir("pipeline");
+        data_ = dir_->path / "data";
+        const CliResult g = runCli("generate --preset tiny --seed 5 --width 160 --height 128 --out " +
+                                       quoted(data_),
+                                   dir_->path);
+        ASSERT_EQ(g.exitCode, 0) << g.err;
+        const CliResult e = runCli("extract --data " + quoted(data_) + " --grid 8", dir_->path);
+        ASSERT_EQ(e.exitCode, 0) << e.err;
+    }
+    static void TearDownTestSuite() { delete dir_; }
+
+    static TempDir* dir_;
+    static fs::path data_;
+};
+
+TempDir* TinyWorld::dir_ = nullptr;
+fs::path TinyWorld::data_;
+
+bool insideBox(const HouseObject& o, const Eigen::Vector3d& p, double margin) {
+    const Eigen::Vector3d axis2 = o.axis0.cross(o.axis1);
+    const Eigen::Vector3d d = p - o.center;
+    return std::abs(d.dot(o.axis0)) <= o.radii.x() + margin &&
+           std::abs(d.dot(o.axis1)) <= o.radii.y() + margin &&
+           std::abs(d.dot(axis2)) <= o.radii.z() + margin;
+}
+
+}  // namespace
+
+TEST_F(TinyWorld, LoadersReadBackWhatTheGeneratorMade) {
+    const DataFolder folder = openDataFolder(data_);
+    const auto plans = presetPlan("tiny", 5);
+    ASSERT_EQ(folder.scans.size(), plans.size());
+    for (const char* split : {"train", "val", "test"})
+        EXPECT_FALSE(folder.splits.at(split).empty()) << split;
+    for (size_t i = 0; i < plans.size(); ++i) {
+        const SynthBuilding b = generateBuilding(plans[i].spec, plans[i].seed);
+        ASSERT_EQ(folder.scans[i], b.scan);
+        const auto viewpoints = readConnectivity(connectivityPath(data_, b.scan));
+        ASSERT_EQ(viewpoints.size(), b.viewpoints.size());
+        for (size_t v = 0; v < viewpoints.size(); ++v) {
+            EXPECT_EQ(viewpoints[v].id, b.viewpoints[v].id);
+            EXPECT_LT((viewpoints[v].pose - b.viewpoints[v].pose).norm(), 1e-9);
+            EXPECT_EQ(viewpoints[v].unobstructed, b.viewpoints[v].unobstructed);
+        }
+        const House house = readHouseFile(houseFilePath(data_, b.scan));
+        ASSERT_EQ(house.objects.size(), b.house.objects.size());
+        ASSERT_EQ(house.categories.size(), b.house.categories.size());
+        EXPECT_EQ(house.levels.size(), b.house.levels.size());
+        const CameraConf conf = readCameraConf(cameraConfPath(data_, b.scan));
+        ASSERT_EQ(conf.images.size(), 18 * b.viewpoints.size());
+        const auto rig = b.rig(0, synthIntrinsics(160, 128));
+        const auto images = conf.imagesOf(b.viewpoints[0].id);
+        ASSERT_EQ(images.size(), 18u);
+        for (size_t r = 0; r < 18; ++r)
+            EXPECT_LT((images[r]->camToWorld - rig[r].camToWorld).norm(), 1e-6) << r;
+    }
+}
+
+TEST_F(TinyWorld, DepthAndInstanceImagesAgreeWithTheAnnotations) {
+    // Every pixel's depth, unprojected through the .conf camera, lands in the box of the object
+    // its instance id names: images, poses, intrinsics and .house agree end to end.
+    const DataFolder folder = openDataFolder(data_);
+    const std::string scan = folder.scans[0];
+    const House house = readHouseFile(houseFilePath(data_, scan));
+    const CameraConf conf = readCameraConf(cameraConfPath(data_, scan));
+    size_t checked = 0, inside = 0;
+    for (size_t i = 0; i < conf.images.size(); i += 7) {
+        const ConfImage& im = conf.images[i];
+        const cv::Mat depth = readDepthImage(depthImagePath(data_, scan, im.pano, im.camera, im.yaw));
+        const cv::Mat ids = readInstanceImage(
+            instanceImagePath(data_, scan, im.pano, im.camera, im.yaw), depth.size());
+        CameraView cam{im.intrinsics, im.camToWorld};
+        cam.intrinsics.width = depth.cols;
+        cam.intrinsics.height = depth.rows;
+        for (int v = 3; v < depth.rows; v += 17)
+            for (int u = 5; u < depth.cols; u += 19) {
+                const float d = depth.at<float>(v, u);
+                const uint16_t id = ids.at<uint16_t>(v, u);
+                if (d <= 0 || id == 0) continue;
+                ASSERT_LE(id, house.objects.size());
+                const Eigen::Vector3d p = unproject(cam, u + 0.5, v + 0.5, d);
+                ++checked;
+                inside += insideBox(house.objects[id - 1], p, 0.02);
+            }
+    }
+    ASSERT_GT(checked, 500u);
+    EXPECT_GT(double(inside) / double(checked), 0.98) << inside << " of " << checked;
+}
+
+TEST_F(TinyWorld, FeatureCloudsAreCompleteAndAnswerTextQueries) {
+    const DataFolder folder = openDataFolder(data_);
+    for (const std::string& scan : folder.scans) {
+        const StoredFeatureCloud dino(featureDir(data_, scan, "synth-dino"));
+        const StoredFeatureCloud clip(featureDir(data_, scan, "synth-clip"));
+        EXPECT_EQ(dino.dim(), 768);
+        EXPECT_EQ(clip.dim(), 512);
+        EXPECT_EQ(dino.meta().gridRows, 8);
+        const size_t vps = readConnectivity(connectivityPath(data_, scan)).size();
+        EXPECT_EQ(dino.meta().viewpoints.size(), vps);
+        EXPECT_GT(dino.size(), vps * 18 * 64 * 9 / 10);  // few cells lack depth indoors
+        EXPECT_LE(dino.size(), vps * 18 * 64);
+    }
+    // The best match for a bed's text embedding is on a bed.
+    const std::string scan = folder.scans[0];
+    const House house = readHouseFile(houseFilePath(data_, scan));
+    const StoredFeatureCloud dino(featureDir(data_, scan, "synth-dino"));
+    const auto encoder = createWorldEncoder("synth-dino", 8);
+    int bestTarget = -1;
+    for (size_t c = 0; c < house.categories.size(); ++c)
+        if (house.categories[c].name == "bed") bestTarget = int(c);
+    ASSERT_GE(bestTarget, 0) << "tiny building 0 has no bed";
+    const Eigen::VectorXf text = encoder->encodeText("bed");
+    std::vector<float> e(768);
+    float best = -2;
+    size_t bestPoint = 0;
+    for (size_t i = 0; i < dino.size(); ++i) {
+        dino.embedding(i, e.data());
+        const float s = Eigen::Map<const Eigen::VectorXf>(e.data(), 768).dot(text);
+        if (s > best) best = s, bestPoint = i;
+    }
+    const auto pos = dino.positions();
+    const Eigen::Vector3d p(pos[3 * bestPoint], pos[3 * bestPoint + 1], pos[3 * bestPoint + 2]);
+    bool onBed = false;
+    for (const HouseObject& o : house.objects)
+        if (o.category == bestTarget) onBed |= insideBox(o, p, 0.3);
+    EXPECT_TRUE(onBed) << "best similarity " << best << " at " << p.transpose();
+    EXPECT_GT(best, 0.5f);
+}
+
+TEST_F(TinyWorld, ExtractReportsABrokenDepthImageByName) {
+    TempDir copy("pipeline_broken");
+    fs::copy(data_, copy.path / "data", fs::copy_options::recursive);
+    const fs::path root = copy.path / "data";
+    const DataFolder folder = openDataFolder(root);
+    const CameraConf conf = readCameraConf(cameraConfPath(root, folder.scans[0]));
+    const ConfImage& im = conf.images[3];
+    const fs::path depth = depthImagePath(root, folder.scans[0], im.pano, im.camera, im.yaw);
+    fs::resize_file(depth, fs::file_size(depth) / 2);
+    const CliResult r = runCli("extract --force --data " + quoted(root), copy.path);
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find(depth.filename().string()), std::string::npos) << r.err;
+    // The previous, complete clouds were not replaced by a partial one.
+    EXPECT_NO_THROW(StoredFeatureCloud(featureDir(root, folder.scans[0], "synth-dino")));
+}
+
+TEST(Generate, SameSeedSameWorldOtherSeedOther) {
+    TempDir dir("generate_seed");
+    for (const char* name : {"a", "b", "c"}) {
+        const std::string seed = std::string(name) == "c" ? "8" : "7";
+        const CliResult r = runCli("generate --preset tiny --no-images --seed " + seed + " --out " +
+                                       quoted(dir.path / name),
+                                   dir.path);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    const auto scansA = readScanList(dir.path / "a" / "scans.txt");
+    EXPECT_EQ(scansA, readScanList(dir.path / "b" / "scans.txt"));
+    EXPECT_NE(scansA, readScanList(dir.path / "c" / "scans.txt"));
+    for (const std::string& scan : scansA) {
+        EXPECT_EQ(slurpFile(connectivityPath(dir.path / "a", scan)),
+                  slurpFile(connectivityPath(dir.path / "b", scan)));
+        EXPECT_EQ(slurpFile(houseFilePath(dir.path / "a", scan)),
+                  slurpFile(houseFilePath(dir.path / "b", scan)));
+    }
+}
+
+TEST(Generate, UnknownPresetListsTheKnownOnes) {
+    TempDir dir("generate_bad");
+    const CliResult r = runCli("generate --preset huge --out " + quoted(dir.path / "x"), dir.path);
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("tiny"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("paper"), std::string::npos) << r.err;
+}

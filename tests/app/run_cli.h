@@ -1,0 +1,52 @@
+#pragma once
+// Helpers for tests that run the `proreff` binary: a fresh temporary folder and a command runner.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace proreff::test {
+
+/// A fresh folder under the system temp dir, removed on destruction.
+struct TempDir {
+    std::filesystem::path path;
+    explicit TempDir(const std::string& tag) {
+        std::random_device rd;
+        path = std::filesystem::temp_directory_path() /
+               ("proreff_" + tag + "_" + std::to_string(rd()) + std::to_string(rd()));
+        std::filesystem::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+};
+
+struct CliResult {
+    int exitCode = -1;
+    std::string out, err;
+};
+
+inline std::string slurpFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+/// Runs `proreff ARGS` with stdout/stderr captured into files of `scratch`.
+inline CliResult runCli(const std::string& args, const std::filesystem::path& scratch) {
+    const auto out = scratch / "cli_stdout.txt", err = scratch / "cli_stderr.txt";
+    const std::string command = quoted(PROREFF_BINARY) + " " + args + " > " + quoted(out) +
+                                " 2> " + quoted(err) + " < /dev/null";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurpFile(out), slurpFile(err)};
+}
+
+}  // namespace proreff::test
