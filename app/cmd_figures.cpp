@@ -1,0 +1,242 @@
+// proreff figures: renders the figures headlessly (OSMesa): a building overview per floor, the
+// feature cloud coloured by a PCA of its embeddings, and a text-query similarity heatmap.
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/errors.h"
+#include "core/features/feature_store.h"
+#include "core/features/pca.h"
+#include "core/features/similarity.h"
+#include "core/io/file_bytes.h"
+#include "core/matterport/house_file.h"
+#include "core/matterport/images.h"
+#include "core/synthhouse/generate_building.h"
+#include "core/synthhouse/presets.h"
+#include "core/synthhouse/synth_encoders.h"
+#include "core/viz/colormap.h"
+#include "core/viz/image_ops.h"
+#include "core/world/connectivity.h"
+#include "core/world/data_folder.h"
+#include "core/world/floors.h"
+#include "renderer/figure_scenes.h"
+#include "renderer/gl_context.h"
+
+namespace proreff::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FiguresOptions {
+    fs::path data, out = "screenshots";
+    std::string scan, query = "kettle", encoder = "synth-dino";
+    int width = 1280, height = 800;
+};
+
+/// The SynthHouse mesh of a scan, regenerated from the seed in DATA/synthhouse.json; empty for
+/// other data (the overview then shows the annotated object boxes).
+TriangleMesh buildingMesh(const fs::path& data, const std::string& scan, const House& house) {
+    const fs::path meta = data / "synthhouse.json";
+    if (fs::exists(meta)) {
+        const auto j = nlohmann::json::parse(readFileBytes(meta));
+        for (const BuildingPlan& plan : presetPlan(j.at("preset"), j.at("seed").get<uint64_t>()))
+            if (synthScanName(plan.seed) == scan) return generateBuilding(plan.spec, plan.seed).mesh;
+    }
+    TriangleMesh boxes;
+    for (size_t i = 0; i < house.objects.size(); ++i) {
+        const HouseObject& o = house.objects[i];
+        const float yaw = float(std::atan2(o.axis0.y(), o.axis0.x()));
+        boxes.addBox(o.center.cast<float>(), o.radii.cast<float>(), yaw, {0.7f, 0.7f, 0.72f},
+                     uint32_t(i + 1));
+    }
+    return boxes;
+}
+
+int objectLevel(const House& house, const HouseObject& o) {
+    return o.region >= 0 ? house.regions[size_t(o.region)].level : -1;
+}
+
+std::string categoryOf(const House& house, const HouseObject& o) {
+    return o.category >= 0 ? house.categories[size_t(o.category)].name : "";
+}
+
+cv::Mat overviewFigure(const TriangleMesh& mesh, const House& house,
+                       const std::vector<Viewpoint>& viewpoints, const std::vector<int>& floors,
+                       const std::string& scan) {
+    std::vector<cv::Mat> panels;
+    for (size_t f = 0; f < house.levels.size(); ++f) {
+        const HouseLevel& level = house.levels[f];
+        TriangleMesh floorMesh;
+        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+            const uint32_t id = mesh.instances[mesh.indices[3 * t]];
+            if (id == 0 || id > house.objects.size()) continue;
+            const HouseObject& o = house.objects[id - 1];
+            if (objectLevel(house, o) != level.index || categoryOf(house, o) == "ceiling") continue;
+            for (int c = 0; c < 3; ++c) {
+                const uint32_t v = mesh.indices[3 * t + c];
+                floorMesh.indices.push_back(uint32_t(floorMesh.positions.size()));
+                floorMesh.positions.push_back(mesh.positions[v]);
+                floorMesh.normals.push_back(mesh.normals[v]);
+                floorMesh.colors.push_back(mesh.colors[v]);
+                floorMesh.instances.push_back(id);
+            }
+        }
+        const float top = float(level.boxMax.z()) + 0.5f;
+        std::vector<LineSegment> edges;
+        std::vector<Marker> markers;
+        int count = 0;
+        for (size_t a = 0; a < viewpoints.size(); ++a) {
+            if (floors[a] != int(f) || !viewpoints[a].included) continue;
+            ++count;
+            Eigen::Vector3f pa = viewpoints[a].position().cast<float>();
+            pa.z() = top;
+            markers.push_back({pa, {0.1f, 0.3f, 0.9f}, 9.f, MarkerShape::Sphere});
+            for (size_t b = a + 1; b < viewpoints.size(); ++b) {
+                if (!viewpoints[a].unobstructed[b] || floors[b] != int(f)) continue;
+                Eigen::Vector3f pb = viewpoints[b].position().cast<float>();
+                pb.z() = top;
+                edges.push_back({pa, pb, {0.2f, 0.45f, 1.f}});
+            }
+        }
+        cv::Mat plan = renderFloorPlan(floorMesh, edges, markers, level.boxMin.cast<float>(),
+                                       level.boxMax.cast<float>());
+        panels.push_back(withTitle(plan, fmt::format("{} floor {}: {} viewpoints", scan, f, count)));
+    }
+    return sideBySide(panels, 8);
+}
+
+struct FloorCloud {
+    std::vector<size_t> index;  ///< into the stored cloud
+    std::vector<Eigen::Vector3f> positions;
+    std::vector<uint16_t> embeddings;
+    Eigen::Vector3f lo, hi;
+};
+
+/// The points of the lowest floor below ceiling height (so the view from above is open).
+FloorCloud lowestFloorPoints(const StoredFeatureCloud& cloud, const House& house) {
+    double floorZ = 0, ceilingZ = 2.1;
+    if (!house.levels.empty()) {
+        auto lowest = std::min_element(house.levels.begin(), house.levels.end(),
+                                       [](auto& a, auto& b) { return a.boxMin.z() < b.boxMin.z(); });
+        floorZ = lowest->boxMin.z();
+        ceilingZ = floorZ + 2.1;
+    }
+    FloorCloud out;
+    out.lo = Eigen::Vector3f::Constant(1e9f);
+    out.hi = -out.lo;
+    const auto pos = cloud.positions();
+    const auto emb = cloud.embeddings();
+    const auto dim = size_t(cloud.dim());
+    for (size_t i = 0; i < cloud.size(); ++i) {
+        const Eigen::Vector3f p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+        if (p.z() < floorZ - 0.3 || p.z() > ceilingZ) continue;
+        out.index.push_back(i);
+        out.positions.push_back(p);
+        out.embeddings.insert(out.embeddings.end(), emb.begin() + long(i * dim),
+                              emb.begin() + long((i + 1) * dim));
+        out.lo = out.lo.cwiseMin(p);
+        out.hi = out.hi.cwiseMax(p);
+    }
+    if (out.index.empty()) throw DataError(cloud.meta().encoder, "no points on the lowest floor");
+    return out;
+}
+
+OrbitCamera overviewCamera(const FloorCloud& c) {
+    OrbitCamera cam;
+    cam.frame(c.lo, c.hi);
+    cam.yaw = -1.1f;
+    cam.pitch = 1.0f;
+    cam.distance *= 0.85f;
+    return cam;
+}
+
+/// Crosses at every instance of `category` on the floor, to check the heatmap against the truth.
+std::vector<LineSegment> crossesAt(const House& house, const std::string& category) {
+    std::vector<LineSegment> out;
+    for (const HouseObject& o : house.objects) {
+        if (categoryOf(house, o) != category) continue;
+        const Eigen::Vector3f c = o.center.cast<float>() + Eigen::Vector3f(0, 0, float(o.radii.z()) + 0.05f);
+        const float s = 0.25f;
+        out.push_back({c - Eigen::Vector3f(s, 0, 0), c + Eigen::Vector3f(s, 0, 0), {1, 0, 0}});
+        out.push_back({c - Eigen::Vector3f(0, s, 0), c + Eigen::Vector3f(0, s, 0), {1, 0, 0}});
+        out.push_back({c, c + Eigen::Vector3f(0, 0, 2 * s), {1, 0, 0}});
+    }
+    return out;
+}
+
+void run(const FiguresOptions& o) {
+    const DataFolder folder = openDataFolder(o.data);
+    const std::string scan = o.scan.empty() ? folder.scans.front() : o.scan;
+    const House house = readHouseFile(houseFilePath(o.data, scan));
+    const std::vector<Viewpoint> viewpoints = readConnectivity(connectivityPath(o.data, scan));
+    const std::vector<int> floors = floorsFromHouse(viewpoints, house);
+    auto context = createContext("osmesa", 16, 16);
+    fs::create_directories(o.out);
+    std::vector<fs::path> written;
+
+    const fs::path overview = o.out / "building_overview.png";
+    writePng(overview.string(),
+             overviewFigure(buildingMesh(o.data, scan, house), house, viewpoints, floors, scan));
+    written.push_back(overview);
+
+    const fs::path featureFolder = featureDir(o.data, scan, o.encoder);
+    if (fs::exists(featureFolder / "meta.json")) {
+        const StoredFeatureCloud cloud(featureFolder);
+        const FloorCloud fc = lowestFloorPoints(cloud, house);
+        const OrbitCamera cam = overviewCamera(fc);
+        CloudStyle pca;
+        pca.colors = pcaColorsHalf(fitPcaHalf(fc.embeddings.data(), fc.index.size(), cloud.dim()),
+                                   fc.embeddings.data(), fc.index.size(), cloud.dim());
+        const fs::path pcaPath = o.out / "feature_pca.png";
+        writePng(pcaPath.string(),
+                 withTitle(renderCloud(fc.positions, pca, cam, o.width, o.height),
+                           fmt::format("{} {}: {} points coloured by a 3-component PCA", scan,
+                                       cloud.meta().encoder, fc.index.size())));
+        written.push_back(pcaPath);
+
+        const auto encoder = createWorldEncoder(o.encoder, cloud.meta().gridRows);
+        CloudStyle heat;
+        heat.scalars = cosineToQueryHalf(fc.embeddings.data(), fc.index.size(),
+                                         encoder->encodeText(o.query));
+        heat.lo = 0.f;
+        heat.hi = 0.7f;
+        cv::Mat image = renderCloud(fc.positions, heat, cam, o.width, o.height,
+                                    crossesAt(house, o.query));
+        cv::Mat framed(image.rows, image.cols + 110, CV_8UC3, cv::Scalar(255, 255, 255));
+        image.copyTo(framed(cv::Rect(0, 0, image.cols, image.rows)));
+        drawColorBar(framed, cv::Rect(image.cols + 12, 40, 24, image.rows - 80), heat.colormap,
+                     heat.lo, heat.hi, 8);
+        const float best = *std::max_element(heat.scalars.begin(), heat.scalars.end());
+        const fs::path heatPath = o.out / fmt::format("similarity_{}.png", o.query);
+        writePng(heatPath.string(),
+                 withTitle(framed, fmt::format("{}: cosine similarity to \"{}\" (max {:.2f}; red "
+                                               "crosses: the annotated {}s)",
+                                               scan, o.query, best, o.query)));
+        written.push_back(heatPath);
+    } else {
+        fmt::print(stderr, "no {} feature cloud for {}: run `proreff extract` for the cloud "
+                           "figures\n", o.encoder, scan);
+    }
+    for (const auto& p : written) fmt::print("wrote {}\n", p.string());
+}
+
+void setup(CLI::App& root) {
+    auto o = std::make_shared<FiguresOptions>();
+    auto* cmd = root.add_subcommand("figures", "Render the figures headlessly (OSMesa) to PNG");
+    cmd->add_option("--data", o->data, "Data folder")->required();
+    cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+    cmd->add_option("--scan", o->scan, "Scan to show (default: the first of scans.txt)");
+    cmd->add_option("--query", o->query, "Object name for the similarity heatmap")
+        ->capture_default_str();
+    cmd->add_option("--encoder", o->encoder, "Feature cloud to show")->capture_default_str();
+    cmd->add_option("--width", o->width, "Cloud figure width")->capture_default_str();
+    cmd->add_option("--height", o->height, "Cloud figure height")->capture_default_str();
+    cmd->callback([o] { run(*o); });
+}
+
+}  // namespace
+PROREFF_VERB(figures, setup);
+}  // namespace proreff::app
