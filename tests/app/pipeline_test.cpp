@@ -16,6 +16,8 @@
 #include "core/synthhouse/synth_encoders.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
+#include <opencv2/imgcodecs.hpp>
+
 #include "run_cli.h"
 
 using namespace proreff;
@@ -199,4 +201,20 @@ TEST(Generate, UnknownPresetListsTheKnownOnes) {
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("tiny"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("paper"), std::string::npos) << r.err;
+}
+
+TEST_F(TinyWorld, FiguresRenderHeadlesslyAndAreNotBlank) {
+    const fs::path out = dir_->path / "figures";
+    const CliResult r = runCli("figures --data " + quoted(data_) + " --width 320 --height 200 --out " +
+                                   quoted(out),
+                               dir_->path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* name : {"building_overview.png", "feature_pca.png", "similarity_kettle.png"}) {
+        const cv::Mat image = cv::imread((out / name).string(), cv::IMREAD_COLOR);
+        ASSERT_FALSE(image.empty()) << name;
+        cv::Scalar mean, stddev;
+        cv::meanStdDev(image, mean, stddev);
+        EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 20.0) << name << " looks blank";
+        EXPECT_NE(r.out.find(name), std::string::npos) << "the verb says where " << name << " is";
+    }
 }
