@@ -40,6 +40,7 @@ bool upToDate(const fs::path& dir, const Encoder& encoder) {
 void run(const ExtractOptions& o) {
     const DataFolder folder = openDataFolder(o.data);
     const std::vector<std::string> scans = o.scans.empty() ? folder.scans : o.scans;
+    for (const std::string& scan : scans) requireScan(folder, scan);
     for (const std::string& spec : o.encoders) {
         const auto encoder = createWorldEncoder(spec, o.grid);
         std::vector<std::string> todo;

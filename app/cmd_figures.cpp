@@ -170,6 +170,7 @@ std::vector<LineSegment> crossesAt(const House& house, const std::string& catego
 void run(const FiguresOptions& o) {
     const DataFolder folder = openDataFolder(o.data);
     const std::string scan = o.scan.empty() ? folder.scans.front() : o.scan;
+    requireScan(folder, scan);
     const House house = readHouseFile(houseFilePath(o.data, scan));
     const std::vector<Viewpoint> viewpoints = readConnectivity(connectivityPath(o.data, scan));
     const std::vector<int> floors = floorsFromHouse(viewpoints, house);

@@ -121,4 +121,11 @@ DataFolder openDataFolder(const fs::path& root) {
     return folder;
 }
 
+void requireScan(const DataFolder& folder, const std::string& scan) {
+    if (std::find(folder.scans.begin(), folder.scans.end(), scan) != folder.scans.end()) return;
+    std::string known;
+    for (const auto& s : folder.scans) known += (known.empty() ? "" : ", ") + s;
+    throw UsageError(folder.root.string() + ": unknown scan '" + scan + "'; scans: " + known);
+}
+
 }  // namespace proreff

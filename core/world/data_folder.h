@@ -31,6 +31,9 @@ struct DataFolder {
 /// that scans.txt does not list.
 DataFolder openDataFolder(const std::filesystem::path& root);
 
+/// Throws UsageError naming the folder and listing its scans when `scan` is not one of them.
+void requireScan(const DataFolder& folder, const std::string& scan);
+
 /// Whether `root` looks like a data folder (holds scans.txt and a connectivity/ folder).
 bool isDataFolder(const std::filesystem::path& root);
 
