@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/features/feature_store.h"
+#include "core/features/instance_infos.h"
 #include "core/features/unproject.h"
 #include "core/matterport/camera_conf.h"
 #include "core/matterport/house_file.h"
@@ -18,25 +19,6 @@ namespace proreff {
 namespace fs = std::filesystem;
 
 namespace {
-
-uint64_t hashString(const std::string& s) {
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
-
-/// Instance id (object index + 1) -> what the stand-in encoders need to know.
-std::vector<InstanceInfo> instanceInfos(const House& house, const std::string& scan) {
-    std::vector<InstanceInfo> infos(house.objects.size() + 1);
-    for (size_t i = 0; i < house.objects.size(); ++i) {
-        const HouseObject& o = house.objects[i];
-        InstanceInfo& info = infos[i + 1];
-        if (o.category >= 0) info.category = house.categories[size_t(o.category)].name;
-        if (o.region >= 0) info.room = house.regions[size_t(o.region)].label;
-        info.seed = static_cast<uint32_t>(hashString(scan) ^ (0x9e3779b97f4a7c15ull * (i + 1)));
-    }
-    return infos;
-}
 
 struct ImageJob {
     const ConfImage* image;
@@ -55,7 +37,8 @@ ExtractResult extractScan(const fs::path& root, const std::string& scan, const E
     const std::vector<Viewpoint> viewpoints = readConnectivity(connectivityPath(root, scan));
     const CameraConf conf = readCameraConf(cameraConfPath(root, scan));
     std::vector<InstanceInfo> infos;
-    if (encoder.readsInstances()) infos = instanceInfos(readHouseFile(houseFilePath(root, scan)), scan);
+    if (encoder.readsInstances())
+        infos = instanceInfos(readHouseFile(houseFilePath(root, scan)), scan);
 
     FeatureMeta meta;
     meta.encoder = encoder.name();
@@ -79,7 +62,7 @@ ExtractResult extractScan(const fs::path& root, const std::string& scan, const E
                 depthImagePath(root, scan, image.pano, image.camera, image.yaw);
             const cv::Mat depth = readDepthImage(depthPath);
             EncoderInput input;
-            input.viewSeed = hashString(scan + image.pano) * 31 + uint64_t(jobs[j].camera);
+            input.viewSeed = viewSeed(scan, image.pano, jobs[j].camera);
             if (encoder.readsInstances()) {
                 input.instance = readInstanceImage(
                     instanceImagePath(root, scan, image.pano, image.camera, image.yaw),
