@@ -26,6 +26,7 @@ struct CalibrationVerbOptions {
     size_t targets = 0;
     size_t maxImages = 0;
     int threads = 0;
+    std::string rooms = "data";
     fs::path json, markdown;
 };
 
@@ -86,6 +87,15 @@ std::string perTargetMarkdown(const CalibrationRun& run) {
     return out;
 }
 
+/// Target -> the rooms of the catalogue's room prior ("*", any room, is left out).
+std::map<std::string, std::vector<std::string>> priorRooms() {
+    std::map<std::string, std::vector<std::string>> out;
+    for (const auto& [category, rooms] : synthCatalogue().categoryRoomPrior())
+        for (const auto& [room, weight] : rooms)
+            if (weight > 0 && room != "*") out[category].push_back(room);
+    return out;
+}
+
 void run(const CalibrationVerbOptions& o) {
     const auto encoder = createWorldEncoder(o.encoder, o.grid);
     CalibrationRunOptions options;
@@ -94,6 +104,7 @@ void run(const CalibrationVerbOptions& o) {
     options.maxTargets = o.targets;
     options.maxImages = o.maxImages;
     options.threads = o.threads;
+    if (o.rooms == "prior") options.targetRooms = priorRooms();
     std::unique_ptr<ProgressBar> bar;
     options.onImage = [&](size_t total) {
         if (!bar)
@@ -107,9 +118,11 @@ void run(const CalibrationVerbOptions& o) {
     if (bar) bar->finish();
 
     const std::string header = fmt::format(
-        "{} scans ({}), {} rig images, {} show a target, {} encoded; grid {}x{}\n\n",
+        "{} scans ({}), {} rig images, {} show a target, {} encoded; grid {}x{}; target rooms "
+        "from {}\n\n",
         result.scans.size(), fmt::format("{}", fmt::join(result.scans, ", ")), result.imagesRead,
-        result.imagesWithTarget, result.imagesEncoded, encoder->gridRows(), encoder->gridCols());
+        result.imagesWithTarget, result.imagesEncoded, encoder->gridRows(), encoder->gridCols(),
+        o.rooms);
     const std::string markdown = header + result.pooled.toMarkdown() +
                                  "\nPer target (row means):\n\n" + perTargetMarkdown(result);
     fmt::print("{}", markdown);
@@ -131,6 +144,7 @@ void run(const CalibrationVerbOptions& o) {
         const nlohmann::ordered_json j{{"encoder", encoder->name()},
                                        {"grid", {encoder->gridRows(), encoder->gridCols()}},
                                        {"scans", result.scans},
+                                       {"rooms", o.rooms},
                                        {"targets", result.targets},
                                        {"images_read", result.imagesRead},
                                        {"images_with_target", result.imagesWithTarget},
@@ -154,6 +168,11 @@ void setup(CLI::App& root) {
     cmd->add_option("--targets", o->targets, "At most N target categories (0 = all present)");
     cmd->add_option("--max-images", o->maxImages,
                     "Encode at most N of the images showing a target, evenly spaced (0 = all)");
+    cmd->add_option("--rooms", o->rooms,
+                    "Rooms of the 'same room type' row: data (where the target's instances stand, "
+                    "unusual placements included) | prior (the catalogue's room prior)")
+        ->check(CLI::IsMember({"data", "prior"}))
+        ->capture_default_str();
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     cmd->add_option("--json", o->json, "Write the tables as JSON");
     cmd->add_option("--markdown", o->markdown, "Write the printed tables as Markdown");

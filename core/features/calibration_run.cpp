@@ -130,8 +130,13 @@ CalibrationRun calibrateOnData(const fs::path& root, const Encoder& encoder,
     }
 
     std::vector<CalibrationAccumulator> accumulators;
-    for (const std::string& target : run.targets)
-        accumulators.emplace_back(encoder, target, options.calibration);
+    for (const std::string& target : run.targets) {
+        CalibrationOptions calibration = options.calibration;
+        for (const auto& [name, rooms] : options.targetRooms)
+            if (normalizeCategoryName(name) == target && !rooms.empty())
+                calibration.targetRooms = rooms;
+        accumulators.emplace_back(encoder, target, calibration);
+    }
 
     const size_t threads = options.threads > 0
                                ? size_t(options.threads)

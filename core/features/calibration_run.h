@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,13 @@ struct CalibrationRunOptions {
     /// At most this many images, evenly spaced over the images that show a target (in scan,
     /// .conf order). 0 (default): every such image.
     size_t maxImages = 0;
-    CalibrationOptions calibration;  ///< row thresholds (target rooms: per target, from the data)
-    int threads = 0;                 ///< 0 = all cores
+    CalibrationOptions calibration;  ///< row thresholds and the default target rooms
+    /// Per target (any spelling normalizeCategoryName accepts): the room codes of its "same room
+    /// type" row, e.g. the rooms of the catalogue's room prior. A target not in the map gets
+    /// calibration.targetRooms (by default: the rooms its instances stand in, unusual placements
+    /// included).
+    std::map<std::string, std::vector<std::string>> targetRooms;
+    int threads = 0;  ///< 0 = all cores
     /// Called after each encoded image with the number of images to encode (progress).
     std::function<void(size_t total)> onImage;
 };

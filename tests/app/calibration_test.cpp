@@ -9,6 +9,8 @@
 #include <random>
 #include <sstream>
 
+#include "core/synthhouse/catalogue.h"
+
 using namespace std::string_literals;
 namespace fs = std::filesystem;
 
@@ -112,14 +114,25 @@ TEST_F(CalibrationTest, TargetAndScanLimits) {
     const fs::path json = *dir_ / "limited.json";
     const std::string scan =
         slurp(data() / "scans.txt").substr(0, slurp(data() / "scans.txt").find('\n'));
-    const Result r = run("calibration --data " + quoted(data()) + " --json " + quoted(json) +
-                         " --targets 2 --max-images 20 --scans " + scan + " --encoder synth-clip");
+    const Result r =
+        run("calibration --data " + quoted(data()) + " --json " + quoted(json) +
+            " --targets 2 --max-images 20 --scans " + scan + " --encoder synth-clip --rooms prior");
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     const auto j = nlohmann::json::parse(slurp(json));
     EXPECT_EQ(j.at("encoder"), "synth-clip");
     EXPECT_EQ(j.at("scans"), nlohmann::json::array({scan}));
     EXPECT_EQ(j.at("targets").size(), 2u);
     EXPECT_LE(j.at("images_encoded").get<int>(), 20);
+    EXPECT_EQ(j.at("rooms"), "prior");
+    for (const auto& t : j.at("per_target")) {
+        std::vector<std::string> expected;
+        for (const auto& [category, rooms] : proreff::synthCatalogue().categoryRoomPrior())
+            if (category == t.at("target"))
+                for (const auto& [room, weight] : rooms)
+                    if (weight > 0 && room != "*") expected.push_back(room);
+        EXPECT_FALSE(expected.empty()) << t.at("target");
+        EXPECT_EQ(t.at("target_rooms").get<std::vector<std::string>>(), expected);
+    }
 
     const Result bad = run("calibration --data " + quoted(data()) + " --scans nosuchscan");
     EXPECT_EQ(bad.exitCode, 1);
