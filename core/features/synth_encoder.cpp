@@ -40,8 +40,8 @@ SynthEncoderConfig SynthEncoderConfig::dino() {
     c.typicalitySpread = 0.15f;
     c.viewJitter = 0.08f;
     c.textConcept = 0.64f;
-    c.textRoom = 0.37f;
-    c.textGap = 0.6f;
+    c.textRoom = 0.42f;
+    c.textGap = 0.57f;
     c.textNoise = 0.33f;
     return c;
 }
