@@ -267,12 +267,6 @@ Catalogue build() {
         rule("bottle", {"j", "g", "u"}, {"shelf"}, 0.4, 1, 3),
         rule("backpack", {"g"}, {"workbench", "shelf"}, 0.15),
     };
-    c.families = {
-        {"cup", "mug", "bowl", "vase"}, {"tv", "monitor", "laptop"},
-        {"kettle", "pot", "bottle"},    {"pillow", "towel", "teddy bear"},
-        {"sink", "toilet", "bathtub"},  {"book", "remote", "keyboard"},
-        {"shoe", "backpack"},           {"lamp", "plant"},
-    };
     return c;
 }
 
@@ -282,6 +276,12 @@ int Catalogue::categoryIndex(const std::string& name) const {
     for (size_t i = 0; i < categories.size(); ++i)
         if (categories[i].name == name) return static_cast<int>(i);
     throw UsageError("unknown SynthHouse category '" + name + "'");
+}
+
+const CategoryInfo* Catalogue::findCategory(const std::string& name) const {
+    for (const auto& c : categories)
+        if (c.name == name) return &c;
+    return nullptr;
 }
 
 const CategoryInfo& Catalogue::category(const std::string& name) const {

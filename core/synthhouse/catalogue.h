@@ -63,20 +63,19 @@ struct ObjectRule {
     Eigen::Vector3d scale{1, 1, 1};  ///< multiplies the category's size (a floor plant is bigger)
 };
 
-/// Groups of categories that look alike (the encoders give them similar embeddings).
-using LookAlikeFamily = std::vector<std::string>;
 
 struct Catalogue {
     std::vector<RoomType> rooms;
     std::vector<CategoryInfo> categories;
     std::vector<ObjectRule> rules;
-    std::vector<LookAlikeFamily> families;
     /// Chance per floor and small target category of one instance in an unusual room.
     double unusualChance = 0.2;
 
     /// Index of a category by name; throws UsageError naming it when unknown.
     int categoryIndex(const std::string& name) const;
     const CategoryInfo& category(const std::string& name) const;
+    /// The category of that name, or nullptr.
+    const CategoryInfo* findCategory(const std::string& name) const;
     /// Room type by code; throws UsageError when unknown.
     const RoomType& room(const std::string& code) const;
     /// Names of the target categories, catalogue order.

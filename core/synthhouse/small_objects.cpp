@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/features/look_alikes.h"
 #include "core/synthhouse/catalogue.h"
 #include "core/synthhouse/furnishing.h"
 #include "core/synthhouse/object_shapes.h"
@@ -171,25 +172,27 @@ std::vector<int> objectsIn(const Scene& s, int room, const std::string& category
     return out;
 }
 
-/// With some chance a tableware look-alike (the catalogue's first family: cup, mug, bowl, vase)
-/// joins `category` on the same support.
+/// With some chance a drinkware look-alike of `category` (its family in the encoders' table,
+/// core/features/look_alikes.h: cup / mug / bowl / vase) joins it on the same support. Other
+/// families are placed by their own rules only.
 void addLookAlike(Placer& placer, const std::string& category, int support, Rng& rng) {
     const Catalogue& cat = synthCatalogue();
-    for (const auto& family : {cat.families.front()}) {
-        if (std::find(family.begin(), family.end(), category) == family.end()) continue;
-        if (!rng.chance(kLookAlikeChance)) return;
-        std::vector<std::string> others;
-        for (const auto& name : family) {
-            const CategoryInfo& c = cat.category(name);
-            if (name != category && c.homeRooms.empty() && c.size.maxCoeff() < 0.8)
-                others.push_back(name);
-        }
-        if (others.empty()) return;
-        placer.onSupport(
-            others[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(others.size()) - 1))],
-            support, nullptr, -1);
-        return;
+    const std::string& familyName = lookAlikeFamilyOf(category);
+    if (familyName != "drinkware") return;
+    const auto& families = lookAlikeFamilies();
+    const auto family = std::find_if(families.begin(), families.end(),
+                                     [&](const LookAlikeFamily& f) { return f.name == familyName; });
+    if (!rng.chance(kLookAlikeChance)) return;
+    std::vector<std::string> others;
+    for (const auto& name : family->members) {
+        const CategoryInfo* c = cat.findCategory(name);
+        if (c && name != category && c->homeRooms.empty() && c->size.maxCoeff() < 0.8)
+            others.push_back(name);
     }
+    if (others.empty()) return;
+    placer.onSupport(
+        others[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(others.size()) - 1))],
+        support, nullptr, -1);
 }
 
 void applyRule(Scene& s, Placer& placer, const ObjectRule& rule, int room, Rng& rng) {

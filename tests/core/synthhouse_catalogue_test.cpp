@@ -59,8 +59,9 @@ TEST(SynthCatalogue, RulesNameKnownCategoriesRoomsAndSupports) {
         EXPECT_LT(r.probability, 1.0) << r.category << ": rules hold often, not always";
         EXPECT_LE(r.minCount, r.maxCount);
     }
-    for (const auto& family : c.families)
-        for (const auto& name : family) EXPECT_NO_THROW(c.category(name)) << name;
+    // Look-alike families (the encoders' table) that the world places together exist here.
+    EXPECT_TRUE(c.findCategory("cup") && c.findCategory("mug") && c.findCategory("vase"));
+    EXPECT_EQ(c.findCategory("unicorn"), nullptr);
     EXPECT_THROW(c.category("unicorn"), UsageError);
     EXPECT_THROW(c.room("?"), UsageError);
 }
