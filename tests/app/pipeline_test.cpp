@@ -9,11 +9,13 @@
 #include "core/features/feature_store.h"
 #include "core/geometry/camera.h"
 #include "core/matterport/camera_conf.h"
+#include "core/matterport/goal_viewpoints.h"
 #include "core/matterport/house_file.h"
 #include "core/matterport/images.h"
 #include "core/synthhouse/generate_building.h"
 #include "core/synthhouse/presets.h"
 #include "core/synthhouse/synth_encoders.h"
+#include "core/synthhouse/visibility.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
 #include <opencv2/imgcodecs.hpp>
@@ -217,4 +219,54 @@ TEST_F(TinyWorld, FiguresRenderHeadlesslyAndAreNotBlank) {
         EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 20.0) << name << " looks blank";
         EXPECT_NE(r.out.find(name), std::string::npos) << "the verb says where " << name << " is";
     }
+}
+
+TEST_F(TinyWorld, GoalViewpointsFromImagesAgreeWithTheGeneratorsLineOfSight) {
+    const auto plans = presetPlan("tiny", 5);
+    size_t agree = 0, generatorGoals = 0, imageGoals = 0, targets = 0;
+    for (const BuildingPlan& plan : plans) {
+        const SynthBuilding b = generateBuilding(plan.spec, plan.seed);
+        const auto goals =
+            goalViewpoints(data_, b.scan, readConnectivity(connectivityPath(data_, b.scan)),
+                           readHouseFile(houseFilePath(data_, b.scan)));
+        ASSERT_EQ(goals.size(), b.house.objects.size());
+        for (size_t o = 0; o < goals.size(); ++o) {
+            if (!b.objectInfo[o].target) continue;
+            ++targets;
+            const auto truth = visibleFromViewpoints(b, int(o), 2.5);
+            generatorGoals += truth.size();
+            imageGoals += goals[o].size();
+            for (int v : truth) agree += std::binary_search(goals[o].begin(), goals[o].end(), v);
+        }
+    }
+    ASSERT_GT(targets, 20u);
+    // The images see what the generator's centre ray sees (and more: a part of an object can be
+    // visible when its centre is hidden).
+    EXPECT_GT(double(agree) / double(generatorGoals), 0.8) << agree << " of " << generatorGoals;
+    EXPECT_GE(imageGoals, agree);
+    EXPECT_LT(double(imageGoals), 3.0 * double(generatorGoals));
+}
+
+TEST(GoalViewpoints, WithoutInstanceImagesTheDistanceRuleOnTheObjectsFloorApplies) {
+    House house;
+    house.levels = {{0, "", {}, {-10, -10, 0}, {10, 10, 2.5}}, {1, "", {}, {-10, -10, 3}, {10, 10, 5.5}}};
+    house.regions = {{0, 0, "k", {}, {}, {}, 2.5}, {1, 1, "b", {}, {}, {}, 2.5}};
+    HouseObject kettle;
+    kettle.index = 0;
+    kettle.region = 0;
+    kettle.center = {1, 0, 0.9};
+    house.objects = {kettle};
+    auto vp = [](double x, double z) {
+        Viewpoint v;
+        v.pose.block<3, 1>(0, 3) = Eigen::Vector3d(x, 0, z + 1.5);
+        v.height = 1.5;
+        return v;
+    };
+    const std::vector<Viewpoint> viewpoints = {vp(0, 0), vp(4, 0), vp(1, 3), vp(1.5, 0), vp(7, 0)};
+    TempDir dir("goals_real");
+    GoalOptions options;
+    options.maxDistance = 5.0;  // the one upstairs is 3.6 m away, but on another floor
+    const auto goals = goalViewpoints(dir.path, "scan", viewpoints, house, options);
+    ASSERT_EQ(goals.size(), 1u);
+    EXPECT_EQ(goals[0], (std::vector<int>{0, 1, 3}));
 }

@@ -1,0 +1,81 @@
+#include "core/matterport/goal_viewpoints.h"
+
+#include <algorithm>
+#include <mutex>
+
+#include "core/matterport/camera_conf.h"
+#include "core/matterport/images.h"
+#include "core/util/parallel.h"
+#include "core/world/floors.h"
+
+namespace proreff {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::vector<int>> byDistance(const std::vector<Viewpoint>& viewpoints,
+                                         const House& house, double maxDistance) {
+    const std::vector<int> floors = floorsFromHouse(viewpoints, house);
+    std::vector<std::pair<double, int>> levelZ;  // level index -> floor order, as floorsFromHouse
+    for (const HouseLevel& l : house.levels) levelZ.push_back({l.boxMin.z(), l.index});
+    std::sort(levelZ.begin(), levelZ.end());
+    std::vector<std::vector<int>> goals(house.objects.size());
+    for (size_t o = 0; o < house.objects.size(); ++o) {
+        const HouseObject& obj = house.objects[o];
+        int floor = -1;
+        if (obj.region >= 0) {
+            const int level = house.regions[size_t(obj.region)].level;
+            for (size_t k = 0; k < levelZ.size(); ++k)
+                if (levelZ[k].second == level) floor = int(k);
+        }
+        for (size_t v = 0; v < viewpoints.size(); ++v) {
+            if (!viewpoints[v].included || (floor >= 0 && floors[v] != floor)) continue;
+            if ((viewpoints[v].position() - obj.center).norm() <= maxDistance)
+                goals[o].push_back(int(v));
+        }
+    }
+    return goals;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> goalViewpoints(const fs::path& root, const std::string& scan,
+                                             const std::vector<Viewpoint>& viewpoints,
+                                             const House& house, const GoalOptions& options) {
+    const fs::path instanceDir = root / scan / "synth_instance_images";
+    if (!fs::is_directory(instanceDir)) return byDistance(viewpoints, house, options.maxDistance);
+
+    const CameraConf conf = readCameraConf(cameraConfPath(root, scan));
+    std::vector<std::vector<int>> goals(house.objects.size());
+    std::mutex mutex;
+    parallelFor(viewpoints.size(), [&](size_t v) {
+        if (!viewpoints[v].included) return;
+        std::vector<int> pixels(house.objects.size() + 1, 0);  // best image per object
+        int threshold = 1;  // minPixelShare of one image, in pixels
+        for (const ConfImage* image : conf.imagesOf(viewpoints[v].id)) {
+            const cv::Mat depth = readDepthImage(
+                depthImagePath(root, scan, image->pano, image->camera, image->yaw));
+            const cv::Mat ids = readInstanceImage(
+                instanceImagePath(root, scan, image->pano, image->camera, image->yaw),
+                depth.size());
+            std::vector<int> here(pixels.size(), 0);
+            for (int r = 0; r < ids.rows; ++r) {
+                const auto* id = ids.ptr<uint16_t>(r);
+                const auto* d = depth.ptr<float>(r);
+                for (int c = 0; c < ids.cols; ++c)
+                    if (id[c] != 0 && id[c] < here.size() && d[c] > 0 && d[c] <= options.maxDistance)
+                        ++here[id[c]];
+            }
+            threshold = std::max(1, int(options.minPixelShare * ids.rows * ids.cols + 0.5));
+            for (size_t k = 0; k < here.size(); ++k) pixels[k] = std::max(pixels[k], here[k]);
+        }
+        std::lock_guard lock(mutex);
+        for (size_t k = 1; k < pixels.size(); ++k)
+            if (pixels[k] >= threshold) goals[k - 1].push_back(int(v));
+    }, options.threads);
+    for (auto& g : goals) std::sort(g.begin(), g.end());
+    return goals;
+}
+
+}  // namespace proreff
