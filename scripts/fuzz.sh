@@ -8,7 +8,9 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DPROREFF_FUZZ=ON -DPROREFF_WITH_TORCH=OFF >/dev/null
 for src in tests/fuzz/*_fuzz.cpp; do
   name=$(basename "$src" .cpp)
-  cmake --build build-fuzz --target "$name" >/dev/null
+  if ! log=$(cmake --build build-fuzz --target "$name" 2>&1); then
+    echo "$log" | tail -20; echo "$name: build FAILED"; exit 1
+  fi
   corpus=$(mktemp -d)
   seeds=tests/fuzz/corpus/${name%_fuzz}
   [ -d "$seeds" ] && cp -r "$seeds"/. "$corpus"/

@@ -1,5 +1,6 @@
 #include "core/io/float16.h"
 
+#include <cpuid.h>
 #include <immintrin.h>
 
 #include <cstring>
@@ -79,7 +80,13 @@ __attribute__((target("avx,f16c"))) void halvesToFloatsF16c(const uint16_t* in, 
     for (; i < n; ++i) out[i] = halfToFloat(in[i]);
 }
 
-const bool hasF16c = __builtin_cpu_supports("f16c") && __builtin_cpu_supports("avx");
+bool cpuHasF16c() {
+    unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+    if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return false;
+    return (ecx & bit_F16C) && (ecx & bit_AVX) && (ecx & bit_OSXSAVE);
+}
+
+const bool hasF16c = cpuHasF16c();
 
 }  // namespace
 
