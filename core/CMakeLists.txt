@@ -20,6 +20,11 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/field/field_kernel.cpp P
                             "-O3;-march=native;${OpenMP_CXX_FLAGS};-Wno-maybe-uninitialized")
 target_link_libraries(proreff_core PUBLIC ${OpenMP_CXX_LIBRARIES})
 
+# Clustering's GEMM loops (assignment to centroids): -O3 -march=native under a renamed Eigen, as
+# above, without OpenMP (callers parallelise with core/util/parallel.h).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_kernel.cpp PROPERTIES
+                            COMPILE_OPTIONS "-O3;-march=native;-Wno-maybe-uninitialized")
+
 # LibTorch is confined to core/torch/ (one slow translation unit per file).
 file(GLOB TORCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/torch/*.cpp)
 if(PROREFF_WITH_TORCH AND TORCH_SOURCES)
