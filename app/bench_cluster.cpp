@@ -1,11 +1,13 @@
 // proreff bench cluster [--points 20000] [--dim 768] [--k 10] [--seed S] [--sample-cap M]
-// [--repeats R] [--f16]: two random sets of clustered unit vectors (K planted directions, each
-// point a centre plus Gaussian noise of about 45 degrees, set B's centres rotated away from A's),
-// then times summarize(A), summarize(B) and angularWasserstein(A, B). Each figure is the median
-// over the repeats (after one untimed warm-up). Prints one JSON line.
+// [--repeats R] [--threads T] [--f16]: two random sets of clustered unit vectors (K planted
+// directions, each point a centre plus Gaussian noise of about 45 degrees, set B's centres rotated
+// away from A's), then times summarize(A), summarize(B) and angularWasserstein(A, B). Each figure
+// is the median over the repeats (after one untimed warm-up). Prints one JSON line.
 #include <fmt/core.h>
 
+#include <time.h>
 #include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -27,6 +29,7 @@ struct Options {
     uint64_t seed = 1;
     size_t sampleCap = 4096;
     int repeats = 5;
+    int threads = 0;
     bool f16 = false;
 };
 
@@ -75,6 +78,14 @@ double msSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// CPU time of the whole process (all threads), in ms: with other processes sharing the cores
+/// it shows the work done, where wall time also counts the waits for a core.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -97,15 +108,17 @@ void run(const Options& o) {
     options.k = o.k;
     options.seed = o.seed;
     options.sampleCap = o.sampleCap;
+    options.threads = o.threads;
     auto summary = [&](const std::vector<float>& f, const std::vector<uint16_t>& h) {
         return o.f16 ? summarize(h.data(), o.points, o.dim, options)
                      : summarize(f.data(), o.points, o.dim, options);
     };
 
-    std::vector<double> msA, msB, msD, msTotal;
+    std::vector<double> msA, msB, msD, msTotal, cpuTotal;
     double d = 0;
     int itA = 0, itB = 0;
     for (int r = -1; r < o.repeats; ++r) {
+        const double cpu0 = processCpuMs();
         const auto t0 = std::chrono::steady_clock::now();
         const ClusterSummary sa = summary(a, ha);
         const double ta = msSince(t0);
@@ -115,6 +128,7 @@ void run(const Options& o) {
         const auto t2 = std::chrono::steady_clock::now();
         d = angularWasserstein(sa, sb);
         const double td = msSince(t2);
+        const double total = msSince(t0), cpu = processCpuMs() - cpu0;
         if (r < 0) {  // warm-up; also report the iteration counts
             itA = sphericalKMeans(a.data(), o.points, o.dim, options).iterations;
             itB = sphericalKMeans(b.data(), o.points, o.dim, options).iterations;
@@ -123,16 +137,20 @@ void run(const Options& o) {
         msA.push_back(ta);
         msB.push_back(tb);
         msD.push_back(td);
-        msTotal.push_back(msSince(t0));
+        msTotal.push_back(total);
+        cpuTotal.push_back(cpu);
     }
     fmt::print(
         "{{\"bench\":\"cluster\",\"points\":{},\"dim\":{},\"k\":{},\"dtype\":\"{}\","
         "\"sample_cap\":{},\"threads\":{},\"repeats\":{},\"summarize_a_ms\":{:.3f},"
-        "\"summarize_b_ms\":{:.3f},\"distance_ms\":{:.4f},\"total_ms\":{:.3f},"
+        "\"summarize_b_ms\":{:.3f},\"distance_ms\":{:.4f},\"total_ms\":{:.3f},\"total_cpu_ms\":{:."
+        "3f},"
         "\"iterations_a\":{},\"iterations_b\":{},\"D\":{:.6f}}}\n",
         o.points, o.dim, o.k, o.f16 ? "float16" : "float32", o.sampleCap,
-        std::max(1u, std::thread::hardware_concurrency()), o.repeats, median(msA), median(msB),
-        median(msD), median(msTotal), itA, itB, d);
+        o.threads > 0 ? static_cast<unsigned>(o.threads)
+                      : std::max(1u, std::thread::hardware_concurrency()),
+        o.repeats, median(msA), median(msB), median(msD), median(msTotal), median(cpuTotal), itA,
+        itB, d);
 }
 
 void setup(CLI::App& bench) {
@@ -148,6 +166,7 @@ void setup(CLI::App& bench) {
     cmd->add_option("--sample-cap", o->sampleCap, "K-means subsample cap (default 4096)");
     cmd->add_option("--repeats", o->repeats, "Timed repeats; medians are reported (default 5)")
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", o->threads, "Worker threads (default: hardware threads)");
     cmd->add_flag("--f16", o->f16, "Cluster float16 copies of the sets (block conversion path)");
     cmd->callback([o] { run(*o); });
 }

@@ -4,9 +4,11 @@
 //     theta(x) = arccos(<x / |x|, c_k>)                           (radians, in [0, pi])
 //     sigma_k  = sqrt( (1 / |C_k|) * sum_{x in C_k} theta(x)^2 )
 // i.e. the root mean square geodesic angle to the centroid (the spread about the centroid,
-// not about the mean angle). theta is evaluated as 2 asin(|x / |x| - c_k| / 2), which equals
-// the arccos but keeps small angles exact in float. An empty cluster has sigma 0. The mean is
-// accumulated in double.
+// not about the mean angle). An empty cluster has sigma 0; the mean is accumulated in double.
+// theta is evaluated so that small angles stay exact in float (arccos of a float dot product
+// is off by up to ~3e-4 near 0): angularSigma uses 2 asin(|x / |x| - c_k| / 2) throughout;
+// KMeansResult::angles (hence summarize) use it below 0.14 rad and arccos above (error
+// <= ~1e-5).
 #include <Eigen/Core>
 #include <cstddef>
 #include <vector>

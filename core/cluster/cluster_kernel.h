@@ -15,10 +15,11 @@ void dotsWithRows(const float* rows, size_t n, int dim, const float* vecs, int c
 
 /// Assigns each of the n rows to the centroid (k contiguous unit rows) of largest dot product;
 /// ties go to the lower index; best[i] gets the index. Optional outputs (null to skip):
-/// cosine[i] = <x, c> / |x|; angle[i] = the geodesic angle in radians between x / |x| and c,
-/// computed as 2 asin(|x / |x| - c| / 2) (accurate for small angles, unlike arccos of the dot
-/// product). Both are NaN when |x| is zero or not finite. When sums is non-null (k x dim,
-/// row-major) every row, scaled to unit length, is added to the row of its centroid.
+/// cosine[i] = <x, c> / |x|; angle[i] = the geodesic angle in radians between x / |x| and c:
+/// 2 asin(|x / |x| - c| / 2) when the cosine exceeds 0.99 (arccos of a float dot product is off
+/// by up to ~3e-4 there), arccos of the cosine otherwise (error ~1e-6 / sin(angle) <= ~1e-5). Both
+/// are NaN when |x| is zero or not finite. When sums is non-null (k x dim, row-major) every row,
+/// scaled to unit length, is added to the row of its centroid.
 void assignRows(const float* rows, size_t n, int dim, const float* centroids, int k, int* best,
                 float* cosine, float* angle, float* sums);
 

@@ -15,7 +15,7 @@
 namespace proreff {
 namespace {
 
-constexpr size_t kBlockRows = 256;   // rows per GEMM call (fits in L2 at E = 768)
+constexpr size_t kBlockRows = 256;   // rows per kernel call (float16 rows converted per block)
 constexpr size_t kChunkRows = 2048;  // rows per parallel task and per partial-sum buffer
 
 /// Float rows from a float or float16 buffer; float16 rows are converted into scratch.
@@ -125,6 +125,11 @@ class SampleStore {
     float* data_ = nullptr;
 };
 
+/// Points the k-means++ seeding draws from: min(m, max(1024, 32 K)).
+size_t seedRows(size_t m, int k) {
+    return std::min(m, std::max<size_t>(1024, size_t{32} * static_cast<size_t>(k)));
+}
+
 size_t chunkCount(size_t n) {
     return (n + kChunkRows - 1) / kChunkRows;
 }
@@ -165,13 +170,13 @@ size_t drawWeighted(const std::vector<double>& w, double total, Rng& rng) {
     return w.size() - 1;
 }
 
-/// Greedy k-means++ on the unit rows of sample (m x dim): each step draws 2 + floor(ln K)
-/// candidates with probability proportional to d and keeps the one that lowers the sum of d
-/// the most. Returns k x dim row-major centres.
+/// Greedy k-means++ on the unit rows of sample (m x dim): each step weighs the point farthest
+/// from the chosen centres and 2 + floor(ln K) points drawn with probability proportional to
+/// d, and keeps the one that lowers the sum of d the most. Returns k x dim row-major centres.
 std::vector<float> seedCentres(const float* sample, size_t m, int dim, int k, Rng& rng,
                                int threads) {
     const size_t d = static_cast<size_t>(dim);
-    const int trials = 2 + static_cast<int>(std::log(static_cast<double>(k)));
+    const int trials = 3 + static_cast<int>(std::log(static_cast<double>(k)));
     std::vector<float> centres(static_cast<size_t>(k) * d);
     std::vector<float> candidates(static_cast<size_t>(trials) * d);
     std::vector<double> dist(m, std::numeric_limits<double>::infinity());
@@ -179,11 +184,16 @@ std::vector<float> seedCentres(const float* sample, size_t m, int dim, int k, Rn
     std::vector<size_t> picks(static_cast<size_t>(trials));
     double total = 0;
     for (int j = 0; j < k; ++j) {
-        // The first centre is one uniform draw; later ones keep the best of `trials` draws.
+        // The first centre is one uniform draw; later ones the best of `trials` candidates.
         const int count = j == 0 ? 1 : trials;
         for (int t = 0; t < count; ++t) {
-            picks[t] =
-                j == 0 ? static_cast<size_t>(rng.next() % m) : drawWeighted(dist, total, rng);
+            if (j == 0)
+                picks[t] = static_cast<size_t>(rng.next() % m);
+            else if (t == 0)
+                picks[t] =
+                    static_cast<size_t>(std::max_element(dist.begin(), dist.end()) - dist.begin());
+            else
+                picks[t] = drawWeighted(dist, total, rng);
             std::copy_n(sample + picks[t] * d, d, candidates.data() + static_cast<size_t>(t) * d);
         }
         parallelFor(
@@ -322,19 +332,27 @@ KMeansResult run(const RowReader& reader, size_t n, int dim, const KMeansOptions
     const size_t bad = cluster_kernel::normalizeRows(sample, m, dim);
     if (bad < m) throwBadRow(idx[bad]);
 
+    // Seeding runs on a smaller uniform subset of the sample that stays in cache.
+    const std::vector<size_t> seedIdx = sampleIndices(m, seedRows(m, k), rng);
+    std::vector<float> seedSet(seedIdx.size() * d);
+    for (size_t i = 0; i < seedIdx.size(); ++i)
+        std::copy_n(sample + seedIdx[i] * d, d, seedSet.data() + i * d);
+
     KMeansResult r;
     r.sampled = m;
     const int runs = o.initialCentroids.size() > 0 ? 1 : o.restarts;
     std::vector<float> centroids;
     double bestInertia = 0;
     for (int run = 0; run < runs; ++run) {
-        std::vector<float> c = o.initialCentroids.size() > 0
-                                   ? givenCentres(o.initialCentroids)
-                                   : seedCentres(sample, m, dim, k, rng, o.threads);
+        std::vector<float> c =
+            o.initialCentroids.size() > 0
+                ? givenCentres(o.initialCentroids)
+                : seedCentres(seedSet.data(), seedIdx.size(), dim, k, rng, o.threads);
         const LloydOutcome out = lloyd(sample, m, dim, k, o, c);
         if (run == 0 || out.inertia < bestInertia) {
             bestInertia = out.inertia;
             centroids = std::move(c);
+            r.inertia = out.inertia;
             r.iterations = out.iterations;
             r.converged = out.converged;
         }

@@ -7,11 +7,15 @@
 //  1. Sample: when n > sampleCap, a seeded uniform subsample of max(sampleCap, K) distinct rows
 //     (in index order) is clustered; otherwise all rows are.
 //  2. Seeding, unless initial centroids are given: greedy k-means++ with the cosine distance
-//     d(x, c) = 1 - <x, c>. The first centre is a uniform sample point; for each next one
-//     2 + floor(ln K) candidates are drawn with probability proportional to d to the nearest
-//     chosen centre, and the candidate giving the lowest sum of those d is kept (for unit
-//     vectors |x - c|^2 = 2 d, so this is greedy k-means++ in the chordal metric, as in
-//     scikit-learn). When every d is 0 (duplicates) candidates are drawn uniformly.
+//     d(x, c) = 1 - <x, c>, on a seeded uniform subset of min(sample, max(1024, 32 K)) sample
+//     points (it stays in cache). The first centre is a uniform draw; for each next one the
+//     candidates are the point farthest from the chosen centres (largest d, lowest index) and
+//     2 + floor(ln K) points drawn with probability proportional to d to the nearest chosen
+//     centre, and the candidate giving the lowest sum of those d is kept. For unit vectors
+//     |x - c|^2 = 2 d, so this is scikit-learn's greedy k-means++ in the chordal metric plus
+//     the farthest point, which keeps two centres from landing in one diffuse cluster while a
+//     lone outlier still loses to a candidate inside a cluster. When every d is 0
+//     (duplicates) the draws are uniform.
 //  3. Lloyd iterations: assign each point to the centroid of largest dot product (lowest index
 //     on ties), then centroid = normalised mean of its points. A cluster left empty (or whose
 //     mean is the zero vector) is re-seeded with the point farthest (largest angle) from its
@@ -56,12 +60,14 @@ struct KMeansResult {
     Eigen::MatrixXf centroids;
     /// Cluster of each of the n input rows.
     std::vector<int> assignment;
-    /// Geodesic angle (radians) between each input row x / |x| and its centroid, computed as
-    /// 2 asin(|x / |x| - c| / 2).
+    /// Geodesic angle (radians) between each input row x / |x| and its centroid (accurate to
+    /// ~1e-5, exact near 0; see cluster_kernel.h).
     std::vector<float> angles;
     /// Number of input rows per cluster (sums to n; a cluster may be empty only when the data
     /// has fewer than K distinct directions).
     std::vector<int> sizes;
+    /// Sum over the clustered sample of 1 - <x, c> in the kept run (its objective).
+    double inertia = 0.0;
     /// Centroid updates performed (in the kept run).
     int iterations = 0;
     /// True when the stopping rule was met before maxIterations.

@@ -65,23 +65,38 @@ TEST(ClusterKMeans, RecoversPlantedClustersExactly) {
     }
 }
 
-TEST(ClusterKMeans, RestartsKeepTheBestRun) {
-    // Eight diffuse clusters: a single greedy k-means++ seeding sometimes puts two centres in
-    // one cluster and Lloyd cannot recover; the best of five runs recovers all for every seed.
+TEST(ClusterKMeans, RecoversDiffuseClustersForEverySeed) {
+    // Eight diffuse clusters: plain k-means++ draws put two centres in one cluster for some
+    // seeds; the farthest-point candidate of the seeding avoids it.
     const auto s = plantedClusters(8, 100, 40, 0.5, 1);
-    int singleFailures = 0;
     for (uint64_t seed = 0; seed < 10; ++seed) {
         KMeansOptions o;
         o.k = 8;
         o.seed = seed;
-        singleFailures +=
-            !samePartition(sphericalKMeans(s.rows.data(), s.n(), s.dim, o).assignment, s.label);
-        o.restarts = 5;
         EXPECT_TRUE(
             samePartition(sphericalKMeans(s.rows.data(), s.n(), s.dim, o).assignment, s.label))
             << "seed " << seed;
     }
-    EXPECT_GT(singleFailures, 0);  // the data is hard enough to need restarts
+}
+
+TEST(ClusterKMeans, RestartsKeepTheLowestObjective) {
+    // Uniform directions: many local optima. The first of several runs is the single run.
+    const auto s = plantedClusters(1, 1500, 12, 50.0, 6);
+    int improved = 0;
+    for (uint64_t seed = 0; seed < 8; ++seed) {
+        KMeansOptions o;
+        o.k = 6;
+        o.seed = seed;
+        const KMeansResult one = sphericalKMeans(s.rows.data(), s.n(), s.dim, o);
+        o.restarts = 4;
+        const KMeansResult best = sphericalKMeans(s.rows.data(), s.n(), s.dim, o);
+        EXPECT_LE(best.inertia, one.inertia) << seed;
+        improved += best.inertia < one.inertia;
+        double sum = 0;  // inertia is the objective over the (whole) sample
+        for (float a : best.angles) sum += 1.0 - std::cos(static_cast<double>(a));
+        EXPECT_NEAR(best.inertia, sum, 1e-3 * sum);
+    }
+    EXPECT_GT(improved, 0);
 }
 
 TEST(ClusterKMeans, SubsampleThenAssignAll) {
