@@ -18,12 +18,6 @@ struct Options {
     int width = 320, height = 256;
 };
 
-double cpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 void run(const Options& o) {
     const std::unique_ptr<Encoder> enc = createEncoder(o.encoder);
     static const char* kCategories[] = {"wall",    "floor", "kettle", "pot",   "cup",  "counter",

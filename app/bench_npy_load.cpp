@@ -36,10 +36,6 @@ struct RemoveOnExit {
 
 constexpr size_t kRowHalves = 1024;  // one row = 2 KiB
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 /// Asks the kernel to drop the file's (clean, already flushed) pages from the page cache.
 bool dropFromPageCache(const fs::path& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);

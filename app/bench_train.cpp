@@ -15,13 +15,6 @@ namespace {
 
 /// Process CPU time (user + system) in seconds: with other jobs on the machine, triplets per
 /// CPU-second x threads estimates the unloaded speed.
-double cpuSeconds() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 struct Options {
     int batch = 4096;
     int align = 1;

@@ -7,6 +7,8 @@
 #include "core/errors.h"
 #include "core/features/extract_scan.h"
 #include "core/features/feature_store.h"
+#include "core/matterport/images.h"
+#include "core/world/connectivity.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/util/progress.h"
 #include "core/world/data_folder.h"
@@ -25,13 +27,21 @@ struct ExtractOptions {
     bool force = false;
 };
 
-/// True when the scan already has a complete cloud from this encoder at this grid.
-bool upToDate(const fs::path& dir, const Encoder& encoder) {
+/// True when the scan already has a complete cloud from this encoder at this grid, over the
+/// scan's current viewpoints, newer than its camera parameters.
+bool upToDate(const fs::path& data, const std::string& scan, const std::string& spec,
+              const Encoder& encoder) {
+    const fs::path dir = featureDir(data, scan, encoder.name());
     if (!fs::exists(dir / "meta.json")) return false;
     try {
         const StoredFeatureCloud stored(dir);
-        return stored.dim() == encoder.dim() && stored.meta().gridRows == encoder.gridRows() &&
-               stored.meta().gridCols == encoder.gridCols();
+        std::vector<std::string> ids;
+        for (const Viewpoint& v : readConnectivity(connectivityPath(data, scan))) ids.push_back(v.id);
+        return stored.meta().encoder == encoder.name() && spec.rfind("torchscript:", 0) != 0 &&
+               stored.dim() == encoder.dim() && stored.meta().gridRows == encoder.gridRows() &&
+               stored.meta().gridCols == encoder.gridCols() && stored.meta().viewpoints == ids &&
+               fs::last_write_time(dir / "meta.json") >=
+                   fs::last_write_time(cameraConfPath(data, scan));
     } catch (const DataError&) {
         return false;
     }
@@ -46,7 +56,7 @@ void run(const ExtractOptions& o) {
         std::vector<std::string> todo;
         size_t images = 0;
         for (const std::string& scan : scans) {
-            if (!o.force && upToDate(featureDir(o.data, scan, encoder->name()), *encoder)) continue;
+            if (!o.force && upToDate(o.data, scan, spec, *encoder)) continue;
             todo.push_back(scan);
             images += countScanImages(o.data, scan);
         }

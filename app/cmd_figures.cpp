@@ -41,8 +41,16 @@ struct FiguresOptions {
 TriangleMesh buildingMesh(const fs::path& data, const std::string& scan, const House& house) {
     const fs::path meta = data / "synthhouse.json";
     if (fs::exists(meta)) {
-        const auto j = nlohmann::json::parse(readFileBytes(meta));
-        for (const BuildingPlan& plan : presetPlan(j.at("preset"), j.at("seed").get<uint64_t>()))
+        std::string preset;
+        uint64_t seed = 0;
+        try {
+            const auto j = nlohmann::json::parse(readFileBytes(meta));
+            preset = j.at("preset").get<std::string>();
+            seed = j.at("seed").get<uint64_t>();
+        } catch (const nlohmann::json::exception& e) {
+            throw DataError(meta.string(), std::string("malformed: ") + e.what());
+        }
+        for (const BuildingPlan& plan : presetPlan(preset, seed))
             if (synthScanName(plan.seed) == scan) return generateBuilding(plan.spec, plan.seed).mesh;
     }
     TriangleMesh boxes;
@@ -67,8 +75,9 @@ cv::Mat overviewFigure(const TriangleMesh& mesh, const House& house,
                        const std::vector<Viewpoint>& viewpoints, const std::vector<int>& floors,
                        const std::string& scan) {
     std::vector<cv::Mat> panels;
-    for (size_t f = 0; f < house.levels.size(); ++f) {
-        const HouseLevel& level = house.levels[f];
+    const std::vector<int> order = levelOrder(house);  // floors[] counts levels from the lowest
+    for (size_t f = 0; f < order.size(); ++f) {
+        const HouseLevel& level = house.levels[size_t(order[f])];
         TriangleMesh floorMesh;
         for (size_t t = 0; t < mesh.triangleCount(); ++t) {
             const uint32_t id = mesh.instances[mesh.indices[3 * t]];
@@ -198,7 +207,8 @@ void run(const FiguresOptions& o) {
                                        cloud.meta().encoder, fc.index.size())));
         written.push_back(pcaPath);
 
-        const auto encoder = createWorldEncoder(o.encoder, cloud.meta().gridRows);
+        const bool learned = o.encoder.rfind("torchscript:", 0) == 0;  // its grid is the model's
+        const auto encoder = createWorldEncoder(o.encoder, learned ? 0 : cloud.meta().gridRows);
         CloudStyle heat;
         heat.scalars = cosineToQueryHalf(fc.embeddings.data(), fc.index.size(),
                                          encoder->encodeText(o.query));

@@ -93,8 +93,12 @@ void setup(CLI::App& root) {
     cmd->add_option("--preset", o->preset, "tiny | default | paper")->capture_default_str();
     cmd->add_option("--out", o->out, "Output data folder")->required();
     cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")->capture_default_str();
-    cmd->add_option("--width", o->width, "Rig image width in pixels")->capture_default_str();
-    cmd->add_option("--height", o->height, "Rig image height in pixels")->capture_default_str();
+    cmd->add_option("--width", o->width, "Rig image width in pixels")
+        ->check(CLI::Range(16, 4096))
+        ->capture_default_str();
+    cmd->add_option("--height", o->height, "Rig image height in pixels")
+        ->check(CLI::Range(16, 4096))
+        ->capture_default_str();
     cmd->add_option("--backend", o->backend, "GL context: osmesa | glfw | auto")
         ->capture_default_str();
     cmd->add_flag("!--no-images", o->images, "Write only the graphs and annotations");

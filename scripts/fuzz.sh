@@ -4,8 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-120}
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DPROREFF_FUZZ=ON -DPROREFF_WITH_TORCH=OFF >/dev/null
+if ! log=$(CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DPROREFF_FUZZ=ON -DPROREFF_WITH_TORCH=OFF 2>&1); then
+  echo "$log" | tail -20; echo "fuzz: configure FAILED"; exit 1
+fi
 for src in tests/fuzz/*_fuzz.cpp; do
   name=$(basename "$src" .cpp)
   if ! log=$(cmake --build build-fuzz --target "$name" 2>&1); then

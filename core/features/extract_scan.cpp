@@ -72,7 +72,16 @@ ExtractResult extractScan(const fs::path& root, const std::string& scan, const E
                 input.rgb = readColorImage(
                     colorImagePath(root, scan, image.pano, image.camera, image.yaw));
             }
-            const PatchGrid grid = encoder.encode(input);
+            PatchGrid grid;
+            try {
+                grid = encoder.encode(input);
+            } catch (const DataError& e) {  // name the image the encoder could not read
+                const fs::path source =
+                    encoder.readsInstances()
+                        ? instanceImagePath(root, scan, image.pano, image.camera, image.yaw)
+                        : colorImagePath(root, scan, image.pano, image.camera, image.yaw);
+                throw DataError(source.string(), e.problem());
+            }
             CameraView cam{image.intrinsics, image.camToWorld};
             cam.intrinsics.width = depth.cols;
             cam.intrinsics.height = depth.rows;

@@ -70,7 +70,13 @@ void FeatureCloudWriter::finish() {
     const fs::path old = dir_.string() + ".old";
     fs::remove_all(old);
     if (fs::exists(dir_)) fs::rename(dir_, old);
-    fs::rename(staging_, dir_);
+    std::error_code ec;
+    fs::rename(staging_, dir_, ec);
+    if (ec) {
+        if (fs::exists(old)) fs::rename(old, dir_);  // keep the previous cloud
+        throw DataError(dir_.string(), "cannot move the new feature cloud into place: " +
+                                           ec.message());
+    }
     fs::remove_all(old);
     finished_ = true;
 }

@@ -1,16 +1,10 @@
 #include "core/features/instance_infos.h"
 
+#include "core/features/synth_random.h"
+
 namespace proreff {
 
-namespace {
-
-uint64_t hashString(const std::string& s) {
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
-
-}  // namespace
+using synth::hashString;
 
 std::vector<InstanceInfo> instanceInfos(const House& house, const std::string& scan) {
     std::vector<InstanceInfo> infos(house.objects.size() + 1);

@@ -37,6 +37,7 @@ std::vector<Eigen::Vector3f> pcaColorsHalf(const PcaBasis& basis, const uint16_t
                                            size_t n, int dim) {
     const int k = std::min<int>(3, int(basis.components.cols()));
     std::vector<Eigen::Vector3f> coords(n, Eigen::Vector3f::Zero());
+    if (n == 0) return coords;
     Eigen::VectorXf e(dim);
     for (size_t i = 0; i < n; ++i) {
         halvesToFloats(embeddings + i * size_t(dim), e.data(), size_t(dim));

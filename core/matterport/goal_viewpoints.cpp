@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <mutex>
 
+#include "core/errors.h"
 #include "core/matterport/camera_conf.h"
 #include "core/matterport/images.h"
 #include "core/util/parallel.h"
@@ -17,17 +18,15 @@ namespace {
 std::vector<std::vector<int>> byDistance(const std::vector<Viewpoint>& viewpoints,
                                          const House& house, double maxDistance) {
     const std::vector<int> floors = floorsFromHouse(viewpoints, house);
-    std::vector<std::pair<double, int>> levelZ;  // level index -> floor order, as floorsFromHouse
-    for (const HouseLevel& l : house.levels) levelZ.push_back({l.boxMin.z(), l.index});
-    std::sort(levelZ.begin(), levelZ.end());
+    const std::vector<int> order = levelOrder(house);  // floor k is house.levels[order[k]]
     std::vector<std::vector<int>> goals(house.objects.size());
     for (size_t o = 0; o < house.objects.size(); ++o) {
         const HouseObject& obj = house.objects[o];
         int floor = -1;
         if (obj.region >= 0) {
             const int level = house.regions[size_t(obj.region)].level;
-            for (size_t k = 0; k < levelZ.size(); ++k)
-                if (levelZ[k].second == level) floor = int(k);
+            for (size_t k = 0; k < order.size(); ++k)
+                if (house.levels[size_t(order[k])].index == level) floor = int(k);
         }
         for (size_t v = 0; v < viewpoints.size(); ++v) {
             if (!viewpoints[v].included || (floor >= 0 && floors[v] != floor)) continue;
@@ -63,9 +62,14 @@ std::vector<std::vector<int>> goalViewpoints(const fs::path& root, const std::st
             for (int r = 0; r < ids.rows; ++r) {
                 const auto* id = ids.ptr<uint16_t>(r);
                 const auto* d = depth.ptr<float>(r);
-                for (int c = 0; c < ids.cols; ++c)
-                    if (id[c] != 0 && id[c] < here.size() && d[c] > 0 && d[c] <= options.maxDistance)
-                        ++here[id[c]];
+                for (int c = 0; c < ids.cols; ++c) {
+                    if (id[c] >= here.size())
+                        throw DataError(instanceImagePath(root, scan, image->pano, image->camera,
+                                                          image->yaw).string(),
+                                        "instance id " + std::to_string(id[c]) +
+                                            " has no object in the .house file");
+                    if (id[c] != 0 && d[c] > 0 && d[c] <= options.maxDistance) ++here[id[c]];
+                }
             }
             threshold = std::max(1, int(options.minPixelShare * ids.rows * ids.cols + 0.5));
             for (size_t k = 0; k < here.size(); ++k) pixels[k] = std::max(pixels[k], here[k]);

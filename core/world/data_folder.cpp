@@ -92,6 +92,7 @@ DataFolder openDataFolder(const fs::path& root) {
     DataFolder folder;
     folder.root = root;
     folder.scans = readScanList(scanList);
+    if (folder.scans.empty()) throw DataError(scanList.string(), "lists no scans");
     for (const std::string& scan : folder.scans) {
         const fs::path graph = connectivityPath(root, scan);
         if (!fs::is_regular_file(graph, ec))

@@ -92,14 +92,22 @@ std::vector<int> inferFloors(const std::vector<Viewpoint>& viewpoints,
     return floors;
 }
 
+std::vector<int> levelOrder(const House& house) {
+    std::vector<int> order(house.levels.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = int(k);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const HouseLevel& la = house.levels[size_t(a)];
+        const HouseLevel& lb = house.levels[size_t(b)];
+        if (la.boxMin.z() != lb.boxMin.z()) return la.boxMin.z() < lb.boxMin.z();
+        return la.position.z() < lb.position.z();
+    });
+    return order;
+}
+
 std::vector<int> floorsFromHouse(const std::vector<Viewpoint>& viewpoints, const House& house) {
     if (house.levels.empty()) return inferFloors(viewpoints);
     std::vector<const HouseLevel*> levels;
-    for (const HouseLevel& level : house.levels) levels.push_back(&level);
-    std::stable_sort(levels.begin(), levels.end(), [](const HouseLevel* a, const HouseLevel* b) {
-        if (a->boxMin.z() != b->boxMin.z()) return a->boxMin.z() < b->boxMin.z();
-        return a->position.z() < b->position.z();
-    });
+    for (int k : levelOrder(house)) levels.push_back(&house.levels[size_t(k)]);
     std::vector<int> floors(viewpoints.size(), 0);
     for (size_t i = 0; i < viewpoints.size(); ++i) {
         const double z = floorHeight(viewpoints[i]);
