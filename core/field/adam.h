@@ -23,6 +23,8 @@ class Adam {
 
     std::size_t size() const { return m_.size(); }
     long stepCount() const { return step_; }
+    /// Restores the step count of a checkpoint (the next step() uses count + 1).
+    void setStepCount(long count) { step_ = count; }
     AdamOptions& options() { return options_; }
     /// First and second moment estimates (for checkpoints).
     std::vector<float>& firstMoment() { return m_; }

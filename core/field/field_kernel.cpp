@@ -69,14 +69,16 @@ void reluBackward(D&& d, const H& h) {
     d.array() *= (h.array() > 0.f).template cast<float>();
 }
 
+using AlignedFloats = std::vector<float, Eigen::aligned_allocator<float>>;
+
 struct Work {
-    std::vector<Mat> h;         // kFieldDepth activations, 256 x C
-    Mat o;                      // (E+1) x C: head output, then its gradient
-    Mat d, d2;                  // 256 x C gradients
-    Mat hg1, hg2;               // 256 x C alignment activations
-    Mat r, vr, dv, dr;          // 3 x C: rotation, rotated offsets, their gradients
-    Mat s1, s6, sgq, sgt;       // 256 x P per-point sums of pre-activation gradients
-    std::vector<float> gf, ga;  // gradient buffers of threads other than 0
+    std::vector<Mat> h;    // kFieldDepth activations, 256 x C
+    Mat o;                 // (E+1) x C: head output, then its gradient
+    Mat d, d2;             // 256 x C gradients
+    Mat hg1, hg2;          // 256 x C alignment activations
+    Mat r, vr, dv, dr;     // 3 x C: rotation, rotated offsets, their gradients
+    Mat s1, s6, sgq, sgt;  // 256 x P per-point sums of pre-activation gradients
+    AlignedFloats gf, ga;  // gradient buffers of threads other than 0
     double loss = 0;
 
     /// Sizes the chunk buffers for c columns (grows only).
@@ -97,7 +99,11 @@ struct FieldKernel::Impl {
     std::size_t fieldSize = 0, alignSize = 0;
     Mat a1, a6, g1q, g1t, qn;  // per-point precomputations
     std::vector<Work> work;
+    // Staged copies of the caller's buffers (see FieldKernel::run).
+    AlignedFloats fieldCopy, alignCopy, pointsCopy, offsetsCopy, fieldGrad, alignGrad;
 
+    double run(const float* field, const float* align, const TripletBatchView& batch,
+               float* fieldGrad, float* alignGrad, const TripletOutputView* out);
     void precompute(const float* f, const float* a, const TripletBatchView& b);
     void forwardChunk(Work& w, const float* f, const float* a, const TripletBatchView& b, int begin,
                       int c, double invT, bool grad, const TripletOutputView* out);
@@ -294,9 +300,40 @@ void FieldKernel::Impl::backwardChunk(Work& w, const float* f, const float* a, f
     }
 }
 
+namespace {
+
+const float* stage(AlignedFloats& copy, const float* src, std::size_t n) {
+    copy.assign(src, src + n);
+    return copy.data();
+}
+
+}  // namespace
+
 double FieldKernel::run(const float* field, const float* align, const TripletBatchView& batch,
                         float* fieldGrad, float* alignGrad, const TripletOutputView* out) {
+    // Eigen's vectorised loops peel by the alignment of their operands, which changes the float
+    // rounding; so that results do not depend on where the caller's buffers happen to lie (a
+    // resumed run must equal an uninterrupted one), every float input and gradient is staged in
+    // 64-byte aligned copies. Costs a copy of the parameters per call (~1 ms).
     Impl& m = *impl_;
+    TripletBatchView staged = batch;
+    staged.points =
+        stage(m.pointsCopy, batch.points, std::size_t(batch.dim) * std::size_t(batch.numPoints));
+    staged.offsets = stage(m.offsetsCopy, batch.offsets, 3 * std::size_t(batch.numTriplets));
+    const float* f = stage(m.fieldCopy, field, m.fieldSize);
+    const float* a = align ? stage(m.alignCopy, align, m.alignSize) : nullptr;
+    if (fieldGrad) m.fieldGrad.resize(m.fieldSize);
+    if (fieldGrad && align) m.alignGrad.resize(m.alignSize);
+    const double loss = m.run(f, a, staged, fieldGrad ? m.fieldGrad.data() : nullptr,
+                              fieldGrad && align ? m.alignGrad.data() : nullptr, out);
+    if (fieldGrad) std::copy(m.fieldGrad.begin(), m.fieldGrad.end(), fieldGrad);
+    if (fieldGrad && align) std::copy(m.alignGrad.begin(), m.alignGrad.end(), alignGrad);
+    return loss;
+}
+
+double FieldKernel::Impl::run(const float* field, const float* align, const TripletBatchView& batch,
+                              float* fieldGrad, float* alignGrad, const TripletOutputView* out) {
+    Impl& m = *this;
     const bool grad = fieldGrad != nullptr;
     const int T = batch.numTriplets, P = batch.numPoints, E = m.dim;
     if (grad) {

@@ -1,0 +1,201 @@
+// proreff train and proreff query on the tiny world (--grid 8): the loss falls, --resume equals
+// an uninterrupted run, divergence writes no model, query writes arrays of the right shape, and
+// bad files are named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/field/field_io.h"
+#include "core/io/npy.h"
+#include "run_cli.h"
+
+using namespace proreff;
+using namespace proreff::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+class TrainCli : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new TempDir("train");
+        data_ = dir_->path / "data";
+        const CliResult g = runCli(
+            "generate --preset tiny --seed 5 --width 160 --height 128 --out " + quoted(data_),
+            dir_->path);
+        ASSERT_EQ(g.exitCode, 0) << g.err;
+        const CliResult e = runCli(
+            "extract --data " + quoted(data_) + " --grid 8 --encoder synth-dino", dir_->path);
+        ASSERT_EQ(e.exitCode, 0) << e.err;
+    }
+    static void TearDownTestSuite() { delete dir_; }
+
+    /// `proreff train` on the tiny world with small, fast settings plus `extra` (learning rate
+    /// `lr`).
+    static CliResult train(const fs::path& out, const std::string& extra,
+                           const std::string& lr = "1e-3") {
+        return runCli("train --data " + quoted(data_) + " --out " + quoted(out) +
+                          " --points 24 --max-viewpoints 6 --seed 3 --threads 2 --lr " + lr + " " +
+                          extra,
+                      dir_->path);
+    }
+
+    static std::vector<nlohmann::json> readLog(const fs::path& model) {
+        std::vector<nlohmann::json> lines;
+        std::istringstream in(slurpFile(trainingLogPath(model)));
+        std::string line;
+        while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
+        return lines;
+    }
+
+    static TempDir* dir_;
+    static fs::path data_;
+};
+
+TempDir* TrainCli::dir_ = nullptr;
+fs::path TrainCli::data_;
+
+}  // namespace
+
+TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
+    const fs::path model = dir_->path / "two.safetensors";
+    const CliResult r = train(model, "--epochs 2");
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("epoch 2/2"), std::string::npos) << r.out;
+    const auto log = readLog(model);
+    ASSERT_EQ(log.size(), 2u);
+    for (const auto& l : log) {
+        EXPECT_TRUE(std::isfinite(l.at("val_loss").get<double>()));
+        EXPECT_TRUE(std::isfinite(l.at("val_loss_world").get<double>()));
+        EXPECT_GT(l.at("seconds").get<double>(), 0.0);
+    }
+    EXPECT_LT(log[1].at("train_loss").get<double>(), log[0].at("train_loss").get<double>());
+    EXPECT_LT(log[1].at("val_loss").get<double>(), log[0].at("val_loss").get<double>());
+    const LoadedField f = loadField(model, 768);
+    EXPECT_TRUE(f.align.has_value());
+    EXPECT_EQ(f.info.epoch, 2);
+    EXPECT_EQ(f.info.encoder, "synth-dino");
+    EXPECT_EQ(f.info.training.seed, 3u);
+    EXPECT_EQ(f.info.training.points, 24);
+    EXPECT_TRUE(f.info.training.rotate);
+    EXPECT_FALSE(f.info.training.scans.empty());
+    EXPECT_TRUE(fs::exists(optimizerStatePath(model)));
+    for (const auto& e : fs::directory_iterator(dir_->path))
+        EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST_F(TrainCli, ResumeEqualsAnUninterruptedRun) {
+    const fs::path whole = dir_->path / "whole.safetensors",
+                   parts = dir_->path / "parts.safetensors";
+    ASSERT_EQ(train(whole, "--epochs 2").exitCode, 0);
+    ASSERT_EQ(train(parts, "--epochs 1").exitCode, 0);
+    EXPECT_EQ(loadField(parts).info.epoch, 1);
+    const CliResult r = runCli("train --data " + quoted(data_) + " --out " + quoted(parts) +
+                                   " --epochs 2 --resume --threads 2",
+                               dir_->path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("resuming"), std::string::npos);
+    const LoadedField a = loadField(whole), b = loadField(parts);
+    EXPECT_EQ(b.info.epoch, 2);
+    EXPECT_EQ(b.info.step, a.info.step);
+    EXPECT_EQ(a.field.parameters(), b.field.parameters());
+    EXPECT_EQ(a.align->parameters(), b.align->parameters());
+    const auto la = readLog(whole), lb = readLog(parts);
+    ASSERT_EQ(lb.size(), 2u);
+    EXPECT_EQ(la[1].at("train_loss"), lb[1].at("train_loss"));
+
+    const CliResult again = runCli("train --data " + quoted(data_) + " --out " + quoted(parts) +
+                                       " --epochs 2 --resume --seed 9",
+                                   dir_->path);
+    EXPECT_NE(again.exitCode, 0);
+    EXPECT_NE(again.err.find("--seed"), std::string::npos) << again.err;
+    const CliResult none = runCli("train --data " + quoted(data_) + " --out " +
+                                      quoted(dir_->path / "absent.safetensors") + " --resume",
+                                  dir_->path);
+    EXPECT_NE(none.exitCode, 0);
+    EXPECT_NE(none.err.find("no checkpoint"), std::string::npos) << none.err;
+}
+
+TEST_F(TrainCli, DivergenceStopsWithoutWritingAModel) {
+    const fs::path model = dir_->path / "nan.safetensors";
+    const CliResult r = train(model, "--epochs 1", "1e30");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(model));
+    EXPECT_FALSE(fs::exists(optimizerStatePath(model)));
+}
+
+TEST_F(TrainCli, BaseModelWithoutAlignment) {
+    const fs::path model = dir_->path / "base.safetensors";
+    const CliResult r = train(model, "--epochs 1 --no-align");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const LoadedField f = loadField(model);
+    EXPECT_FALSE(f.align.has_value());
+    EXPECT_FALSE(f.info.training.rotate);  // rotation defaults to off without alignment
+}
+
+TEST_F(TrainCli, QueryWritesMuAndVariance) {
+    const fs::path model = dir_->path / "q.safetensors";
+    ASSERT_EQ(train(model, "--epochs 1 --no-align").exitCode, 0);
+    std::vector<float> q(768, 0.f);
+    q[5] = 0.6f;
+    q[300] = 0.8f;
+    writeNpy(dir_->path / "q.npy", {1, 768}, q);
+    const std::vector<float> v{0, 0, 0, 1, 0, 0, 0, 2, 0, -1, -1, 0.5f, 0.3f, 0.2f, 0.1f};
+    writeNpy(dir_->path / "v.npy", {5, 3}, v);
+    const fs::path out = dir_->path / "mu.npy";
+    const CliResult r =
+        runCli("query --model " + quoted(model) + " --query " + quoted(dir_->path / "q.npy") +
+                   " --offsets " + quoted(dir_->path / "v.npy") + " --out " + quoted(out),
+               dir_->path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const NpyArray mu = readNpy(out);
+    const NpyArray var = readNpy(dir_->path / "mu.var.npy");
+    EXPECT_EQ(mu.shape(), (std::vector<size_t>{5, 768}));
+    EXPECT_EQ(var.shape(), (std::vector<size_t>{5}));
+    const auto m = mu.values<float>();
+    const auto s = var.values<float>();
+    const LoadedField f = loadField(model);
+    Eigen::MatrixXf want;
+    Eigen::VectorXf wantVar;
+    f.field.predict(q.data(), Eigen::Map<const Eigen::Matrix3Xf>(v.data(), 3, 5), want, wantVar);
+    for (int k = 0; k < 5; ++k) {
+        double norm = 0;
+        for (int e = 0; e < 768; ++e)
+            norm += double(m[size_t(k) * 768 + e]) * m[size_t(k) * 768 + e];
+        EXPECT_NEAR(norm, 1.0, 1e-4);
+        EXPECT_GT(s[size_t(k)], 0.f);
+        EXPECT_FLOAT_EQ(s[size_t(k)], wantVar(k));
+        EXPECT_FLOAT_EQ(m[size_t(k) * 768 + 7], want(7, k));
+    }
+    writeNpy(dir_->path / "q512.npy", {512}, std::vector<float>(512, 0.04f));
+    const CliResult wrongE =
+        runCli("query --model " + quoted(model) + " --query " + quoted(dir_->path / "q512.npy") +
+                   " --offsets " + quoted(dir_->path / "v.npy") + " --out " + quoted(out),
+               dir_->path);
+    EXPECT_EQ(wrongE.exitCode, 1);
+    EXPECT_NE(wrongE.err.find("q512.npy"), std::string::npos) << wrongE.err;
+    EXPECT_NE(wrongE.err.find("768"), std::string::npos) << wrongE.err;
+}
+
+TEST_F(TrainCli, BadModelFilesAreNamed) {
+    const fs::path junk = dir_->path / "junk.safetensors";
+    std::ofstream(junk, std::ios::binary) << "this is not a model at all";
+    writeNpy(dir_->path / "v1.npy", {1, 3}, std::vector<float>{0, 0, 0});
+    writeNpy(dir_->path / "q1.npy", {768}, std::vector<float>(768, 0.03f));
+    for (const fs::path& m : {junk, dir_->path / "missing.safetensors"}) {
+        const CliResult r =
+            runCli("query --model " + quoted(m) + " --query " + quoted(dir_->path / "q1.npy") +
+                       " --offsets " + quoted(dir_->path / "v1.npy") + " --out " +
+                       quoted(dir_->path / "o.npy"),
+                   dir_->path);
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find(m.filename().string()), std::string::npos) << r.err;
+    }
+    const CliResult resume = runCli(
+        "train --data " + quoted(data_) + " --out " + quoted(junk) + " --resume", dir_->path);
+    EXPECT_EQ(resume.exitCode, 1);
+    EXPECT_NE(resume.err.find("junk.safetensors"), std::string::npos) << resume.err;
+}
