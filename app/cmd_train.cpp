@@ -272,6 +272,7 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
         "triplets/epoch, align {}, rotate {}, jitter {} m, lr {}, {} threads\n",
         cfg.encoder, trainSel.size(), t.scans.size(), valSel.size(), dim, t.points, epochTriplets,
         cfg.align ? "on" : "off", t.rotate ? "on" : "off", t.jitter, t.lr, trainer.threads());
+    std::fflush(stdout);
 
     FieldFileInfo info;
     info.encoder = trainClouds.front()->meta().encoder;
