@@ -13,18 +13,7 @@ AlignModel::AlignModel(int embeddingDim, uint32_t seed)
 }
 
 void AlignModel::initialize(uint32_t seed) {
-    std::mt19937 rng(seed);
-    for (const auto& s : specs_) {
-        float* p = params_.data() + s.offset;
-        if (s.shape.size() == 1) {
-            std::fill(p, p + s.size, 0.f);
-            continue;
-        }
-        const bool out = s.name == "layers.2.weight";
-        const float bound = out ? 1e-4f : std::sqrt(6.f / float(s.shape[1]));
-        std::uniform_real_distribution<float> u(-bound, bound);
-        for (std::size_t i = 0; i < s.size; ++i) p[i] = u(rng);
-    }
+    initializeParameters(specs_, params_, seed, "layers.2.weight", 1e-4f);
 }
 
 Eigen::Map<FieldModel::RowMatrixXf> AlignModel::tensor(const std::string& name) {

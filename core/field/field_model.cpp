@@ -30,19 +30,7 @@ FieldModel::FieldModel(int embeddingDim, uint32_t seed)
 }
 
 void FieldModel::initialize(uint32_t seed) {
-    std::mt19937 rng(seed);
-    for (const auto& s : specs_) {
-        float* p = params_.data() + s.offset;
-        if (s.shape.size() == 1) {
-            std::fill(p, p + s.size, 0.f);
-            continue;
-        }
-        const bool head = s.name == "head.weight";
-        const float bound =
-            head ? 1.f / std::sqrt(float(s.shape[1])) : std::sqrt(6.f / float(s.shape[1]));
-        std::uniform_real_distribution<float> u(-bound, bound);
-        for (std::size_t i = 0; i < s.size; ++i) p[i] = u(rng);
-    }
+    initializeParameters(specs_, params_, seed, "head.weight", 1.f / std::sqrt(float(kFieldWidth)));
 }
 
 Eigen::Map<FieldModel::RowMatrixXf> FieldModel::tensor(const std::string& name) {

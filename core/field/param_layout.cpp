@@ -1,5 +1,11 @@
 #include "core/field/param_layout.h"
 
+#include <random>
+
+#include <cmath>
+
+#include <algorithm>
+
 #include "core/errors.h"
 
 namespace proreff {
@@ -53,6 +59,22 @@ const TensorSpec& findTensor(const std::vector<TensorSpec>& specs, const std::st
         if (s.name == name) return s;
     }
     throw UsageError("no parameter tensor called '" + name + "'");
+}
+
+void initializeParameters(const std::vector<TensorSpec>& specs, std::vector<float>& params,
+                          uint32_t seed, const std::string& outputWeight, float outputBound) {
+    std::mt19937 rng(seed);
+    for (const auto& s : specs) {
+        float* p = params.data() + s.offset;
+        if (s.shape.size() == 1) {
+            std::fill(p, p + s.size, 0.f);
+            continue;
+        }
+        const float bound =
+            s.name == outputWeight ? outputBound : std::sqrt(6.f / float(s.shape[1]));
+        std::uniform_real_distribution<float> u(-bound, bound);
+        for (std::size_t i = 0; i < s.size; ++i) p[i] = u(rng);
+    }
 }
 
 }  // namespace proreff

@@ -40,6 +40,11 @@ std::vector<TensorSpec> alignTensorSpecs(int embeddingDim);
 /// Total floats of a layout.
 std::size_t totalSize(const std::vector<TensorSpec>& specs);
 
+/// Fills `params` in spec order from one std::mt19937(seed): biases zero, weights He-uniform
+/// U(+-sqrt(6 / fan_in)), except the weight named `outputWeight`, U(+-outputBound).
+void initializeParameters(const std::vector<TensorSpec>& specs, std::vector<float>& params,
+                          uint32_t seed, const std::string& outputWeight, float outputBound);
+
 /// The tensor called `name`. Throws UsageError when there is none.
 const TensorSpec& findTensor(const std::vector<TensorSpec>& specs, const std::string& name);
 
