@@ -37,5 +37,7 @@ struct BenchRegistration {
 
 }  // namespace proreff::app
 
-#define PROREFF_BENCH(name, setup) \
-    static const ::proreff::app::BenchRegistration proreffBench_##name{#name, setup}
+#define PROREFF_BENCH(name, setup)                                       \
+    static const ::proreff::app::BenchRegistration proreffBench_##name { \
+#name, setup                                                     \
+    }

@@ -8,9 +8,9 @@
 #include "core/features/extract_scan.h"
 #include "core/features/feature_store.h"
 #include "core/matterport/images.h"
-#include "core/world/connectivity.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/util/progress.h"
+#include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
 
 namespace proreff::app {
@@ -36,7 +36,8 @@ bool upToDate(const fs::path& data, const std::string& scan, const std::string& 
     try {
         const StoredFeatureCloud stored(dir);
         std::vector<std::string> ids;
-        for (const Viewpoint& v : readConnectivity(connectivityPath(data, scan))) ids.push_back(v.id);
+        for (const Viewpoint& v : readConnectivity(connectivityPath(data, scan)))
+            ids.push_back(v.id);
         return stored.meta().encoder == encoder.name() && spec.rfind("torchscript:", 0) != 0 &&
                stored.dim() == encoder.dim() && stored.meta().gridRows == encoder.gridRows() &&
                stored.meta().gridCols == encoder.gridCols() && stored.meta().viewpoints == ids &&
@@ -70,7 +71,9 @@ void run(const ExtractOptions& o) {
                         images, "images");
         size_t points = 0;
         for (const std::string& scan : todo)
-            points += extractScan(o.data, scan, *encoder, [&] { bar.advance(); }, o.threads).points;
+            points += extractScan(
+                          o.data, scan, *encoder, [&] { bar.advance(); }, o.threads)
+                          .points;
         bar.finish();
         fmt::print("{}: {} scans, {} points, {:.2f} GB of float16 embeddings\n", encoder->name(),
                    todo.size(), points, points * encoder->dim() * 2 / 1e9);

@@ -51,7 +51,8 @@ TriangleMesh buildingMesh(const fs::path& data, const std::string& scan, const H
             throw DataError(meta.string(), std::string("malformed: ") + e.what());
         }
         for (const BuildingPlan& plan : presetPlan(preset, seed))
-            if (synthScanName(plan.seed) == scan) return generateBuilding(plan.spec, plan.seed).mesh;
+            if (synthScanName(plan.seed) == scan)
+                return generateBuilding(plan.spec, plan.seed).mesh;
     }
     TriangleMesh boxes;
     for (size_t i = 0; i < house.objects.size(); ++i) {
@@ -112,7 +113,8 @@ cv::Mat overviewFigure(const TriangleMesh& mesh, const House& house,
         }
         cv::Mat plan = renderFloorPlan(floorMesh, edges, markers, level.boxMin.cast<float>(),
                                        level.boxMax.cast<float>());
-        panels.push_back(withTitle(plan, fmt::format("{} floor {}: {} viewpoints", scan, f, count)));
+        panels.push_back(
+            withTitle(plan, fmt::format("{} floor {}: {} viewpoints", scan, f, count)));
     }
     return sideBySide(panels, 8);
 }
@@ -128,8 +130,9 @@ struct FloorCloud {
 FloorCloud lowestFloorPoints(const StoredFeatureCloud& cloud, const House& house) {
     double floorZ = 0, ceilingZ = 2.1;
     if (!house.levels.empty()) {
-        auto lowest = std::min_element(house.levels.begin(), house.levels.end(),
-                                       [](auto& a, auto& b) { return a.boxMin.z() < b.boxMin.z(); });
+        auto lowest =
+            std::min_element(house.levels.begin(), house.levels.end(),
+                             [](auto& a, auto& b) { return a.boxMin.z() < b.boxMin.z(); });
         floorZ = lowest->boxMin.z();
         ceilingZ = floorZ + 2.1;
     }
@@ -167,7 +170,8 @@ std::vector<LineSegment> crossesAt(const House& house, const std::string& catego
     std::vector<LineSegment> out;
     for (const HouseObject& o : house.objects) {
         if (categoryOf(house, o) != category) continue;
-        const Eigen::Vector3f c = o.center.cast<float>() + Eigen::Vector3f(0, 0, float(o.radii.z()) + 0.05f);
+        const Eigen::Vector3f c =
+            o.center.cast<float>() + Eigen::Vector3f(0, 0, float(o.radii.z()) + 0.05f);
         const float s = 0.25f;
         out.push_back({c - Eigen::Vector3f(s, 0, 0), c + Eigen::Vector3f(s, 0, 0), {1, 0, 0}});
         out.push_back({c - Eigen::Vector3f(0, s, 0), c + Eigen::Vector3f(0, s, 0), {1, 0, 0}});
@@ -210,12 +214,12 @@ void run(const FiguresOptions& o) {
         const bool learned = o.encoder.rfind("torchscript:", 0) == 0;  // its grid is the model's
         const auto encoder = createWorldEncoder(o.encoder, learned ? 0 : cloud.meta().gridRows);
         CloudStyle heat;
-        heat.scalars = cosineToQueryHalf(fc.embeddings.data(), fc.index.size(),
-                                         encoder->encodeText(o.query));
+        heat.scalars =
+            cosineToQueryHalf(fc.embeddings.data(), fc.index.size(), encoder->encodeText(o.query));
         heat.lo = 0.f;
         heat.hi = 0.7f;
-        cv::Mat image = renderCloud(fc.positions, heat, cam, o.width, o.height,
-                                    crossesAt(house, o.query));
+        cv::Mat image =
+            renderCloud(fc.positions, heat, cam, o.width, o.height, crossesAt(house, o.query));
         cv::Mat framed(image.rows, image.cols + 110, CV_8UC3, cv::Scalar(255, 255, 255));
         image.copyTo(framed(cv::Rect(0, 0, image.cols, image.rows)));
         drawColorBar(framed, cv::Rect(image.cols + 12, 40, 24, image.rows - 80), heat.colormap,
@@ -228,8 +232,10 @@ void run(const FiguresOptions& o) {
                                                scan, o.query, best, o.query)));
         written.push_back(heatPath);
     } else {
-        fmt::print(stderr, "no {} feature cloud for {}: run `proreff extract` for the cloud "
-                           "figures\n", o.encoder, scan);
+        fmt::print(stderr,
+                   "no {} feature cloud for {}: run `proreff extract` for the cloud "
+                   "figures\n",
+                   o.encoder, scan);
     }
     for (const auto& p : written) fmt::print("wrote {}\n", p.string());
 }

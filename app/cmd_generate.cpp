@@ -75,12 +75,9 @@ void run(const GenerateOptions& o) {
                              {"objects", b.house.objects.size()}});
     }
     writeSplitLists(o.out, scans);
-    nlohmann::ordered_json meta{{"generator", "synthhouse"},
-                                {"preset", o.preset},
-                                {"seed", o.seed},
-                                {"image_size", {o.width, o.height}},
-                                {"images", o.images},
-                                {"buildings", buildings}};
+    nlohmann::ordered_json meta{
+        {"generator", "synthhouse"},         {"preset", o.preset}, {"seed", o.seed},
+        {"image_size", {o.width, o.height}}, {"images", o.images}, {"buildings", buildings}};
     writeFileAtomic(o.out / "synthhouse.json", meta.dump(1) + "\n");
     fmt::print("wrote {} buildings ({} preset, seed {}) to {}\n", plans.size(), o.preset, o.seed,
                o.out.string());
@@ -92,7 +89,8 @@ void setup(CLI::App& root) {
         "generate", "Generate SynthHouse buildings in the Matterport3D layout (+ split lists)");
     cmd->add_option("--preset", o->preset, "tiny | default | paper")->capture_default_str();
     cmd->add_option("--out", o->out, "Output data folder")->required();
-    cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")
+        ->capture_default_str();
     cmd->add_option("--width", o->width, "Rig image width in pixels")
         ->check(CLI::Range(16, 4096))
         ->capture_default_str();

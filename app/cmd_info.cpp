@@ -11,8 +11,8 @@
 #include "app/commands.h"
 #include "core/errors.h"
 #include "core/matterport/house_file.h"
-#include "core/world/connectivity.h"
 #include "core/matterport/images.h"  // houseFilePath
+#include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
 #include "core/world/floors.h"
 #include "core/world/graph_stats.h"

@@ -15,10 +15,14 @@ using VerbSetup = void (*)(CLI::App& root);
 std::vector<std::pair<std::string, VerbSetup>>& registeredVerbs();
 
 struct VerbRegistration {
-    VerbRegistration(const char* name, VerbSetup setup) { registeredVerbs().emplace_back(name, setup); }
+    VerbRegistration(const char* name, VerbSetup setup) {
+        registeredVerbs().emplace_back(name, setup);
+    }
 };
 
 }  // namespace proreff::app
 
-#define PROREFF_VERB(name, setup) \
-    static const ::proreff::app::VerbRegistration proreffVerb_##name{#name, setup}
+#define PROREFF_VERB(name, setup)                                      \
+    static const ::proreff::app::VerbRegistration proreffVerb_##name { \
+#name, setup                                                   \
+    }

@@ -20,7 +20,8 @@ std::vector<std::pair<std::string, VerbSetup>>& registeredVerbs() {
 }  // namespace proreff::app
 
 int main(int argc, char** argv) {
-    CLI::App root{"ProReFF Studio: probabilistic relative feature fields for robotic object search"};
+    CLI::App root{
+        "ProReFF Studio: probabilistic relative feature fields for robotic object search"};
     root.require_subcommand(1);
 #ifdef PROREFF_HAS_TORCH
     proreff::registerTorchScriptEncoder();

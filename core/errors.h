@@ -7,20 +7,20 @@ namespace proreff {
 
 /// Bad or missing input data. what() reads "<path>: <problem>".
 class DataError : public std::runtime_error {
-public:
+  public:
     DataError(const std::string& path, const std::string& problem)
         : std::runtime_error(path + ": " + problem), path_(path), problem_(problem) {}
     const std::string& path() const { return path_; }
     const std::string& problem() const { return problem_; }
 
-private:
+  private:
     std::string path_;
     std::string problem_;
 };
 
 /// A wrong argument from the user (unknown name, bad flag value). what() says what was expected.
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

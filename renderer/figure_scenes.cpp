@@ -20,8 +20,7 @@ cv::Mat renderFloorPlan(const TriangleMesh& mesh, const std::vector<LineSegment>
     const Eigen::Matrix4f view = lookAt({centre.x(), centre.y(), topZ}, {centre.x(), centre.y(), 0},
                                         Eigen::Vector3f::UnitY());
     const float hw = 0.5f * (hi.x() - lo.x()), hh = 0.5f * (hi.y() - lo.y());
-    const Eigen::Matrix4f proj =
-        orthographic(-hw, hw, -hh, hh, 0.01f, topZ - lo.z() + 1.f);
+    const Eigen::Matrix4f proj = orthographic(-hw, hw, -hh, hh, 0.01f, topZ - lo.z() + 1.f);
     RenderTarget target(width, height);
     target.bind();
     clearBound({1.f, 1.f, 1.f});

@@ -29,14 +29,14 @@ struct InstanceInfo {
 
 /// One image to encode. Real encoders read `rgb`; stand-ins read `instance` and `instances`.
 struct EncoderInput {
-    cv::Mat rgb;                                      ///< CV_8UC3, RGB order; may be empty
-    cv::Mat instance;                                 ///< CV_16UC1 instance ids (0 = none)
+    cv::Mat rgb;                                           ///< CV_8UC3, RGB order; may be empty
+    cv::Mat instance;                                      ///< CV_16UC1 instance ids (0 = none)
     const std::vector<InstanceInfo>* instances = nullptr;  ///< indexed by instance id
-    uint64_t viewSeed = 0;                            ///< makes per-view noise reproducible
+    uint64_t viewSeed = 0;                                 ///< makes per-view noise reproducible
 };
 
 class Encoder {
-public:
+  public:
     virtual ~Encoder() = default;
     virtual std::string name() const = 0;
     virtual int dim() const = 0;

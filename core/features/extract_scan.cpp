@@ -56,43 +56,46 @@ ExtractResult extractScan(const fs::path& root, const std::string& scan, const E
             jobs.push_back({image, int(v), image->camera * 6 + image->yaw});
         if (jobs.empty()) continue;  // a viewpoint without images (real data: excluded ones)
         std::vector<FeatureCloud> parts(jobs.size());
-        parallelFor(jobs.size(), [&](size_t j) {
-            const ConfImage& image = *jobs[j].image;
-            const fs::path depthPath =
-                depthImagePath(root, scan, image.pano, image.camera, image.yaw);
-            const cv::Mat depth = readDepthImage(depthPath);
-            EncoderInput input;
-            input.viewSeed = viewSeed(scan, image.pano, jobs[j].camera);
-            if (encoder.readsInstances()) {
-                input.instance = readInstanceImage(
-                    instanceImagePath(root, scan, image.pano, image.camera, image.yaw),
-                    depth.size());
-                input.instances = &infos;
-            } else {
-                input.rgb = readColorImage(
-                    colorImagePath(root, scan, image.pano, image.camera, image.yaw));
-            }
-            PatchGrid grid;
-            try {
-                grid = encoder.encode(input);
-            } catch (const DataError& e) {  // name the image the encoder could not read
-                const fs::path source =
-                    encoder.readsInstances()
-                        ? instanceImagePath(root, scan, image.pano, image.camera, image.yaw)
-                        : colorImagePath(root, scan, image.pano, image.camera, image.yaw);
-                throw DataError(source.string(), e.problem());
-            }
-            CameraView cam{image.intrinsics, image.camToWorld};
-            cam.intrinsics.width = depth.cols;
-            cam.intrinsics.height = depth.rows;
-            const auto points =
-                unprojectPatches(depth, cam, grid.rows, grid.cols, depthPath.string());
-            addImage(parts[j], grid, points, jobs[j].viewpoint, jobs[j].camera);
-            if (onImage) {
-                std::lock_guard lock(progressMutex);
-                onImage();
-            }
-        }, threads);
+        parallelFor(
+            jobs.size(),
+            [&](size_t j) {
+                const ConfImage& image = *jobs[j].image;
+                const fs::path depthPath =
+                    depthImagePath(root, scan, image.pano, image.camera, image.yaw);
+                const cv::Mat depth = readDepthImage(depthPath);
+                EncoderInput input;
+                input.viewSeed = viewSeed(scan, image.pano, jobs[j].camera);
+                if (encoder.readsInstances()) {
+                    input.instance = readInstanceImage(
+                        instanceImagePath(root, scan, image.pano, image.camera, image.yaw),
+                        depth.size());
+                    input.instances = &infos;
+                } else {
+                    input.rgb = readColorImage(
+                        colorImagePath(root, scan, image.pano, image.camera, image.yaw));
+                }
+                PatchGrid grid;
+                try {
+                    grid = encoder.encode(input);
+                } catch (const DataError& e) {  // name the image the encoder could not read
+                    const fs::path source =
+                        encoder.readsInstances()
+                            ? instanceImagePath(root, scan, image.pano, image.camera, image.yaw)
+                            : colorImagePath(root, scan, image.pano, image.camera, image.yaw);
+                    throw DataError(source.string(), e.problem());
+                }
+                CameraView cam{image.intrinsics, image.camToWorld};
+                cam.intrinsics.width = depth.cols;
+                cam.intrinsics.height = depth.rows;
+                const auto points =
+                    unprojectPatches(depth, cam, grid.rows, grid.cols, depthPath.string());
+                addImage(parts[j], grid, points, jobs[j].viewpoint, jobs[j].camera);
+                if (onImage) {
+                    std::lock_guard lock(progressMutex);
+                    onImage();
+                }
+            },
+            threads);
         for (const FeatureCloud& part : parts) {
             writer.append(part);
             result.points += part.size();

@@ -74,8 +74,8 @@ void FeatureCloudWriter::finish() {
     fs::rename(staging_, dir_, ec);
     if (ec) {
         if (fs::exists(old)) fs::rename(old, dir_);  // keep the previous cloud
-        throw DataError(dir_.string(), "cannot move the new feature cloud into place: " +
-                                           ec.message());
+        throw DataError(dir_.string(),
+                        "cannot move the new feature cloud into place: " + ec.message());
     }
     fs::remove_all(old);
     finished_ = true;
@@ -105,8 +105,9 @@ FeatureMeta readMeta(const fs::path& file) {
 
 StoredFeatureCloud::StoredFeatureCloud(const fs::path& dir) : dir_(dir) {
     if (!fs::exists(dir / "meta.json"))
-        throw DataError(dir.string(), "no feature cloud here (meta.json missing: run `proreff "
-                                      "extract`, or an extraction did not finish)");
+        throw DataError(dir.string(),
+                        "no feature cloud here (meta.json missing: run `proreff "
+                        "extract`, or an extraction did not finish)");
     meta_ = readMeta(dir / "meta.json");
     positions_ = readNpy(dir / "positions.npy");
     embeddings_ = readNpy(dir / "embeddings.npy");

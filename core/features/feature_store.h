@@ -34,14 +34,14 @@ std::filesystem::path featureDir(const std::filesystem::path& root, const std::s
 /// writes meta.json and swaps the staging folder into place, so `dir` always holds either the
 /// previous complete cloud or the new one. Without finish() the staging folder is removed.
 class FeatureCloudWriter {
-public:
+  public:
     FeatureCloudWriter(const std::filesystem::path& dir, FeatureMeta meta);
     ~FeatureCloudWriter();
     /// Throws DataError when the chunk's dim differs from the meta's.
     void append(const FeatureCloud& chunk);
     void finish();
 
-private:
+  private:
     std::filesystem::path dir_, staging_;
     FeatureMeta meta_;
     bool finished_ = false;
@@ -51,7 +51,7 @@ private:
 /// A stored feature cloud, memory-mapped. Throws DataError naming the file when a file is missing,
 /// has the wrong dtype or shape, or disagrees with meta.json (point count, dim, viewpoint index).
 class StoredFeatureCloud {
-public:
+  public:
     explicit StoredFeatureCloud(const std::filesystem::path& dir);
 
     const FeatureMeta& meta() const { return meta_; }
@@ -64,7 +64,7 @@ public:
     /// Embedding of point i as floats (dim values written to out).
     void embedding(size_t i, float* out) const;
 
-private:
+  private:
     std::filesystem::path dir_;
     FeatureMeta meta_;
     NpyArray positions_, embeddings_, viewpoint_, camera_;

@@ -22,11 +22,13 @@ PcaBasis fitPcaHalf(const uint16_t* embeddings, size_t n, int dim, int k, size_t
     }
     Eigen::MatrixXf x(dim, static_cast<Eigen::Index>(rows.size()));
     for (size_t c = 0; c < rows.size(); ++c)
-        halvesToFloats(embeddings + rows[c] * size_t(dim), x.col(Eigen::Index(c)).data(), size_t(dim));
+        halvesToFloats(embeddings + rows[c] * size_t(dim), x.col(Eigen::Index(c)).data(),
+                       size_t(dim));
     PcaBasis basis;
     basis.mean = x.rowwise().mean();
     x.colwise() -= basis.mean;
-    const Eigen::MatrixXf cov = (x * x.transpose()) / float(std::max<Eigen::Index>(1, x.cols() - 1));
+    const Eigen::MatrixXf cov =
+        (x * x.transpose()) / float(std::max<Eigen::Index>(1, x.cols() - 1));
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXf> eig(cov);
     basis.components = eig.eigenvectors().rightCols(k).rowwise().reverse();
     basis.variance = eig.eigenvalues().tail(k).reverse();

@@ -10,12 +10,13 @@ namespace proreff {
 
 struct TriangleMesh {
     std::vector<Eigen::Vector3f> positions;  ///< world frame, z up, metres
-    std::vector<Eigen::Vector3f> normals;    ///< unit, per vertex (flat shading: faces do not share)
-    std::vector<Eigen::Vector3f> colors;     ///< linear RGB in [0, 1]
-    std::vector<uint32_t> instances;         ///< instance id per vertex (matches the .house object + 1)
-    std::vector<uint32_t> indices;           ///< 3 per triangle
+    std::vector<Eigen::Vector3f> normals;  ///< unit, per vertex (flat shading: faces do not share)
+    std::vector<Eigen::Vector3f> colors;   ///< linear RGB in [0, 1]
+    std::vector<uint32_t> instances;  ///< instance id per vertex (matches the .house object + 1)
+    std::vector<uint32_t> indices;    ///< 3 per triangle
 
-    /// Appends an oriented box: centre, half extents along its own axes, rotation about z (radians).
+    /// Appends an oriented box: centre, half extents along its own axes, rotation about z
+    /// (radians).
     void addBox(const Eigen::Vector3f& center, const Eigen::Vector3f& halfExtents, float yaw,
                 const Eigen::Vector3f& color, uint32_t instance);
     /// Appends a vertical cylinder (n sides, capped) standing on its base centre.

@@ -1,6 +1,5 @@
 #include "core/io/file_bytes.h"
 
-
 #include <fstream>
 
 #include "core/errors.h"

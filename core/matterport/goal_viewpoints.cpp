@@ -48,36 +48,40 @@ std::vector<std::vector<int>> goalViewpoints(const fs::path& root, const std::st
     const CameraConf conf = readCameraConf(cameraConfPath(root, scan));
     std::vector<std::vector<int>> goals(house.objects.size());
     std::mutex mutex;
-    parallelFor(viewpoints.size(), [&](size_t v) {
-        if (!viewpoints[v].included) return;
-        std::vector<int> pixels(house.objects.size() + 1, 0);  // best image per object
-        int threshold = 1;  // minPixelShare of one image, in pixels
-        for (const ConfImage* image : conf.imagesOf(viewpoints[v].id)) {
-            const cv::Mat depth = readDepthImage(
-                depthImagePath(root, scan, image->pano, image->camera, image->yaw));
-            const cv::Mat ids = readInstanceImage(
-                instanceImagePath(root, scan, image->pano, image->camera, image->yaw),
-                depth.size());
-            std::vector<int> here(pixels.size(), 0);
-            for (int r = 0; r < ids.rows; ++r) {
-                const auto* id = ids.ptr<uint16_t>(r);
-                const auto* d = depth.ptr<float>(r);
-                for (int c = 0; c < ids.cols; ++c) {
-                    if (id[c] >= here.size())
-                        throw DataError(instanceImagePath(root, scan, image->pano, image->camera,
-                                                          image->yaw).string(),
-                                        "instance id " + std::to_string(id[c]) +
-                                            " has no object in the .house file");
-                    if (id[c] != 0 && d[c] > 0 && d[c] <= options.maxDistance) ++here[id[c]];
+    parallelFor(
+        viewpoints.size(),
+        [&](size_t v) {
+            if (!viewpoints[v].included) return;
+            std::vector<int> pixels(house.objects.size() + 1, 0);  // best image per object
+            int threshold = 1;  // minPixelShare of one image, in pixels
+            for (const ConfImage* image : conf.imagesOf(viewpoints[v].id)) {
+                const cv::Mat depth = readDepthImage(
+                    depthImagePath(root, scan, image->pano, image->camera, image->yaw));
+                const cv::Mat ids = readInstanceImage(
+                    instanceImagePath(root, scan, image->pano, image->camera, image->yaw),
+                    depth.size());
+                std::vector<int> here(pixels.size(), 0);
+                for (int r = 0; r < ids.rows; ++r) {
+                    const auto* id = ids.ptr<uint16_t>(r);
+                    const auto* d = depth.ptr<float>(r);
+                    for (int c = 0; c < ids.cols; ++c) {
+                        if (id[c] >= here.size())
+                            throw DataError(instanceImagePath(root, scan, image->pano,
+                                                              image->camera, image->yaw)
+                                                .string(),
+                                            "instance id " + std::to_string(id[c]) +
+                                                " has no object in the .house file");
+                        if (id[c] != 0 && d[c] > 0 && d[c] <= options.maxDistance) ++here[id[c]];
+                    }
                 }
+                threshold = std::max(1, int(options.minPixelShare * ids.rows * ids.cols + 0.5));
+                for (size_t k = 0; k < here.size(); ++k) pixels[k] = std::max(pixels[k], here[k]);
             }
-            threshold = std::max(1, int(options.minPixelShare * ids.rows * ids.cols + 0.5));
-            for (size_t k = 0; k < here.size(); ++k) pixels[k] = std::max(pixels[k], here[k]);
-        }
-        std::lock_guard lock(mutex);
-        for (size_t k = 1; k < pixels.size(); ++k)
-            if (pixels[k] >= threshold) goals[k - 1].push_back(int(v));
-    }, options.threads);
+            std::lock_guard lock(mutex);
+            for (size_t k = 1; k < pixels.size(); ++k)
+                if (pixels[k] >= threshold) goals[k - 1].push_back(int(v));
+        },
+        options.threads);
     for (auto& g : goals) std::sort(g.begin(), g.end());
     return goals;
 }

@@ -13,9 +13,9 @@
 namespace proreff {
 
 struct GoalOptions {
-    double maxDistance = 2.5;      ///< metres from the camera (images) or the viewpoint (fallback)
-    double minPixelShare = 2e-4;   ///< of one rig image's pixels (16 px at 320 x 256)
-    int threads = 0;               ///< 0 = all cores
+    double maxDistance = 2.5;     ///< metres from the camera (images) or the viewpoint (fallback)
+    double minPixelShare = 2e-4;  ///< of one rig image's pixels (16 px at 320 x 256)
+    int threads = 0;              ///< 0 = all cores
 };
 
 /// Per .house object (index), the sorted indices (into `viewpoints`, connectivity file order) of

@@ -27,7 +27,7 @@ struct HouseRegion {
 struct HouseCategory {
     int index = -1;
     int mappingIndex = -1;
-    std::string name;          ///< raw category name ("kettle"), '#'-joined words in the file
+    std::string name;  ///< raw category name ("kettle"), '#'-joined words in the file
     int mpcat40Index = -1;
     std::string mpcat40Name;
 };
@@ -39,7 +39,8 @@ struct HouseObject {
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     Eigen::Vector3d axis0 = Eigen::Vector3d::UnitX();  ///< oriented box axis directions
     Eigen::Vector3d axis1 = Eigen::Vector3d::UnitY();
-    Eigen::Vector3d radii = Eigen::Vector3d::Zero();   ///< half extents along axis0, axis1, axis0 x axis1
+    Eigen::Vector3d radii =
+        Eigen::Vector3d::Zero();  ///< half extents along axis0, axis1, axis0 x axis1
 };
 
 struct HousePanorama {

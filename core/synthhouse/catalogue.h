@@ -63,7 +63,6 @@ struct ObjectRule {
     Eigen::Vector3d scale{1, 1, 1};  ///< multiplies the category's size (a floor plant is bigger)
 };
 
-
 struct Catalogue {
     std::vector<RoomType> rooms;
     std::vector<CategoryInfo> categories;

@@ -180,8 +180,9 @@ void addLookAlike(Placer& placer, const std::string& category, int support, Rng&
     const std::string& familyName = lookAlikeFamilyOf(category);
     if (familyName != "drinkware") return;
     const auto& families = lookAlikeFamilies();
-    const auto family = std::find_if(families.begin(), families.end(),
-                                     [&](const LookAlikeFamily& f) { return f.name == familyName; });
+    const auto family =
+        std::find_if(families.begin(), families.end(),
+                     [&](const LookAlikeFamily& f) { return f.name == familyName; });
     if (!rng.chance(kLookAlikeChance)) return;
     std::vector<std::string> others;
     for (const auto& name : family->members) {

@@ -11,7 +11,8 @@ std::unique_ptr<Encoder> createWorldEncoder(const std::string& spec, int grid) {
     if (spec.rfind("synth-", 0) == 0) {
         for (const auto& [category, rooms] : synthCatalogue().categoryRoomPrior()) {
             auto& out = options.categoryRooms[category];
-            for (const auto& [room, weight] : rooms) out.emplace_back(room, static_cast<float>(weight));
+            for (const auto& [room, weight] : rooms)
+                out.emplace_back(room, static_cast<float>(weight));
         }
     }
     return createEncoder(spec, options);

@@ -37,7 +37,8 @@ void writeBuildingFiles(const std::filesystem::path& root, const SynthBuilding& 
 
 void writeSplitLists(const std::filesystem::path& root, const std::vector<ScanSplit>& scans) {
     std::vector<std::string> all;
-    std::map<std::string, std::vector<std::string>> bySplit{{"train", {}}, {"val", {}}, {"test", {}}};
+    std::map<std::string, std::vector<std::string>> bySplit{
+        {"train", {}}, {"val", {}}, {"test", {}}};
     for (const auto& s : scans) {
         all.push_back(s.scan);
         bySplit[s.split].push_back(s.scan);

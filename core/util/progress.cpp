@@ -27,7 +27,9 @@ ProgressBar::ProgressBar(std::string label, size_t total, std::string unit)
       start_(std::chrono::steady_clock::now()),
       lastDraw_(start_) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+ProgressBar::~ProgressBar() {
+    finish();
+}
 
 double ProgressBar::elapsedSeconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -49,8 +51,8 @@ void ProgressBar::finish() {
     draw(true);
 }
 
-std::string ProgressBar::formatLine(const std::string& label, const std::string& unit,
-                                    size_t done, size_t total, double elapsed, bool final,
+std::string ProgressBar::formatLine(const std::string& label, const std::string& unit, size_t done,
+                                    size_t total, double elapsed, bool final,
                                     const std::string& status) {
     const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
     const double frac = total ? std::min(1.0, static_cast<double>(done) / total) : 1.0;
@@ -58,9 +60,9 @@ std::string ProgressBar::formatLine(const std::string& label, const std::string&
     constexpr int width = 28;
     std::string bar(static_cast<size_t>(frac * width), '#');
     bar.resize(width, '.');
-    std::string line = fmt::format("{} [{}] {}/{} {} {:.1f}/s {} ETA {}", label, bar, done, total,
-                                   unit, rate, formatDuration(elapsed),
-                                   final ? "00:00" : formatDuration(eta));
+    std::string line =
+        fmt::format("{} [{}] {}/{} {} {:.1f}/s {} ETA {}", label, bar, done, total, unit, rate,
+                    formatDuration(elapsed), final ? "00:00" : formatDuration(eta));
     if (!status.empty()) line += "  " + status;
     return line;
 }

@@ -8,7 +8,7 @@
 namespace proreff {
 
 class ProgressBar {
-public:
+  public:
     /// `unit` names what is counted ("images", "viewpoints").
     ProgressBar(std::string label, size_t total, std::string unit = "items");
     ~ProgressBar();
@@ -26,7 +26,7 @@ public:
                                   size_t total, double elapsed, bool final,
                                   const std::string& status = {});
 
-private:
+  private:
     void draw(bool final);
 
     std::string label_, unit_, status_;

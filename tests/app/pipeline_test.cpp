@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgcodecs.hpp>
 #include "core/features/feature_store.h"
 #include "core/geometry/camera.h"
 #include "core/matterport/camera_conf.h"
@@ -18,7 +19,6 @@
 #include "core/synthhouse/visibility.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
-#include <opencv2/imgcodecs.hpp>
 
 #include "run_cli.h"
 
@@ -30,13 +30,13 @@ namespace {
 
 /// One generated + extracted tiny world shared by the tests of this file (it takes seconds).
 class TinyWorld : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() {
         dir_ = new TempDir("pipeline");
         data_ = dir_->path / "data";
-        const CliResult g = runCli("generate --preset tiny --seed 5 --width 160 --height 128 --out " +
-                                       quoted(data_),
-                                   dir_->path);
+        const CliResult g = runCli(
+            "generate --preset tiny --seed 5 --width 160 --height 128 --out " + quoted(data_),
+            dir_->path);
         ASSERT_EQ(g.exitCode, 0) << g.err;
         const CliResult e = runCli("extract --data " + quoted(data_) + " --grid 8", dir_->path);
         ASSERT_EQ(e.exitCode, 0) << e.err;
@@ -100,7 +100,8 @@ TEST_F(TinyWorld, DepthAndInstanceImagesAgreeWithTheAnnotations) {
     size_t checked = 0, inside = 0;
     for (size_t i = 0; i < conf.images.size(); i += 7) {
         const ConfImage& im = conf.images[i];
-        const cv::Mat depth = readDepthImage(depthImagePath(data_, scan, im.pano, im.camera, im.yaw));
+        const cv::Mat depth =
+            readDepthImage(depthImagePath(data_, scan, im.pano, im.camera, im.yaw));
         const cv::Mat ids = readInstanceImage(
             instanceImagePath(data_, scan, im.pano, im.camera, im.yaw), depth.size());
         CameraView cam{im.intrinsics, im.camToWorld};
@@ -207,9 +208,9 @@ TEST(Generate, UnknownPresetListsTheKnownOnes) {
 
 TEST_F(TinyWorld, FiguresRenderHeadlesslyAndAreNotBlank) {
     const fs::path out = dir_->path / "figures";
-    const CliResult r = runCli("figures --data " + quoted(data_) + " --width 320 --height 200 --out " +
-                                   quoted(out),
-                               dir_->path);
+    const CliResult r =
+        runCli("figures --data " + quoted(data_) + " --width 320 --height 200 --out " + quoted(out),
+               dir_->path);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (const char* name : {"building_overview.png", "feature_pca.png", "similarity_kettle.png"}) {
         const cv::Mat image = cv::imread((out / name).string(), cv::IMREAD_COLOR);
@@ -249,7 +250,8 @@ TEST_F(TinyWorld, GoalViewpointsFromImagesAgreeWithTheGeneratorsLineOfSight) {
 
 TEST(GoalViewpoints, WithoutInstanceImagesTheDistanceRuleOnTheObjectsFloorApplies) {
     House house;
-    house.levels = {{0, "", {}, {-10, -10, 0}, {10, 10, 2.5}}, {1, "", {}, {-10, -10, 3}, {10, 10, 5.5}}};
+    house.levels = {{0, "", {}, {-10, -10, 0}, {10, 10, 2.5}},
+                    {1, "", {}, {-10, -10, 3}, {10, 10, 5.5}}};
     house.regions = {{0, 0, "k", {}, {}, {}, 2.5}, {1, 1, "b", {}, {}, {}, 2.5}};
     HouseObject kettle;
     kettle.index = 0;

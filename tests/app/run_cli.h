@@ -38,13 +38,15 @@ inline std::string slurpFile(const std::filesystem::path& file) {
     return s.str();
 }
 
-inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+inline std::string quoted(const std::filesystem::path& p) {
+    return "'" + p.string() + "'";
+}
 
 /// Runs `proreff ARGS` with stdout/stderr captured into files of `scratch`.
 inline CliResult runCli(const std::string& args, const std::filesystem::path& scratch) {
     const auto out = scratch / "cli_stdout.txt", err = scratch / "cli_stderr.txt";
-    const std::string command = quoted(PROREFF_BINARY) + " " + args + " > " + quoted(out) +
-                                " 2> " + quoted(err) + " < /dev/null";
+    const std::string command = quoted(PROREFF_BINARY) + " " + args + " > " + quoted(out) + " 2> " +
+                                quoted(err) + " < /dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurpFile(out), slurpFile(err)};
 }

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 class FeatureStoreTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         std::random_device rd;
         dir_ = fs::temp_directory_path() / ("proreff_store_" + std::to_string(rd()));

@@ -20,8 +20,8 @@ TEST(Float16, KnownValues) {
     EXPECT_TRUE(std::isnan(halfToFloat(floatToHalf(std::nanf("")))));
     EXPECT_EQ(floatToHalf(5.9604645e-8f), 0x0001);  // smallest subnormal
     EXPECT_EQ(halfToFloat(0x0001), 5.9604645e-8f);
-    EXPECT_EQ(floatToHalf(1.f + 1.f / 2048.f), 0x3c00);        // tie rounds to even (down)
-    EXPECT_EQ(floatToHalf(1.f + 3.f / 2048.f), 0x3c02);        // tie rounds to even (up)
+    EXPECT_EQ(floatToHalf(1.f + 1.f / 2048.f), 0x3c00);  // tie rounds to even (down)
+    EXPECT_EQ(floatToHalf(1.f + 3.f / 2048.f), 0x3c02);  // tie rounds to even (up)
 }
 
 TEST(Float16, EveryHalfRoundTrips) {

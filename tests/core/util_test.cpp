@@ -11,14 +11,19 @@ using namespace proreff;
 
 TEST(ParallelFor, VisitsEveryIndexOnce) {
     std::vector<std::atomic<int>> hits(1000);
-    parallelFor(hits.size(), [&](size_t i) { hits[i]++; }, 2);
+    parallelFor(
+        hits.size(), [&](size_t i) { hits[i]++; }, 2);
     for (auto& h : hits) EXPECT_EQ(h.load(), 1);
 }
 
 TEST(ParallelFor, RethrowsTheWorkersException) {
-    EXPECT_THROW(parallelFor(100, [](size_t i) {
-        if (i == 37) throw std::runtime_error("boom");
-    }, 2), std::runtime_error);
+    EXPECT_THROW(parallelFor(
+                     100,
+                     [](size_t i) {
+                         if (i == 37) throw std::runtime_error("boom");
+                     },
+                     2),
+                 std::runtime_error);
 }
 
 TEST(ProgressBar, LineShowsCountRateAndEta) {

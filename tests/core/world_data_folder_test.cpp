@@ -4,8 +4,8 @@
 
 #include "core/errors.h"
 #include "core/io/file_bytes.h"
-#include "core/world/connectivity.h"
 #include "core/matterport/images.h"  // houseFilePath
+#include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
 #include "tests/core/world_test_util.h"
 
