@@ -1,6 +1,8 @@
 // Runs the built `proreff info` on real and broken connectivity data.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
+#include "run_cli.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "core/world/graph_stats.h"
 
 using namespace proreff;
+using proreff::test::quoted;
 namespace fs = std::filesystem;
 
 namespace {
@@ -29,32 +32,12 @@ class InfoTest : public ::testing::Test {
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    struct Result {
-        int exitCode;
-        std::string out, err;
-    };
+    using Result = test::CliResult;
 
-    Result runInfo(const std::string& args) {
-        const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-        const std::string command = std::string("'") + PROREFF_BINARY + "' info " + args + " > '" +
-                                    out.string() + "' 2> '" + err.string() + "'";
-        const int status = std::system(command.c_str());
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-    }
-
-    static std::string slurp(const fs::path& file) {
-        std::ifstream in(file);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
+    Result runInfo(const std::string& args) { return test::runCli("info " + args, dir_); }
 
     fs::path dir_;
 };
-
-std::string quoted(const fs::path& p) {
-    return "'" + p.string() + "'";
-}
 
 }  // namespace
 
