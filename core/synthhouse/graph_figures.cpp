@@ -1,5 +1,7 @@
 #include "core/synthhouse/graph_figures.h"
 
+#include "core/world/nav_graph.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -53,46 +55,21 @@ std::string SynthGraphFigures::describe() const {
 
 SynthGraphFigures graphFigures(const std::vector<const SynthBuilding*>& buildings) {
     SynthGraphFigures f;
-    double hsum = 0;
-    size_t hn = 0;
+    double heightSum = 0;
+    size_t heights = 0;
     for (const SynthBuilding* b : buildings) {
+        const NavGraph graph(b->viewpoints);
         ++f.buildings;
-        const size_t n = b->viewpoints.size();
-        f.viewpoints.push_back(static_cast<int>(n));
+        f.viewpoints.push_back(static_cast<int>(b->viewpoints.size()));
         f.floors.push_back(static_cast<int>(b->house.levels.size()));
-        std::vector<int> comp(n, -1);
-        int comps = 0;
-        for (size_t s = 0; s < n; ++s) {
-            if (comp[s] >= 0) continue;
-            std::vector<size_t> st{s};
-            comp[s] = comps;
-            while (!st.empty()) {
-                const size_t a = st.back();
-                st.pop_back();
-                for (size_t c = 0; c < n; ++c)
-                    if (b->viewpoints[a].unobstructed[c] && comp[c] < 0) {
-                        comp[c] = comps;
-                        st.push_back(c);
-                    }
-            }
-            ++comps;
-        }
-        f.components.push_back(comps);
-        for (size_t a = 0; a < n; ++a) {
-            int deg = 0;
-            for (size_t c = 0; c < n; ++c)
-                if (b->viewpoints[a].unobstructed[c]) {
-                    ++deg;
-                    if (c > a)
-                        f.edgeLengths.push_back(
-                            (b->viewpoints[a].position() - b->viewpoints[c].position()).norm());
-                }
-            f.degrees.push_back(deg);
-            hsum += b->viewpoints[a].height;
-            ++hn;
-        }
+        f.components.push_back(graph.componentCount());
+        const std::vector<double> lengths = graph.edgeLengths();
+        f.edgeLengths.insert(f.edgeLengths.end(), lengths.begin(), lengths.end());
+        const std::vector<int> degrees = graph.degrees();
+        f.degrees.insert(f.degrees.end(), degrees.begin(), degrees.end());
+        for (const Viewpoint& v : b->viewpoints) heightSum += v.height, ++heights;
     }
-    f.cameraHeightMean = hn ? hsum / hn : 0;
+    f.cameraHeightMean = heights ? heightSum / double(heights) : 0;
     return f;
 }
 

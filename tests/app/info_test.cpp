@@ -1,6 +1,8 @@
 // Runs the built `proreff info` on real and broken connectivity data.
 #include <gtest/gtest.h>
 
+#include "tests/common/scratch_dir.h"
+
 #include <sys/wait.h>
 #include "run_cli.h"
 
@@ -23,20 +25,11 @@ namespace {
 
 const fs::path kRealDir = fs::path(PROREFF_SHARED_DATA) / "matterport_connectivity";
 
-class InfoTest : public ::testing::Test {
+class InfoTest : public test::ScratchDirTest {
   protected:
-    void SetUp() override {
-        std::random_device rd;
-        dir_ = fs::temp_directory_path() / ("proreff_info_test_" + std::to_string(rd()));
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     using Result = test::CliResult;
 
     Result runInfo(const std::string& args) { return test::runCli("info " + args, dir_); }
-
-    fs::path dir_;
 };
 
 }  // namespace

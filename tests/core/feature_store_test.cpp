@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/common/scratch_dir.h"
+
 #include <filesystem>
 #include <random>
 
@@ -12,14 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class FeatureStoreTest : public ::testing::Test {
+class FeatureStoreTest : public test::ScratchDirTest {
   protected:
-    void SetUp() override {
-        std::random_device rd;
-        dir_ = fs::temp_directory_path() / ("proreff_store_" + std::to_string(rd()));
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     FeatureCloud cloud(int dim, size_t n, int viewpoint) const {
         FeatureCloud c;
         c.dim = dim;
@@ -38,8 +34,6 @@ class FeatureStoreTest : public ::testing::Test {
         for (size_t k = 0; k < chunks; ++k) w.append(cloud(dim, 10, int(k % 2)));
         w.finish();
     }
-
-    fs::path dir_;
 };
 
 }  // namespace

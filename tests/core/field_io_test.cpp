@@ -2,6 +2,8 @@
 // safetensors file (written byte by byte here) whose outputs are checked against a naive forward.
 #include <gtest/gtest.h>
 
+#include "tests/common/scratch_dir.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -22,16 +24,8 @@ namespace {
 
 constexpr int kDim = 6;
 
-class FieldIoTest : public ::testing::Test {
+class FieldIoTest : public test::ScratchDirTest {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("proreff_field_io_" + std::to_string(std::random_device{}()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     FieldFileInfo sampleInfo() const {
         FieldFileInfo info;
         info.encoder = "synth-dino";
@@ -78,8 +72,6 @@ class FieldIoTest : public ::testing::Test {
         writeSafeTensors(path, tensors);
         return path;
     }
-
-    fs::path dir_;
 };
 
 std::string errorOf(const fs::path& p, int expectedDim = 0) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include "tests/common/scratch_dir.h"
 
 #include <cstring>
 #include <filesystem>
@@ -21,32 +23,7 @@ constexpr DType kAllDTypes[] = {DType::F16, DType::F32, DType::F64, DType::I8,
                                 DType::I16, DType::I32, DType::I64, DType::U8,
                                 DType::U16, DType::U32, DType::U64, DType::Bool};
 
-class NpyTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("proreff_npy_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    fs::path file(const std::string& name) const { return dir_ / name; }
-    fs::path writeBytes(const std::string& name, const std::string& bytes) const {
-        std::ofstream(file(name), std::ios::binary) << bytes;
-        return file(name);
-    }
-    std::string readBytes(const fs::path& p) const {
-        std::ifstream in(p, std::ios::binary);
-        return {std::istreambuf_iterator<char>(in), {}};
-    }
-    size_t entries() const {
-        return static_cast<size_t>(std::distance(fs::directory_iterator(dir_), {}));
-    }
-
-    fs::path dir_;
-};
+using NpyTest = test::ScratchDirTest;
 
 /// A v1.0 file with the given dict (padded with spaces and '\n' so data starts at 64) and data.
 std::string npyV1(const std::string& dict, const std::string& data) {

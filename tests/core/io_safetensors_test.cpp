@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include "tests/common/scratch_dir.h"
 
 #include <cstring>
 #include <filesystem>
@@ -16,29 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class SafeTensorsTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("proreff_st_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    fs::path file(const std::string& name) const { return dir_ / name; }
-    fs::path writeBytes(const std::string& name, const std::string& bytes) const {
-        std::ofstream(file(name), std::ios::binary) << bytes;
-        return file(name);
-    }
-    std::string readBytes(const fs::path& p) const {
-        std::ifstream in(p, std::ios::binary);
-        return {std::istreambuf_iterator<char>(in), {}};
-    }
-
-    fs::path dir_;
-};
+using SafeTensorsTest = test::ScratchDirTest;
 
 /// An 8-byte little-endian length, the header text, then data.
 std::string stFile(const std::string& header, const std::string& data) {
