@@ -1,8 +1,8 @@
 // proreff bench cluster [--points 20000] [--dim 768] [--k 10] [--seed S] [--sample-cap M]
-// [--repeats R] [--threads T] [--f16]: two random sets of clustered unit vectors (K planted
-// directions, each point a centre plus Gaussian noise of about 45 degrees, set B's centres rotated
-// away from A's), then times summarize(A), summarize(B) and angularWasserstein(A, B). Each figure
-// is the median over the repeats (after one untimed warm-up). Prints one JSON line.
+// [--repeats R] [--threads T] [--f16] [--warm-start]: two random sets of clustered unit vectors (K
+// planted directions, each point a centre plus Gaussian noise of about 45 degrees, set B's centres
+// rotated away from A's), then times summarize(A), summarize(B) and angularWasserstein(A, B). Each
+// figure is the median over the repeats (after one untimed warm-up). Prints one JSON line.
 #include <fmt/core.h>
 
 #include <time.h>
@@ -31,6 +31,7 @@ struct Options {
     int repeats = 5;
     int threads = 0;
     bool f16 = false;
+    bool warmStart = false;
 };
 
 std::vector<float> unitGaussian(Rng& rng, int dim) {
@@ -109,9 +110,11 @@ void run(const Options& o) {
     options.seed = o.seed;
     options.sampleCap = o.sampleCap;
     options.threads = o.threads;
-    auto summary = [&](const std::vector<float>& f, const std::vector<uint16_t>& h) {
-        return o.f16 ? summarize(h.data(), o.points, o.dim, options)
-                     : summarize(f.data(), o.points, o.dim, options);
+    KMeansOptions optionsA = options, optionsB = options;  // warm starts differ per set
+    auto summary = [&](const std::vector<float>& f, const std::vector<uint16_t>& h,
+                       const KMeansOptions& ko) {
+        return o.f16 ? summarize(h.data(), o.points, o.dim, ko)
+                     : summarize(f.data(), o.points, o.dim, ko);
     };
 
     std::vector<double> msA, msB, msD, msTotal, cpuTotal;
@@ -120,10 +123,10 @@ void run(const Options& o) {
     for (int r = -1; r < o.repeats; ++r) {
         const double cpu0 = processCpuMs();
         const auto t0 = std::chrono::steady_clock::now();
-        const ClusterSummary sa = summary(a, ha);
+        const ClusterSummary sa = summary(a, ha, optionsA);
         const double ta = msSince(t0);
         const auto t1 = std::chrono::steady_clock::now();
-        const ClusterSummary sb = summary(b, hb);
+        const ClusterSummary sb = summary(b, hb, optionsB);
         const double tb = msSince(t1);
         const auto t2 = std::chrono::steady_clock::now();
         d = angularWasserstein(sa, sb);
@@ -132,6 +135,10 @@ void run(const Options& o) {
         if (r < 0) {  // warm-up; also report the iteration counts
             itA = sphericalKMeans(a.data(), o.points, o.dim, options).iterations;
             itB = sphericalKMeans(b.data(), o.points, o.dim, options).iterations;
+            if (o.warmStart) {
+                optionsA.initialCentroids = sa.centroids;
+                optionsB.initialCentroids = sb.centroids;
+            }
             continue;
         }
         msA.push_back(ta);
@@ -145,12 +152,12 @@ void run(const Options& o) {
         "\"sample_cap\":{},\"threads\":{},\"repeats\":{},\"summarize_a_ms\":{:.3f},"
         "\"summarize_b_ms\":{:.3f},\"distance_ms\":{:.4f},\"total_ms\":{:.3f},\"total_cpu_ms\":{:."
         "3f},"
-        "\"iterations_a\":{},\"iterations_b\":{},\"D\":{:.6f}}}\n",
+        "\"iterations_a\":{},\"iterations_b\":{},\"warm_start\":{},\"D\":{:.6f}}}\n",
         o.points, o.dim, o.k, o.f16 ? "float16" : "float32", o.sampleCap,
         o.threads > 0 ? static_cast<unsigned>(o.threads)
                       : std::max(1u, std::thread::hardware_concurrency()),
         o.repeats, median(msA), median(msB), median(msD), median(msTotal), median(cpuTotal), itA,
-        itB, d);
+        itB, o.warmStart, d);
 }
 
 void setup(CLI::App& bench) {
@@ -168,6 +175,9 @@ void setup(CLI::App& bench) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--threads", o->threads, "Worker threads (default: hardware threads)");
     cmd->add_flag("--f16", o->f16, "Cluster float16 copies of the sets (block conversion path)");
+    cmd->add_flag("--warm-start", o->warmStart,
+                  "Start each timed clustering from the warm-up's centroids (as the agent "
+                  "reclusters a changed cell)");
     cmd->callback([o] { run(*o); });
 }
 

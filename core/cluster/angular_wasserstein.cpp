@@ -21,15 +21,16 @@ void check(const ClusterSummary& s, const char* name) {
 }
 
 /// angle(i, j) = 2 atan2(|a_i - b_j|, |a_i + b_j|) on the rows normalised in double: equal to
-/// arccos(<a_i, b_j>) but exact near 0 and pi, so identical centroids give exactly 0.
+/// arccos(<a_i, b_j>) but exact near 0 and pi, so identical centroids give exactly 0. The rows
+/// are transposed into columns first, so every difference and sum runs over contiguous memory.
 Eigen::MatrixXd centroidAngles(const Eigen::MatrixXf& a, const Eigen::MatrixXf& b) {
-    const Eigen::MatrixXd ua = a.cast<double>().rowwise().normalized();
-    const Eigen::MatrixXd ub = b.cast<double>().rowwise().normalized();
-    Eigen::MatrixXd angle(ua.rows(), ub.rows());
-    for (Eigen::Index i = 0; i < ua.rows(); ++i)
-        for (Eigen::Index j = 0; j < ub.rows(); ++j)
+    const Eigen::MatrixXd ua = a.transpose().cast<double>().colwise().normalized();
+    const Eigen::MatrixXd ub = b.transpose().cast<double>().colwise().normalized();
+    Eigen::MatrixXd angle(ua.cols(), ub.cols());
+    for (Eigen::Index j = 0; j < ub.cols(); ++j)
+        for (Eigen::Index i = 0; i < ua.cols(); ++i)
             angle(i, j) =
-                2.0 * std::atan2((ua.row(i) - ub.row(j)).norm(), (ua.row(i) + ub.row(j)).norm());
+                2.0 * std::atan2((ua.col(i) - ub.col(j)).norm(), (ua.col(i) + ub.col(j)).norm());
     return angle;
 }
 

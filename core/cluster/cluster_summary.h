@@ -13,9 +13,10 @@ namespace proreff {
 struct ClusterSummary {
     /// K x E, unit rows.
     Eigen::MatrixXf centroids;
-    /// K angular standard deviations (radians).
+    /// K angular standard deviations (radians), over the assigned rows (all of them, or the
+    /// clustered sample with KMeansOptions::assignAll = false).
     Eigen::VectorXf sigma;
-    /// K cluster sizes (points of the full set, not only the clustered subsample).
+    /// K cluster sizes (of the full set, or of the sample with KMeansOptions::assignAll = false).
     std::vector<int> sizes;
 };
 

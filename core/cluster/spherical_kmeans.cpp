@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
@@ -106,23 +107,44 @@ std::vector<size_t> sampleIndices(size_t n, size_t m, Rng& rng) {
     return out;
 }
 
-/// Storage for the clustered sample. Up to 32 MiB it is a per-thread buffer that is kept and
-/// only grows: the agent clusters on every step, and a fresh multi-megabyte buffer costs page
-/// faults and zeroing each time. Larger samples get their own memory.
+/// Storage for the clustered sample, taken from a process-wide free list and given back when
+/// done: the agent clusters a few cells on every step, and a fresh multi-megabyte buffer costs
+/// page faults and zeroing each time (worker threads are new on every parallel call, so a
+/// thread-local buffer would not survive). At most kKeep buffers of up to kKeepFloats are kept.
 class SampleStore {
   public:
     explicit SampleStore(size_t floats) {
-        constexpr size_t kKeepFloats = size_t{8} << 20;
-        thread_local std::vector<float> kept;
-        std::vector<float>& buffer = floats <= kKeepFloats ? kept : own_;
-        if (buffer.size() < floats) buffer.resize(floats);
-        data_ = buffer.data();
+        {
+            std::lock_guard lock(mutex());
+            auto& pool = free();
+            if (!pool.empty()) {
+                buffer_ = std::move(pool.back());
+                pool.pop_back();
+            }
+        }
+        if (buffer_.size() < floats) buffer_.resize(floats);
     }
-    float* data() const { return data_; }
+    ~SampleStore() {
+        if (buffer_.size() > kKeepFloats) return;
+        std::lock_guard lock(mutex());
+        if (free().size() < kKeep) free().push_back(std::move(buffer_));
+    }
+    SampleStore(const SampleStore&) = delete;
+    SampleStore& operator=(const SampleStore&) = delete;
+    float* data() { return buffer_.data(); }
 
   private:
-    std::vector<float> own_;
-    float* data_ = nullptr;
+    static constexpr size_t kKeepFloats = size_t{8} << 20;
+    static constexpr size_t kKeep = 8;
+    static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    static std::vector<std::vector<float>>& free() {
+        static std::vector<std::vector<float>> pool;
+        return pool;
+    }
+    std::vector<float> buffer_;
 };
 
 /// Points the k-means++ seeding draws from: min(m, max(1024, 32 K)).
@@ -146,7 +168,7 @@ void assignAll(const RowReader& reader, size_t n, int dim, const std::vector<flo
     parallelFor(
         chunks,
         [&](size_t c) {
-            std::vector<float> scratch;
+            thread_local std::vector<float> scratch;  // float16 rows converted per block
             const size_t end = std::min(n, (c + 1) * kChunkRows);
             for (size_t b = c * kChunkRows; b < end; b += kBlockRows) {
                 const size_t count = std::min(kBlockRows, end - b);
@@ -280,21 +302,24 @@ bool updateCentroids(const std::vector<float>& chunkSums, size_t chunks, const f
 struct LloydOutcome {
     int iterations = 0;
     bool converged = false;
-    double inertia = 0;  ///< sum over the sample of 1 - cos to the assigned centroid
+    double inertia = 0;           ///< sum over the sample of 1 - cos to the assigned centroid
+    std::vector<int> assignment;  ///< of the sample rows to the final centroids
+    std::vector<float> angles;    ///< of the sample rows to their final centroid
 };
 
 /// Lloyd iterations on the unit rows of sample (m x dim) from centroids (updated in place). The
-/// loop always ends on an assignment to the final centroids.
+/// loop always ends on an assignment to the final centroids; every assignment also computes the
+/// exact angles, so the last one serves as the result's when the sample is the whole set.
 LloydOutcome lloyd(const float* sample, size_t m, int dim, int k, const KMeansOptions& o,
                    std::vector<float>& centroids) {
     LloydOutcome out;
     std::vector<int> assign(m, -1), next(m);
-    std::vector<float> cosines(m), chunkSums;
+    std::vector<float> cosines(m), angles(m), chunkSums;
     std::vector<int> sizes(static_cast<size_t>(k));
     const RowReader sampleReader(sample, nullptr, dim);
     const auto maxChanged = static_cast<size_t>(o.tolerance * static_cast<double>(m));
     for (;;) {
-        assignAll(sampleReader, m, dim, centroids, k, next.data(), cosines.data(), nullptr,
+        assignAll(sampleReader, m, dim, centroids, k, next.data(), cosines.data(), angles.data(),
                   &chunkSums, o.threads);
         size_t changed = 0;
         for (size_t i = 0; i < m; ++i) changed += next[i] != assign[i];
@@ -312,6 +337,8 @@ LloydOutcome lloyd(const float* sample, size_t m, int dim, int k, const KMeansOp
         ++out.iterations;
     }
     for (float c : cosines) out.inertia += 1.0 - static_cast<double>(c);
+    out.assignment = std::move(assign);
+    out.angles = std::move(angles);
     return out;
 }
 
@@ -326,35 +353,41 @@ KMeansResult run(const RowReader& reader, size_t n, int dim, const KMeansOptions
     const size_t m = idx.size();
     const bool sampleIsAll = m == n;
 
-    const SampleStore store(m * d);
+    SampleStore store(m * d);
     float* const sample = store.data();
     for (size_t i = 0; i < m; ++i) reader.copyRow(idx[i], sample + i * d);
     const size_t bad = cluster_kernel::normalizeRows(sample, m, dim);
     if (bad < m) throwBadRow(idx[bad]);
 
     // Seeding runs on a smaller uniform subset of the sample that stays in cache.
-    const std::vector<size_t> seedIdx = sampleIndices(m, seedRows(m, k), rng);
-    std::vector<float> seedSet(seedIdx.size() * d);
-    for (size_t i = 0; i < seedIdx.size(); ++i)
-        std::copy_n(sample + seedIdx[i] * d, d, seedSet.data() + i * d);
+    const bool seeding = o.initialCentroids.size() == 0;
+    std::vector<size_t> seedIdx;
+    std::vector<float> seedSet;
+    if (seeding) {
+        seedIdx = sampleIndices(m, seedRows(m, k), rng);
+        seedSet.resize(seedIdx.size() * d);
+        for (size_t i = 0; i < seedIdx.size(); ++i)
+            std::copy_n(sample + seedIdx[i] * d, d, seedSet.data() + i * d);
+    }
 
     KMeansResult r;
     r.sampled = m;
-    const int runs = o.initialCentroids.size() > 0 ? 1 : o.restarts;
+    const int runs = seeding ? o.restarts : 1;
     std::vector<float> centroids;
     double bestInertia = 0;
     for (int run = 0; run < runs; ++run) {
         std::vector<float> c =
-            o.initialCentroids.size() > 0
-                ? givenCentres(o.initialCentroids)
-                : seedCentres(seedSet.data(), seedIdx.size(), dim, k, rng, o.threads);
-        const LloydOutcome out = lloyd(sample, m, dim, k, o, c);
+            seeding ? seedCentres(seedSet.data(), seedIdx.size(), dim, k, rng, o.threads)
+                    : givenCentres(o.initialCentroids);
+        LloydOutcome out = lloyd(sample, m, dim, k, o, c);
         if (run == 0 || out.inertia < bestInertia) {
             bestInertia = out.inertia;
             centroids = std::move(c);
             r.inertia = out.inertia;
             r.iterations = out.iterations;
             r.converged = out.converged;
+            r.assignment = std::move(out.assignment);
+            r.angles = std::move(out.angles);
         }
     }
 
@@ -363,15 +396,16 @@ KMeansResult run(const RowReader& reader, size_t n, int dim, const KMeansOptions
         for (int e = 0; e < dim; ++e)
             r.centroids(j, e) = centroids[static_cast<size_t>(j) * d + static_cast<size_t>(e)];
 
-    // Every row against the final centroids, with exact angles (the loop's cosines are not
-    // accurate enough for small angles).
-    r.assignment.resize(n);
-    r.angles.resize(n);
-    assignAll(reader, n, dim, centroids, k, r.assignment.data(), nullptr, r.angles.data(), nullptr,
-              o.threads);
-    if (!sampleIsAll)
+    // Every row against the final centroids, with exact angles, unless the sample's last
+    // assignment already is that (the whole set was clustered) or only the sample is wanted.
+    if (!sampleIsAll && o.assignAll) {
+        r.assignment.resize(n);
+        r.angles.resize(n);
+        assignAll(reader, n, dim, centroids, k, r.assignment.data(), nullptr, r.angles.data(),
+                  nullptr, o.threads);
         for (size_t i = 0; i < n; ++i)
             if (std::isnan(r.angles[i])) throwBadRow(i);
+    }
     r.sizes.assign(static_cast<size_t>(k), 0);
     for (int a : r.assignment) ++r.sizes[a];
     return r;

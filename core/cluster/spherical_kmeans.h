@@ -24,7 +24,7 @@
 //     updates. With restarts > 1, steps 2-3 are repeated (the seed stream continues) and the
 //     run with the lowest sum over the sample of 1 - <x, c> is kept (the first on ties).
 //  4. Every one of the n rows is assigned to the final centroids (centroids are not recomputed
-//     from the full set).
+//     from the full set); with assignAll = false only the sample's assignment is kept.
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
@@ -53,18 +53,23 @@ struct KMeansOptions {
     /// Optional K x E starting centroids (normalised before use) instead of k-means++, e.g. to
     /// warm-start from a previous clustering. Empty (default): k-means++.
     Eigen::MatrixXf initialCentroids;
+    /// True: assignment, angles and sizes cover all n rows. False: when a subsample was
+    /// clustered they cover only its rows (KMeansResult::sampled of them, in index order),
+    /// skipping a pass over the whole set; rows outside the sample are then not checked for a
+    /// zero or non-finite norm. Default true.
+    bool assignAll = true;
 };
 
 struct KMeansResult {
     /// K x E, unit rows.
     Eigen::MatrixXf centroids;
-    /// Cluster of each of the n input rows.
+    /// Cluster of each of the n input rows (of the sample rows only with assignAll = false).
     std::vector<int> assignment;
     /// Geodesic angle (radians) between each input row x / |x| and its centroid (accurate to
     /// ~1e-5, exact near 0; see cluster_kernel.h).
     std::vector<float> angles;
-    /// Number of input rows per cluster (sums to n; a cluster may be empty only when the data
-    /// has fewer than K distinct directions).
+    /// Number of assigned rows per cluster (sums to n, or to `sampled` with assignAll = false;
+    /// a cluster may be empty only when the data has fewer than K distinct directions).
     std::vector<int> sizes;
     /// Sum over the clustered sample of 1 - <x, c> in the kept run (its objective).
     double inertia = 0.0;

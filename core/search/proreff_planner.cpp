@@ -1,5 +1,6 @@
 #include "core/search/proreff_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -123,8 +124,12 @@ void ProreffPlanner::updateCellSummaries(const SemanticMap& map,
         if (!cached.valid || cached.version != map.cells()[static_cast<size_t>(c)].version)
             stale.push_back(c);
     }
-    // Several stale cells: one cell per worker; a single one: K-means uses every thread (each
-    // bounded by params.threads).
+    // Several stale cells: one cell per worker, largest first (the workers finish together);
+    // a single one: K-means uses every thread (each bounded by params.threads).
+    std::stable_sort(stale.begin(), stale.end(), [&](int a, int b) {
+        return map.cells()[static_cast<size_t>(a)].size() >
+               map.cells()[static_cast<size_t>(b)].size();
+    });
     const int inner = stale.size() > 1 ? 1 : params_.threads;
     parallelFor(
         stale.size(),
@@ -138,9 +143,13 @@ void ProreffPlanner::updateCellSummaries(const SemanticMap& map,
             o.maxIterations = params_.clusterIterations;
             o.tolerance = params_.clusterTolerance;
             o.threads = inner;
+            o.assignAll = false;  // sigma from the clustered sample: no pass over every point
             CachedCell& out = cellCache_[static_cast<size_t>(c)];
             if (params_.warmStart && out.valid) o.initialCentroids = out.summary.centroids;
             out.summary = summarize(cell.embeddings.data(), size_t(cell.size()), map.dim(), o);
+            out.scores.resize(levels_.size());
+            for (size_t l = 0; l < levels_.size(); ++l)
+                out.scores[l] = angularWasserstein(levels_[l], out.summary);
             out.version = cell.version;
             out.valid = true;
         },
@@ -179,11 +188,9 @@ PlanResult ProreffPlanner::plan(const SemanticMap& map, const Eigen::Vector3f& c
         info.levelCosts.assign(L, kInf);
         std::vector<int> bestCell(L, -1);
         for (int c : scoreable) {
-            const ClusterSummary& s = cellCache_[static_cast<size_t>(c)].summary;
             auto& score = info.cells[static_cast<size_t>(c)].score;
-            score.resize(L);
+            score = cellCache_[static_cast<size_t>(c)].scores;
             for (size_t l = 0; l < L; ++l) {
-                score[l] = angularWasserstein(levels_[l], s);
                 if (score[l] < info.levelCosts[l]) {
                     info.levelCosts[l] = score[l];
                     bestCell[l] = c;

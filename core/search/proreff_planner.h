@@ -9,9 +9,12 @@
 //     (K = clusters) of the field's predictions mu = f(q, v) for sphereOffsets offsets v on a
 //     Fibonacci sphere of radius r_l (computed once per (q, r) by PredictionCache). Every
 //     unvisited cell with >= K points is summarised by K-means over its points' embeddings
+//     (at most params.clusterSampleCap of them, a seeded subsample, which also gives the
+//     clusters' sigma)
 //     (cached by cell version: only changed cells are reclustered, by default warm-started from
 //     the cell's previous centroids, params.warmStart) and scored
-//     D_l(c) = angularWasserstein(P_l, C_c). levelCosts[l] = min_c D_l(c);
+//     D_l(c) = angularWasserstein(P_l, C_c) (cached with the cell's clustering: P_l is fixed per
+//     episode). levelCosts[l] = min_c D_l(c);
 //     runningBest[l] = min over this episode's explore steps (this one included) of levelCosts[l].
 //  3. Level: the finest level (smallest radius) with levelCosts[l] <= runningBest[l] + epsilon
 //     (its context is still about as good as the best it has seen) -> mode "explore"; if none
@@ -92,6 +95,7 @@ class ProreffPlanner {
         uint64_t version = 0;
         bool valid = false;
         ClusterSummary summary;
+        std::vector<double> scores;  ///< D_l against each level summary
     };
     void updateCellSummaries(const SemanticMap& map, const std::vector<int>& scoreable);
 

@@ -1,6 +1,7 @@
 // Spherical K-means: planted clusters, determinism, re-seeding, errors, the float16 path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -116,6 +117,41 @@ TEST(ClusterKMeans, SubsampleThenAssignAll) {
     EXPECT_EQ(sphericalKMeans(s.rows.data(), s.n(), s.dim, o).sampled, s.n());
     o.sampleCap = 2;  // below K: K points are sampled
     EXPECT_EQ(sphericalKMeans(s.rows.data(), s.n(), s.dim, o).sampled, 4u);
+}
+
+TEST(ClusterKMeans, SampleOnlyAssignmentSkipsThePassOverEveryRow) {
+    const auto s = plantedClusters(4, 500, 32, 0.4, 11);
+    KMeansOptions o;
+    o.k = 4;
+    o.sampleCap = 150;
+    const KMeansResult all = sphericalKMeans(s.rows.data(), s.n(), s.dim, o);
+    o.assignAll = false;
+    const KMeansResult sample = sphericalKMeans(s.rows.data(), s.n(), s.dim, o);
+    EXPECT_EQ(sample.centroids, all.centroids);  // the same clustering
+    EXPECT_EQ(sample.sampled, 150u);
+    ASSERT_EQ(sample.assignment.size(), 150u);
+    ASSERT_EQ(sample.angles.size(), 150u);
+    int total = 0;
+    for (int z : sample.sizes) total += z;
+    EXPECT_EQ(total, 150);
+    for (size_t i = 0; i < 150; ++i) {
+        ASSERT_GE(sample.assignment[i], 0);
+        ASSERT_LT(sample.assignment[i], 4);
+        EXPECT_GT(sample.angles[i], 0.f);
+        EXPECT_LT(sample.angles[i], 1.2f);
+    }
+    // With no subsample the Lloyd loop's last assignment is the result: the same as a full pass.
+    o.sampleCap = 0;
+    o.assignAll = true;
+    const KMeansResult whole = sphericalKMeans(s.rows.data(), s.n(), s.dim, o);
+    EXPECT_TRUE(samePartition(whole.assignment, s.label));
+    ASSERT_EQ(whole.angles.size(), s.n());
+    for (size_t i = 0; i < s.n(); ++i) {
+        const auto c = whole.centroids.row(whole.assignment[i]);
+        const Eigen::Map<const Eigen::VectorXf> x(s.rows.data() + i * size_t(s.dim), s.dim);
+        const double cosine = std::clamp(double(c.dot(x)), -1.0, 1.0);
+        EXPECT_NEAR(whole.angles[i], std::acos(cosine), 2e-4) << i;
+    }
 }
 
 TEST(ClusterKMeans, DeterministicForASeedAndAnyThreadCount) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/cluster/angular_wasserstein.h"
 #include "core/errors.h"
 #include "core/search/proreff_planner.h"
 #include "tests/core/search_test_util.h"
@@ -128,6 +129,14 @@ TEST(ProreffPlanner, ReclustersOnlyCellsThatChanged) {
     EXPECT_EQ(planner.totalReclustered(), 3);
     EXPECT_EQ(changed.info.cells[0].score, again.info.cells[0].score);  // cached, unchanged
     EXPECT_EQ(changed.info.cells[1].points, 70);
+    // Cached scores are the distances of the cells' current summaries to the level summaries.
+    const std::vector<ClusterSummary> levels = kitchenLevels(p);
+    for (int c = 0; c < 2; ++c) {
+        ASSERT_NE(planner.cellSummary(c), nullptr);
+        for (size_t l = 0; l < levels.size(); ++l)
+            EXPECT_DOUBLE_EQ(changed.info.cells[static_cast<size_t>(c)].score[l],
+                             angularWasserstein(levels[l], *planner.cellSummary(c)));
+    }
 }
 
 TEST(ProreffPlanner, RunningBestAndEpsilonFallBackToTheCoarsestLevel) {
