@@ -126,6 +126,11 @@ StoredFeatureCloud::StoredFeatureCloud(const fs::path& dir) : dir_(dir) {
                                 std::to_string(nv) + " viewpoints of meta.json");
 }
 
+void StoredFeatureCloud::dropResidentPages() const noexcept {
+    for (const NpyArray* a : {&positions_, &embeddings_, &viewpoint_, &camera_})
+        a->mappedFile().dropResidentPages();
+}
+
 void StoredFeatureCloud::embedding(size_t i, float* out) const {
     halvesToFloats(embeddings().data() + i * static_cast<size_t>(meta_.dim), out,
                    static_cast<size_t>(meta_.dim));

@@ -63,6 +63,9 @@ class StoredFeatureCloud {
     std::span<const uint8_t> cameras() const { return camera_.values<uint8_t>(); }
     /// Embedding of point i as floats (dim values written to out).
     void embedding(size_t i, float* out) const;
+    /// Drops the resident pages of the mapped arrays (MappedFile::dropResidentPages); the
+    /// cloud stays usable.
+    void dropResidentPages() const noexcept;
 
   private:
     std::filesystem::path dir_;

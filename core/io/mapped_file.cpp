@@ -66,6 +66,10 @@ MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
     return *this;
 }
 
+void MappedFile::dropResidentPages() const noexcept {
+    if (data_ != nullptr) ::madvise(const_cast<uint8_t*>(data_), size_, MADV_DONTNEED);
+}
+
 bool MappedFile::contains(const void* p) const {
     const auto* b = static_cast<const uint8_t*>(p);
     return data_ != nullptr && b >= data_ && b < data_ + size_;

@@ -28,6 +28,10 @@ class MappedFile {
     /// True if p lies inside the mapped bytes.
     bool contains(const void* p) const;
     const std::string& path() const { return path_; }
+    /// Lets the kernel drop the resident pages of the map (madvise MADV_DONTNEED): the memory
+    /// stops counting for this process and is read from the file again on the next access. The
+    /// contents seen through data() do not change.
+    void dropResidentPages() const noexcept;
 
   private:
     void release() noexcept;

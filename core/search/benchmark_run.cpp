@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -75,6 +76,11 @@ void Benchmark::run(const std::set<std::string>& done, EpisodeLog& log,
     for (const BenchmarkJob& j : jobs_)
         if (!done.count(jobKey(j.agent, config_.challenges.challenges[j.challenge].id, j.tau)))
             todo.push_back(&j);
+    // Jobs come in challenge order, so a building's jobs finish together: then its clouds'
+    // pages are dropped, and a long run holds only the buildings in progress in memory.
+    std::map<std::string, size_t> remaining;
+    for (const BenchmarkJob* j : todo)
+        ++remaining[config_.challenges.challenges[j->challenge].scan];
     std::atomic<size_t> next{0};
     std::atomic<bool> failed{false};
     std::exception_ptr error;
@@ -99,6 +105,8 @@ void Benchmark::run(const std::set<std::string>& done, EpisodeLog& log,
                 log.append(e);
                 std::lock_guard lock(mutex);
                 if (onEpisode) onEpisode(e);
+                if (--remaining[challenge.scan] == 0)
+                    worlds_.at(challenge.scan)->dropResidentPages();
             } catch (...) {
                 std::lock_guard lock(mutex);
                 if (!error) error = std::current_exception();

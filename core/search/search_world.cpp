@@ -157,6 +157,10 @@ PointRange SearchWorld::observation(const std::string& encoder, int node) const 
     return encoders_.at(encoder)->ranges.at(size_t(node));
 }
 
+void SearchWorld::dropResidentPages() const noexcept {
+    for (const auto& [name, data] : encoders_) data->cloud->dropResidentPages();
+}
+
 const Eigen::VectorXf& SearchWorld::textQuery(const std::string& encoder,
                                               const std::string& target) const {
     cloud(encoder);

@@ -65,6 +65,10 @@ class SearchWorld {
     std::span<const float> similarities(const std::string& encoder,
                                         const std::string& target) const;
 
+    /// Drops the resident pages of every mapped cloud (they are read from disk again when used):
+    /// bounds the memory of a benchmark that visits many buildings.
+    void dropResidentPages() const noexcept;
+
     /// Every category name an object of the .house carries (sorted; empty without a .house).
     const std::vector<std::string>& categories() const { return categories_; }
 
