@@ -5,12 +5,11 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/search/cell_points.h"
 
 namespace proreff {
 
 namespace {
-
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 int nodeOrThrow(const SearchWorld& world, const std::string& id, const std::string& agent) {
     const int node = world.graph().nodeOf(id);
@@ -22,23 +21,6 @@ int nodeOrThrow(const SearchWorld& world, const std::string& id, const std::stri
 
 Eigen::Vector3f nodePosition(const SearchWorld& world, int node) {
     return world.graph().position(node).cast<float>();
-}
-
-/// The index of the cell (among `cells`) holding p: the cell whose xy square holds p and whose
-/// centre is nearest in height; -1 when none.
-int cellOfPoint(const std::vector<CellScore>& cells, const Eigen::Vector3f& p, float half) {
-    int best = -1;
-    float bestDz = std::numeric_limits<float>::infinity();
-    for (size_t c = 0; c < cells.size(); ++c) {
-        const Eigen::Vector3f& k = cells[c].center;
-        if (std::abs(p.x() - k.x()) > half || std::abs(p.y() - k.y()) > half) continue;
-        const float dz = std::abs(p.z() - k.z());
-        if (dz < bestDz) {
-            bestDz = dz;
-            best = static_cast<int>(c);
-        }
-    }
-    return best;
 }
 
 }  // namespace
@@ -117,9 +99,6 @@ PathFigureData buildPathFigureData(const SearchWorld& world, const Challenge& ch
     const int chosen = step.info.chosenCell;
     if (chosen >= 0 && size_t(chosen) < step.info.cells.size())
         out.chosenCenter = step.info.cells[size_t(chosen)].center;
-    size_t levels = 0;
-    for (const CellScore& c : step.info.cells) levels = std::max(levels, c.score.size());
-    out.cellScores.assign(levels, std::vector<float>(out.positions.size(), kNaN));
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
     for (const CellScore& c : step.info.cells)
         for (double s : c.score)
@@ -131,14 +110,9 @@ PathFigureData buildPathFigureData(const SearchWorld& world, const Challenge& ch
         out.scoreMin = lo;
         out.scoreMax = hi > lo ? hi : lo + 1e-3f;
     }
-    const float half = float(options.cellSize / 2);
-    for (size_t i = 0; i < out.positions.size(); ++i) {
-        const int c = cellOfPoint(step.info.cells, out.positions[i], half);
-        if (c < 0) continue;
-        const std::vector<double>& score = step.info.cells[size_t(c)].score;
-        for (size_t l = 0; l < score.size(); ++l)
-            if (std::isfinite(score[l])) out.cellScores[l][i] = float(score[l]);
-    }
+    const std::vector<int> owner =
+        cellsOfPoints(cellCentres(step.info.cells), out.positions, options.cellSize);
+    out.cellScores = pointCellScores(step.info.cells, owner, scoreLevels(step.info.cells));
     return out;
 }
 

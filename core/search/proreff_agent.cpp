@@ -15,6 +15,7 @@
 
 #include "core/errors.h"
 #include "core/field/field_io.h"
+#include "core/search/floor_grounds.h"
 #include "core/search/proreff_agent.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
@@ -100,26 +101,12 @@ class ProreffAgent final : public Agent {
         return static_cast<size_t>(std::clamp(f, 0, static_cast<int>(floorGround_.size()) - 1));
     }
 
-    /// Ground z per floor, made ascending (a floor never lies below the one under it).
+    /// Ground z per floor, made ascending (floor_grounds.h).
     std::vector<double> floorGrounds() const {
-        const auto& floors = world_->floors();
-        int count = 1;
-        for (int f : floors) count = std::max(count, f + 1);
-        std::vector<std::vector<double>> z(static_cast<size_t>(count));
+        std::vector<double> cameraZ;
         for (int n = 0; n < world_->graph().nodeCount(); ++n)
-            z[static_cast<size_t>(n < static_cast<int>(floors.size()) ? floors[size_t(n)] : 0)]
-                .push_back(world_->graph().position(n).z());
-        std::vector<double> ground(static_cast<size_t>(count), 0.0);
-        for (size_t f = 0; f < ground.size(); ++f) {
-            if (!z[f].empty()) {
-                std::nth_element(z[f].begin(), z[f].begin() + z[f].size() / 2, z[f].end());
-                ground[f] = z[f][z[f].size() / 2] - params_.cameraHeight;
-            } else {
-                ground[f] = f > 0 ? ground[f - 1] : 0.0;
-            }
-            if (f > 0) ground[f] = std::max(ground[f], ground[f - 1]);
-        }
-        return ground;
+            cameraZ.push_back(world_->graph().position(n).z());
+        return proreff::floorGrounds(cameraZ, world_->floors(), params_.cameraHeight);
     }
 
     bool candidate(int current, int node) const {

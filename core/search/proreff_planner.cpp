@@ -109,6 +109,13 @@ void ProreffPlanner::reset(std::vector<ClusterSummary> levels) {
     totalReclustered_ = 0;
 }
 
+void ProreffPlanner::setLevels(std::vector<ClusterSummary> levels) {
+    if (levels.size() != params_.radii.size())
+        throw UsageError("ProReFF: one prediction summary per context radius expected");
+    levels_ = std::move(levels);
+    runningBest_.assign(params_.radii.size(), kInf);
+}
+
 const ClusterSummary* ProreffPlanner::cellSummary(int cell) const {
     if (cell < 0 || cell >= static_cast<int>(cellCache_.size())) return nullptr;
     const CachedCell& c = cellCache_[static_cast<size_t>(cell)];

@@ -80,6 +80,10 @@ class ProreffPlanner {
     /// A new episode on a new map: the level summaries (one per radius), running best reset to
     /// +inf, the cell cache cleared.
     void reset(std::vector<ClusterSummary> levels);
+    /// New level summaries (a new query on the same map): the running best reset to +inf; the
+    /// cell cache kept (cell summaries depend on the embeddings only). Throws UsageError when
+    /// the count differs from the radii's.
+    void setLevels(std::vector<ClusterSummary> levels);
     /// One decision from `current` (the agent's position). The map needs a query.
     PlanResult plan(const SemanticMap& map, const Eigen::Vector3f& current);
 
