@@ -20,7 +20,6 @@ namespace proreff::app {
 
 namespace {
 
-constexpr size_t kFirstSlot = 8;  ///< point slots of the agents' viewports (explore uses 0..)
 constexpr size_t kMaxAgents = 4;
 
 const Eigen::Vector3f kPathColors[kMaxAgents] = {
@@ -299,7 +298,7 @@ int AgentsMode::viewportCount(const Studio&) const {
     return std::max<int>(1, int(tracks_.size()));
 }
 
-std::string AgentsMode::viewportTitle(const Studio&, int i) const {
+std::string AgentsMode::viewportTitle(const Studio& s, int i) const {
     if (size_t(i) >= tracks_.size()) return "agents: no challenge open";
     const AgentTrack& t = tracks_[size_t(i)];
     const Episode& e = t.episode();
@@ -307,6 +306,16 @@ std::string AgentsMode::viewportTitle(const Studio&, int i) const {
         fmt::format("{}: step {}/{}", t.name, clampSteps(e, timeline_), e.decisions.size());
     if (t.done() && timeline_ >= int(e.decisions.size()))
         title += e.success ? " success" : " failed (" + e.stopReason + ")";
+    if (s.state().color == ColorMode::Cells) {
+        const StepRecord* d = cellDecision(s, size_t(i));
+        const size_t l = size_t(s.state().level);
+        if (!d)
+            title += " | no cell scores";
+        else if (l < s.levelRadii().size())
+            title += fmt::format(" | D of step {}, r = {:.1f} m", d->step, s.levelRadii()[l]);
+        else
+            title += fmt::format(" | D of step {}, level {}", d->step, l);
+    }
     return title;
 }
 
@@ -323,11 +332,9 @@ void AgentsMode::upload(Studio& s, size_t i) {
         for (size_t k = 0; k < mask.size(); ++k) mask[k] &= shown[k];
 
     PointRenderer& r = s.view().points(kFirstSlot + i);
-    if (t.uploadedStep < 0 && similarity_.size() == s.data().positions.size())
-        r.setScalars(similarity_);
     r.setColormap(s.state().colormap);
-    r.setRange(s.state().rangeLo, s.state().rangeHi);
     r.setPointSize(s.state().pointSize);
+    uploadColors(s, i);
     r.setVisibility(mask);
 
     const Eigen::Vector3f color = kPathColors[i % kMaxAgents];
@@ -356,8 +363,8 @@ void AgentsMode::upload(Studio& s, size_t i) {
 
 std::string AgentsMode::viewKey(const Studio& s) {
     const StudioState& st = s.state();
-    return fmt::format("{} {} {} {} {}", s.visibilityVersion(), st.colormap, st.rangeLo, st.rangeHi,
-                       st.pointSize);
+    return fmt::format("{} {} {} {} {} {} {}", s.visibilityVersion(), st.colormap, st.rangeLo,
+                       st.rangeHi, st.pointSize, colorModeName(st.color), st.level);
 }
 
 void AgentsMode::drawViewport(Studio& s, int i, const Viewport& vp) {

@@ -3,6 +3,8 @@
 // camera. Live (--challenges): each agent runs through an EpisodeRunner, one decision per Step.
 // Replay (--runs): the episodes of a `proreff search` run folder; no agent runs. Either way a
 // timeline step selects the prefix of each episode log drawn (observed cloud, path, decisions).
+// Colouring: the similarity to the target, or (the "cells" colouring) each ProReFF agent's cell
+// scores of its latest scored decision at the selected level (agents_cells.cpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,8 +27,9 @@ struct AgentTrack {
     std::unique_ptr<EpisodeRunner> runner;  ///< live only
     Episode replay;                         ///< replay only
     std::unique_ptr<LineRenderer> path;
-    int uploadedStep = -1;     ///< the timeline step whose mask and path are on the GPU
-    std::string uploadedView;  ///< the view settings (floor mask, colours) uploaded with it
+    int uploadedStep = -1;      ///< the timeline step whose mask and path are on the GPU
+    std::string uploadedView;   ///< the view settings (floor mask, colours) uploaded with it
+    std::string uploadedColor;  ///< what its scalars show ("similarity", "cells STEP LEVEL")
     size_t observedPoints = 0;
 
     const Episode& episode() const { return runner ? runner->episode() : replay; }
@@ -69,6 +72,9 @@ class AgentsMode : public StudioMode {
     /// "step 1 of 3: qf-dino path 2 visited 2 points 340, proreff ..." (stdout and status bar).
     std::string summary() const;
 
+    /// Point slots of the agents' viewports (explore uses 0..).
+    static constexpr size_t kFirstSlot = 8;
+
     bool playing = false;
     float speed = 2.f;  ///< steps per second while playing. Default 2.
 
@@ -78,6 +84,11 @@ class AgentsMode : public StudioMode {
     void makeTracks(Studio& s);
     void upload(Studio& s, size_t i);
     static std::string viewKey(const Studio& s);
+    /// The decision whose cell scores colour track i in the cells colouring: the latest scored
+    /// one up to the timeline (null when not colouring by cells or the agent logs none).
+    const StepRecord* cellDecision(const Studio& s, size_t i) const;
+    /// Uploads track i's scalars: its cell scores at the level, else the similarity.
+    void uploadColors(Studio& s, size_t i);
     void drawAgentPanel(Studio& s, size_t i);
     void drawControls(Studio& s);
 

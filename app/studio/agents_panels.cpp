@@ -132,6 +132,20 @@ void AgentsMode::drawControls(Studio& s) {
     int t = timeline_;
     if (ImGui::SliderInt("timeline", &t, 0, std::max(1, maxStep())))
         act(s, [&] { setTimeline(s, t); });
+    ImGui::Separator();
+    drawFloorSelector(s);
+    const bool cells = s.state().color == ColorMode::Cells;
+    ImGui::TextUnformatted("colour");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("similarity", !cells))
+        act(s, [&] { s.setColorMode(ColorMode::Similarity); });
+    ImGui::SameLine();
+    if (ImGui::RadioButton("cells", cells)) act(s, [&] { s.setColorMode(ColorMode::Cells); });
+    if (cells) {
+        drawLevelSelector(s);
+        ImGui::TextDisabled("Wasserstein D: low (bright) = promising");
+        ImGui::TextDisabled("grey: cell not scored");
+    }
     ImGui::End();
 
     if (playing) {

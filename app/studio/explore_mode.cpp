@@ -17,6 +17,7 @@ class ExploreMode : public StudioMode {
         drawScenePanel(s);
         drawHeatmapPanel(s);
         drawColorBar(s);
+        drawCellTable(s);
         drawObjectLabels(s);
     }
 
@@ -29,6 +30,12 @@ class ExploreMode : public StudioMode {
         if (st.color == ColorMode::Prediction && size_t(i) < s.fields().size())
             return fmt::format("{}: predicted vs observed, {:.1f} m", s.fields()[size_t(i)].label,
                                st.radius);
+        if (st.color == ColorMode::Cells && size_t(st.level) < s.levelRadii().size()) {
+            const double r = s.levelRadii()[size_t(st.level)];
+            if (!s.cellScores()) return fmt::format("cells, r = {:.1f} m: no scores", r);
+            return fmt::format("Wasserstein D of the cells for \"{}\", r = {:.1f} m", st.queryText,
+                               r);
+        }
         if (st.color == ColorMode::Similarity) {
             if (!st.queryText.empty()) return fmt::format("similarity to \"{}\"", st.queryText);
             if (st.pick) return fmt::format("similarity to point {}", st.pick->index);

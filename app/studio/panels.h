@@ -13,6 +13,15 @@ void act(Studio& studio, const std::function<void()>& action);
 void drawScenePanel(Studio& studio);
 /// Colouring: mode, colour map, range, text query, pick, field radius.
 void drawHeatmapPanel(Studio& studio);
+/// Floor radio buttons (all floors, 0, 1, ...).
+void drawFloorSelector(Studio& studio);
+/// Level radio buttons of the cells colouring, labelled by radius ("r = 0.1 m").
+void drawLevelSelector(Studio& studio);
+/// The cells colouring's controls in the colour panel: field (when several) and level.
+void drawCellControls(Studio& studio);
+/// The cells colouring's window: a sortable table of the best scored cells (centre, points, D per
+/// level), the lowest D at the selected level first.
+void drawCellTable(Studio& studio);
 /// The colour bar of the scalar colouring (when one is shown).
 void drawColorBar(Studio& studio);
 /// Bottom line: frame time, points drawn, GL renderer, last notice.

@@ -1,4 +1,5 @@
-// The colour panel: colouring, colour map and range, the text query, the pick, the fields.
+// The colour panel: colouring, colour map and range, the text query, the pick, the fields, the
+// cells colouring (panels_cells.cpp).
 #include <fmt/core.h>
 #include <imgui.h>
 
@@ -25,6 +26,7 @@ void drawHeatmapPanel(Studio& s) {
         }
         ImGui::EndCombo();
     }
+    drawCellControls(s);
     if (ImGui::BeginCombo("colour map", st.colormap.c_str())) {
         for (const auto& n : knownColormaps())
             if (ImGui::Selectable(n.c_str(), n == st.colormap)) act(s, [&] { s.setColormap(n); });

@@ -13,9 +13,11 @@ void drawColorBar(Studio& s) {
     const StudioState& st = s.state();
     if (!s.hasData() || st.color == ColorMode::Rgb || st.color == ColorMode::Pca) return;
     PointRenderer& r = s.view().points(0);
-    const float w = float(s.context().width());
-    ImGui::SetNextWindowPos(ImVec2(w - 96, 40), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(88, 300), ImGuiCond_Always);
+    const bool cells = st.color == ColorMode::Cells;
+    if (cells && !s.cellScores()) return;
+    const float w = float(s.context().width()), width = cells ? 130.f : 88.f;
+    ImGui::SetNextWindowPos(ImVec2(w - width - 8, 40), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(width, cells ? 330.f : 300.f), ImGuiCond_Always);
     ImGui::Begin("##colourbar", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                      ImGuiWindowFlags_NoSavedSettings);
@@ -36,7 +38,12 @@ void drawColorBar(Studio& s) {
         const float v = r.rangeMin() + t * (r.rangeMax() - r.rangeMin());
         const float y = o.y + barH * (1 - t) - 6;
         dl->AddText(ImVec2(o.x + barW + 4, y), IM_COL32(255, 255, 255, 255),
-                    fmt::format("{:.2f}", v).c_str());
+                    (cells ? fmt::format("{:.3f}", v) : fmt::format("{:.2f}", v)).c_str());
+    }
+    if (cells) {  // the range is reversed: the lowest D is drawn at the bright top
+        dl->AddText(ImVec2(o.x, o.y + barH + 6), IM_COL32(255, 255, 255, 255), "Wasserstein D");
+        dl->AddText(ImVec2(o.x, o.y + barH + 22), IM_COL32(255, 255, 255, 255),
+                    "(low = promising)");
     }
     ImGui::End();
 }

@@ -23,6 +23,17 @@ void nameCombo(const char* label, const std::string& current, const std::vector<
 
 }  // namespace
 
+void drawFloorSelector(Studio& s) {
+    if (!s.hasData()) return;
+    const int floor = s.state().floor;
+    if (ImGui::RadioButton("all floors", floor < 0)) act(s, [&] { s.setFloor(-1); });
+    for (int f = 0; f < s.data().floorCount(); ++f) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(fmt::format("{}", f).c_str(), floor == f))
+            act(s, [&] { s.setFloor(f); });
+    }
+}
+
 void drawScenePanel(Studio& s) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(300, 420), ImGuiCond_FirstUseEver);
@@ -43,13 +54,7 @@ void drawScenePanel(Studio& s) {
               [&](const std::string& n) { act(s, [&] { s.selectEncoder(n); }); });
     ImGui::Text("%zu viewpoints, %zu points", d.viewpoints.size(), d.positions.size());
 
-    int floor = s.state().floor;
-    if (ImGui::RadioButton("all floors", floor < 0)) act(s, [&] { s.setFloor(-1); });
-    for (int f = 0; f < d.floorCount(); ++f) {
-        ImGui::SameLine();
-        if (ImGui::RadioButton(fmt::format("{}", f).c_str(), floor == f))
-            act(s, [&] { s.setFloor(f); });
-    }
+    drawFloorSelector(s);
     bool cut = s.state().cutCeiling;
     float height = s.state().cutHeight;
     const bool cutChanged = ImGui::Checkbox("cut at", &cut);

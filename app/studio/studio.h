@@ -16,6 +16,7 @@
 #include "app/studio/studio_state.h"
 #include "core/features/encoder.h"
 #include "core/field/field_io.h"
+#include "core/search/cell_score_map.h"
 #include "renderer/gl_context.h"
 
 struct ImGuiContext;
@@ -72,6 +73,12 @@ class Studio {
     void setMode(const std::string& name);
     /// Fits the camera to the visible points (or the building).
     void frameAll();
+    /// The context level the cells colouring shows (0-based into levelRadii()). Throws
+    /// UsageError naming the valid range.
+    void setLevel(int level);
+    /// The field the cells colouring scores with (index into fields(); -1: the aligned one, else
+    /// the last). Throws UsageError when out of range.
+    void setCellField(int index);
 
     /// Where point i lands in the window (pixels, y down) in the first viewport; nullopt when
     /// it is off screen.
@@ -83,6 +90,14 @@ class Studio {
     const SceneData& data() const { return data_; }
     SceneView& view() { return *view_; }
     const std::vector<StudioField>& fields() const { return fields_; }
+    /// The ProReFF parameters of the cells colouring (the agent's defaults) and its levels' radii.
+    const AgentParams& cellParams() const { return cellParams_; }
+    const std::vector<double>& levelRadii() const { return cellParams_.radii; }
+    /// The field of the cells colouring (index into fields()); -1 when none is loaded.
+    int cellField() const;
+    /// The whole-cloud cell scores of the current text query and cell field; null when there
+    /// are none (no field, no text query, or not computed yet).
+    const CellLevelScores* cellScores() const { return cellScores_ ? &*cellScores_ : nullptr; }
     const std::vector<std::unique_ptr<StudioMode>>& modes() const { return modes_; }
     StudioMode& mode() { return *modes_[size_t(mode_)]; }
     GlContext& context() { return *context_; }
@@ -111,6 +126,9 @@ class Studio {
     void handleMouse();
     void drawUi();
     void computePrediction();
+    /// Computes the cell scores when the query or field changed (a notice says why there are
+    /// none, or how long they took).
+    void refreshCellScores();
     void notifyLoaded();
 
     StudioOptions options_;
@@ -135,6 +153,12 @@ class Studio {
     bool dragging_ = false;
     float dragDistance_ = 0;
     std::optional<std::filesystem::path> capture_;
+    Eigen::VectorXf queryVector_;  ///< the text query's embedding (empty after a pick)
+    AgentParams cellParams_;
+    int cellFieldChoice_ = -1;
+    std::unique_ptr<CellScoreMap> cellMap_;  ///< of the loaded cloud; built on first use
+    std::optional<CellLevelScores> cellScores_;
+    std::string cellKey_;  ///< the inputs cellScores_ (or its absence notice) is for
 };
 
 /// The explore mode: the scene with its layers and heatmaps (one viewport, or one per field

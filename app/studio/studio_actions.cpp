@@ -2,6 +2,7 @@
 // to the registry the same way.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -55,11 +56,12 @@ ActionRegistry makeActions() {
     ActionRegistry r;
     r.add("scan", 1, 1, "NAME", [](Studio& s, const Args& a) { s.selectScan(a[0]); });
     r.add("encoder", 1, 1, "NAME", [](Studio& s, const Args& a) { s.selectEncoder(a[0]); });
-    r.add("color", 1, 1, "rgb|pca|height|similarity|prediction", [](Studio& s, const Args& a) {
-        const auto mode = parseColorMode(a[0]);
-        if (!mode) throw UsageError(fmt::format("unknown colouring '{}'", a[0]));
-        s.setColorMode(*mode);
-    });
+    r.add("color", 1, 1, "rgb|pca|height|similarity|prediction|cells",
+          [](Studio& s, const Args& a) {
+              const auto mode = parseColorMode(a[0]);
+              if (!mode) throw UsageError(fmt::format("unknown colouring '{}'", a[0]));
+              s.setColorMode(*mode);
+          });
     r.add("query", 1, 8, "OBJECT NAME", [](Studio& s, const Args& a) {
         std::string text;
         for (const auto& w : a) text += (text.empty() ? "" : " ") + w;
@@ -87,6 +89,10 @@ ActionRegistry makeActions() {
           [](Studio& s, const Args& a) { s.setColormap(a[0]); });
     r.add("range", 2, 2, "LO HI",
           [](Studio& s, const Args& a) { s.setRange(number(a[0]), number(a[1])); });
+    r.add("level", 1, 1, "N (cells colouring: context level, 0-based)",
+          [](Studio& s, const Args& a) {
+              s.setLevel(int(std::clamp(integer(a[0]), -1000000L, 1000000L)));
+          });
     r.add("radius", 1, 1, "METRES", [](Studio& s, const Args& a) { s.setRadius(number(a[0])); });
     r.add("cut", 1, 2, "on|off [METRES above the floor]", [](Studio& s, const Args& a) {
         s.setCeilingCut(onOff(a[0]), a.size() > 1 ? number(a[1]) : s.state().cutHeight);

@@ -40,12 +40,14 @@ void Studio::setQuery(const std::string& text) {
     scalars_.resize(std::max<size_t>(scalars_.size(), 1));
     scalars_[0] = cosineToQueryHalf(data_.cloud->embeddings().data(), data_.cloud->size(), q);
     state_.queryText = text;
-    state_.color = ColorMode::Similarity;
-    refreshColors();
+    queryVector_ = q;
+    // In the cells colouring a new query re-scores the cells (its notice comes last).
+    if (state_.color != ColorMode::Cells) state_.color = ColorMode::Similarity;
     const auto [at, v] = best(scalars_[0]);
     const Eigen::Vector3f& p = data_.positions[at];
     notify(fmt::format("query {}: max similarity {:.4f} at point {} ({:.2f}, {:.2f}, {:.2f})", text,
                        v, at, p.x(), p.y(), p.z()));
+    refreshColors();
 }
 
 bool Studio::pickPixel(float x, float y) {
@@ -77,6 +79,7 @@ void Studio::pickPoint(size_t index) {
     p.viewpoint = cloud.meta().viewpoints[size_t(cloud.viewpoints()[index])];
     state_.pick = p;
     state_.queryText.clear();
+    queryVector_.resize(0);
     Eigen::VectorXf q(cloud.dim());
     cloud.embedding(index, q.data());
     scalars_.resize(std::max<size_t>(scalars_.size(), 1));

@@ -54,6 +54,9 @@ void Studio::loadFields() {
     };
     add(options_.base, "base");
     add(options_.model, "base");
+    cellFieldChoice_ = -1;
+    cellKey_.clear();
+    cellScores_.reset();
 }
 
 void Studio::uploadScene() {
@@ -64,6 +67,11 @@ void Studio::uploadScene() {
     rgbColors_.clear();
     scalars_.clear();
     encoder_.reset();
+    queryVector_.resize(0);
+    state_.queryText.clear();
+    cellMap_.reset();
+    cellScores_.reset();
+    cellKey_.clear();
     state_.pick.reset();
     view_->setPickMarker(std::nullopt);
     refreshVisibility();
@@ -133,6 +141,7 @@ void Studio::refreshColors() {
     context_->makeCurrent();
     const StoredFeatureCloud& cloud = *data_.cloud;
     const size_t slots = std::max<size_t>(1, fields_.size());
+    if (state_.color == ColorMode::Cells) refreshCellScores();
     auto pcaColors = [&]() -> const std::vector<Eigen::Vector3f>& {
         if (pcaColors_.empty()) {
             pcaColors_ =
@@ -184,6 +193,19 @@ void Studio::refreshColors() {
                 r.setRange(state_.rangeLo, state_.rangeHi);
                 break;
             }
+            case ColorMode::Cells: {
+                const CellLevelScores* cells = cellScores();
+                const size_t l = size_t(state_.level);
+                if (cells && l < cells->points.size() && !std::isnan(cells->lo[l])) {
+                    r.setScalars(cells->points[l]);
+                    // Reversed: the lowest D (the most promising cell) at the bright end.
+                    const float lo = cells->lo[l], hi = cells->hi[l];
+                    r.setRange(hi > lo ? hi : lo + 1e-3f, lo);
+                } else {
+                    r.setColoring(PointColoring::Uniform);
+                }
+                break;
+            }
         }
     }
 }
@@ -216,6 +238,9 @@ void Studio::selectEncoder(const std::string& encoder) {
 void Studio::setColorMode(ColorMode mode) {
     if (mode == ColorMode::Prediction && fields_.empty())
         throw UsageError("colouring by prediction needs a field (--model)");
+    if (mode == ColorMode::Cells && fields_.empty() && std::string(this->mode().name()) != "agents")
+        throw UsageError(
+            "colouring by cells needs a field (--model FIELD.safetensors) and a text query");
     state_.color = mode;
     refreshColors();
 }
@@ -298,7 +323,9 @@ void Studio::setPointSize(float pixels) {
 void Studio::setMode(const std::string& name) {
     for (size_t i = 0; i < modes_.size(); ++i) {
         if (name == modes_[i]->name()) {
+            const bool changed = mode_ != int(i);
             mode_ = int(i);
+            if (changed && state_.color == ColorMode::Cells) refreshColors();
             return;
         }
     }

@@ -49,8 +49,8 @@ class ActionRegistry {
 };
 
 /// The studio's actions (modes add theirs at start-up): scan, encoder, color, query, pick,
-/// pick-point, floor, layer, camera, fly-to, colormap, range, radius, cut, point-size, mode, ui,
-/// frames, screenshot, quit.
+/// pick-point, floor, layer, camera, fly-to, colormap, range, level, radius, cut, point-size,
+/// mode, ui, frames, screenshot, quit.
 ActionRegistry& studioActions();
 
 /// Checks every line first (nothing runs when one is wrong), then runs them in order; stops at

@@ -3,8 +3,8 @@
 namespace proreff::app {
 
 namespace {
-constexpr ColorMode kModes[] = {ColorMode::Rgb, ColorMode::Pca, ColorMode::Height,
-                                ColorMode::Similarity, ColorMode::Prediction};
+constexpr ColorMode kModes[] = {ColorMode::Rgb,        ColorMode::Pca,        ColorMode::Height,
+                                ColorMode::Similarity, ColorMode::Prediction, ColorMode::Cells};
 }
 
 const char* colorModeName(ColorMode mode) {
@@ -19,6 +19,8 @@ const char* colorModeName(ColorMode mode) {
             return "similarity";
         case ColorMode::Prediction:
             return "prediction";
+        case ColorMode::Cells:
+            return "cells";
     }
     return "?";
 }

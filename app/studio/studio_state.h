@@ -10,10 +10,12 @@
 
 namespace proreff::app {
 
-/// How the points are coloured. Height, Similarity and Prediction go through the colour map.
-enum class ColorMode { Rgb, Pca, Height, Similarity, Prediction };
+/// How the points are coloured. Height, Similarity, Prediction and Cells go through the colour
+/// map. Cells: the ProReFF Wasserstein score D of each point's cell at the selected level (low D
+/// drawn bright; unscored cells grey).
+enum class ColorMode { Rgb, Pca, Height, Similarity, Prediction, Cells };
 
-/// "rgb", "pca", "height", "similarity", "prediction".
+/// "rgb", "pca", "height", "similarity", "prediction", "cells".
 const char* colorModeName(ColorMode mode);
 std::vector<std::string> colorModeNames();
 /// nullopt for an unknown name.
@@ -46,6 +48,7 @@ struct StudioState {
     float pointSize = 2.f;
     float radius = 3.f;     ///< metres around a pick where the field is queried. Default 3.
     std::string queryText;  ///< the typed object name; empty when the query is a pick
+    int level = 0;          ///< context level of the cells colouring (index into the radii)
     std::optional<PickedPoint> pick;
     bool ui = true;
     bool quit = false;

@@ -35,6 +35,15 @@ const StepRecord* lastDecision(const Episode& episode, int steps) {
     return n > 0 ? &episode.decisions[size_t(n - 1)] : nullptr;
 }
 
+const StepRecord* lastScoredDecision(const Episode& episode, int steps) {
+    for (int d = clampSteps(episode, steps) - 1; d >= 0; --d) {
+        const StepRecord& r = episode.decisions[size_t(d)];
+        for (const CellScore& c : r.info.cells)
+            if (!c.score.empty()) return &r;
+    }
+    return nullptr;
+}
+
 std::vector<int> nodesOf(const SearchWorld& world, const std::vector<std::string>& ids,
                          const std::string& nameForErrors) {
     std::vector<int> out;

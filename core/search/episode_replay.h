@@ -24,6 +24,10 @@ std::vector<std::string> visitedPrefix(const Episode& episode, int steps);
 /// The latest decision among the first `steps` (nullptr when none).
 const StepRecord* lastDecision(const Episode& episode, int steps);
 
+/// The latest decision among the first `steps` that holds a cell score (a ProReFF explore or
+/// fallback decision); nullptr when none.
+const StepRecord* lastScoredDecision(const Episode& episode, int steps);
+
 /// Graph nodes of viewpoint ids. Throws DataError(episode file, ...) naming an id that is not a
 /// viewpoint of the world's graph.
 std::vector<int> nodesOf(const SearchWorld& world, const std::vector<std::string>& ids,

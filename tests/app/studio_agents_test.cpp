@@ -125,6 +125,34 @@ TEST_F(StudioAgents, ProreffAndQfDinoStepSideBySideAndTheTimelineScrubsBack) {
     EXPECT_GT(cv::countNonZero(diff.reshape(1) > 20), 50) << "scrubbing changed no pixels";
 }
 
+TEST_F(StudioAgents, CellsColourOnlyTheProreffViewportByItsLoggedCellScores) {
+    const std::string id = longChallenge();
+    const fs::path sim = path("cells_sim.png"), cells = path("cells.png"), l1 = path("cells1.png");
+    const CliResult r =
+        view("ui off\nstep 3\nscreenshot " + sim.string() + "\ncolor cells\nscreenshot " +
+                 cells.string() + "\nlevel 1\nscreenshot " + l1.string() +
+                 "\nui on\nframes 1\nlevel 7\n",
+             "--challenges " + quoted(path("c.json")) + " --challenge " + id +
+                 " --agents proreff,qf-dino --model " + quoted(path("field.safetensors")));
+    EXPECT_NE(r.exitCode, 0) << "level 7 is out of range";
+    EXPECT_NE(r.err.find("level 7 out of range: the levels are 0..1"), std::string::npos) << r.err;
+    const cv::Mat a = cv::imread(sim.string()), b = cv::imread(cells.string()),
+                  c = cv::imread(l1.string());
+    ASSERT_FALSE(a.empty());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.size(), c.size());
+    const int half = a.cols / 2;
+    auto changed = [&](const cv::Mat& x, const cv::Mat& y, int x0, int w) {
+        cv::Mat diff;
+        cv::absdiff(x(cv::Rect(x0, 0, w, x.rows)), y(cv::Rect(x0, 0, w, y.rows)), diff);
+        return cv::countNonZero(diff.reshape(1) > 20);
+    };
+    EXPECT_GT(changed(a, b, 0, half - 4), 200)
+        << "the proreff viewport kept its similarity colours";
+    EXPECT_EQ(changed(a, b, half + 4, half - 4), 0) << "qf-dino logs no cell scores";
+    EXPECT_GT(changed(b, c, 0, half - 4), 50) << "the levels drew the same cell scores";
+}
+
 TEST_F(StudioAgents, ARunFolderReplaysAndScrubsWithoutRunningAnAgent) {
     const fs::path runs = path("runs");
     const std::string id = longChallenge();

@@ -68,6 +68,22 @@ TEST(EpisodeReplay, PrefixesFollowTheDecisions) {
     EXPECT_EQ(clampSteps(e, 7), 3);
 }
 
+TEST(EpisodeReplay, LastScoredDecisionSkipsDecisionsWithoutCellScores) {
+    Episode e = handMade();
+    EXPECT_EQ(lastScoredDecision(e, 3), nullptr);
+    e.decisions[0].info.cells.resize(2);
+    e.decisions[0].info.cells[1].score = {0.4, 0.5};
+    e.decisions[2].info.cells.resize(1);  // logged but unscored (an exploit step)
+    EXPECT_EQ(lastScoredDecision(e, 0), nullptr);
+    ASSERT_NE(lastScoredDecision(e, 1), nullptr);
+    EXPECT_EQ(lastScoredDecision(e, 1)->step, 1);
+    ASSERT_NE(lastScoredDecision(e, 3), nullptr);
+    EXPECT_EQ(lastScoredDecision(e, 3)->step, 1);
+    e.decisions[1].info.cells.resize(1);
+    e.decisions[1].info.cells[0].score = {0.2};
+    EXPECT_EQ(lastScoredDecision(e, 9)->step, 2);
+}
+
 TEST(EpisodeReplay, RangeMaskMarksTheRangesOnly) {
     const auto mask = rangeMask({{1, 3}, {5, 9}}, 7);
     EXPECT_EQ(mask, (std::vector<uint8_t>{0, 1, 1, 0, 0, 1, 1}));

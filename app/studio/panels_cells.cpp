@@ -1,0 +1,130 @@
+// The cells colouring's UI: in the colour panel the field choice and the level selector; beside
+// it a sortable table of the best scored cells.
+#include <fmt/core.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "app/studio/panels.h"
+#include "app/studio/studio.h"
+
+namespace proreff::app {
+
+namespace {
+
+constexpr int kMaxRows = 50;
+
+/// Sort key of a cell for a table column: 0 rank, 1 centre (unsorted), 2 points, 3.. D per level
+/// (unscored last).
+double cellKey(const CellScore& c, int column, int index) {
+    if (column == 2) return c.points;
+    if (column >= 3) {
+        const size_t l = size_t(column - 3);
+        return l < c.score.size() && std::isfinite(c.score[l]) ? c.score[l] : INFINITY;
+    }
+    return index;
+}
+
+void cellTable(const CellLevelScores& scores, int level) {
+    std::vector<int> order;
+    for (size_t c = 0; c < scores.cells.size(); ++c) {
+        const auto& d = scores.cells[c].score;
+        if (size_t(level) < d.size() && std::isfinite(d[size_t(level)])) order.push_back(int(c));
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return scores.cells[size_t(a)].score[size_t(level)] <
+               scores.cells[size_t(b)].score[size_t(level)];
+    });
+    if (order.size() > size_t(kMaxRows)) order.resize(size_t(kMaxRows));
+    ImGui::Text("best %zu of %d scored cells (of %zu)", order.size(), scores.scored,
+                scores.cells.size());
+    const int columns = 3 + int(scores.radii.size());
+    const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
+                                  ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY |
+                                  ImGuiTableFlags_SizingFixedFit;
+    if (!ImGui::BeginTable("best cells", columns, flags, ImVec2(0, 130))) return;
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_DefaultSort);
+    ImGui::TableSetupColumn("centre", ImGuiTableColumnFlags_NoSort);
+    ImGui::TableSetupColumn("points");
+    for (double r : scores.radii) ImGui::TableSetupColumn(fmt::format("D {:.1f} m", r).c_str());
+    ImGui::TableHeadersRow();
+    std::vector<int> rank(scores.cells.size(), 0);
+    for (size_t i = 0; i < order.size(); ++i) rank[size_t(order[i])] = int(i) + 1;
+    if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs(); specs && specs->SpecsCount) {
+        const int column = specs->Specs[0].ColumnIndex;
+        const bool up = specs->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
+        auto key = [&](int c) {
+            return column == 0 ? double(rank[size_t(c)])
+                               : cellKey(scores.cells[size_t(c)], column, c);
+        };
+        std::stable_sort(order.begin(), order.end(),
+                         [&](int a, int b) { return up ? key(a) < key(b) : key(a) > key(b); });
+    }
+    for (int c : order) {
+        const CellScore& cell = scores.cells[size_t(c)];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::Text("%d", rank[size_t(c)]);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f %.1f %.1f", cell.center.x(), cell.center.y(), cell.center.z());
+        ImGui::TableNextColumn();
+        ImGui::Text("%d", cell.points);
+        for (double d : cell.score) {
+            ImGui::TableNextColumn();
+            if (std::isfinite(d)) {
+                ImGui::Text("%.3f", d);
+            } else {
+                ImGui::TextDisabled("-");
+            }
+        }
+    }
+    ImGui::EndTable();
+}
+
+}  // namespace
+
+void drawLevelSelector(Studio& s) {
+    const auto& radii = s.levelRadii();
+    ImGui::TextUnformatted("level");
+    for (size_t l = 0; l < radii.size(); ++l) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(fmt::format("r = {:.1f} m", radii[l]).c_str(),
+                               s.state().level == int(l)))
+            act(s, [&] { s.setLevel(int(l)); });
+    }
+}
+
+void drawCellControls(Studio& s) {
+    if (s.state().color != ColorMode::Cells) return;
+    if (s.fields().size() > 1) {
+        const int current = s.cellField();
+        if (ImGui::BeginCombo("cell field", s.fields()[size_t(current)].label.c_str())) {
+            for (size_t f = 0; f < s.fields().size(); ++f)
+                if (ImGui::Selectable(s.fields()[f].label.c_str(), int(f) == current))
+                    act(s, [&] { s.setCellField(int(f)); });
+            ImGui::EndCombo();
+        }
+    }
+    drawLevelSelector(s);
+    if (s.fields().empty()) {
+        ImGui::TextDisabled("cells: no field loaded (--model)");
+    } else if (!s.cellScores()) {
+        ImGui::TextDisabled("cells: type a query to score them");
+    }
+}
+
+void drawCellTable(Studio& s) {
+    const CellLevelScores* scores = s.cellScores();
+    if (s.state().color != ColorMode::Cells || !scores) return;
+    const float w = float(s.context().width()), h = float(s.context().height());
+    ImGui::SetNextWindowPos(ImVec2(w - 388, h - 236), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 204), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Best cells (Wasserstein D, low = promising)");
+    cellTable(*scores, s.state().level);
+    ImGui::End();
+}
+
+}  // namespace proreff::app

@@ -1,0 +1,109 @@
+// Studio: the cells colouring: the ProReFF Wasserstein score of every cell of the loaded cloud
+// for the text query, per context level (core/search/cell_score_map.h). The map of the cloud and
+// its cell summaries are built once per cloud; a new query or field only re-scores the cells; a
+// new level only re-colours.
+#include <fmt/core.h>
+
+#include <chrono>
+
+#include "app/studio/studio.h"
+#include "core/errors.h"
+#include "core/search/floor_grounds.h"
+
+namespace proreff::app {
+
+namespace {
+
+std::string levelList(const std::vector<double>& radii) {
+    std::string out;
+    for (double r : radii) out += fmt::format("{}r = {:.1f} m", out.empty() ? "" : ", ", r);
+    return out;
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int Studio::cellField() const {
+    if (fields_.empty()) return -1;
+    if (cellFieldChoice_ >= 0 && size_t(cellFieldChoice_) < fields_.size()) return cellFieldChoice_;
+    for (size_t f = 0; f < fields_.size(); ++f)
+        if (fields_[f].loaded.info.align) return int(f);
+    return int(fields_.size()) - 1;
+}
+
+void Studio::setCellField(int index) {
+    if (index < -1 || index >= int(fields_.size()))
+        throw UsageError(fmt::format("field {} out of range: {} loaded", index, fields_.size()));
+    cellFieldChoice_ = index;
+    if (state_.color == ColorMode::Cells) refreshColors();
+}
+
+void Studio::setLevel(int level) {
+    const auto& radii = levelRadii();
+    if (level < 0 || size_t(level) >= radii.size())
+        throw UsageError(fmt::format("level {} out of range: the levels are 0..{} ({})", level,
+                                     radii.size() - 1, levelList(radii)));
+    state_.level = level;
+    if (state_.color != ColorMode::Cells) return;
+    refreshColors();
+    const CellLevelScores* s = cellScores();
+    if (s && size_t(level) < s->lo.size())
+        notify(fmt::format("level {}: r = {:.1f} m, Wasserstein D {:.3f} .. {:.3f} over {} cells",
+                           level, radii[size_t(level)], s->lo[size_t(level)], s->hi[size_t(level)],
+                           s->scored));
+    else
+        notify(fmt::format("level {}: r = {:.1f} m", level, radii[size_t(level)]));
+}
+
+void Studio::refreshCellScores() {
+    if (std::string(mode().name()) != "explore") return;  // the agents mode colours from its logs
+    const int f = cellField();
+    const bool query = !state_.queryText.empty() && queryVector_.size() > 0;
+    const std::string key = f < 0    ? std::string("no field")
+                            : !query ? std::string("no query")
+                                     : fmt::format("{}|{}", f, state_.queryText);
+    if (key == cellKey_) return;
+    cellScores_.reset();
+    cellKey_ = key;
+    if (f < 0) {
+        notify("cells: no field loaded: start the studio with --model FIELD.safetensors");
+        return;
+    }
+    if (!query) {
+        notify("cells: no text query: type an object name (script: query NAME)");
+        return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    double mapMs = 0;
+    try {
+        if (!cellMap_) {
+            const StoredFeatureCloud& cloud = *data_.cloud;
+            std::vector<double> cameraZ;
+            std::vector<int> floors;
+            for (size_t v = 0; v < data_.viewpoints.size(); ++v) {
+                if (!data_.viewpoints[v].included) continue;
+                cameraZ.push_back(data_.viewpoints[v].position().z());
+                floors.push_back(data_.floors[v]);
+            }
+            cellMap_ = std::make_unique<CellScoreMap>(
+                cloud.positions().data(), cloud.embeddings().data(), cloud.size(), cloud.dim(),
+                floorGrounds(cameraZ, floors, cellParams_.cameraHeight), cellParams_);
+            mapMs = msSince(t0);
+        }
+        cellScores_ = cellMap_->score(fields_[size_t(f)].loaded.field, queryVector_);
+    } catch (...) {
+        cellKey_.clear();
+        throw;
+    }
+    const CellLevelScores& s = *cellScores_;
+    notify(
+        fmt::format("cells for \"{}\" ({}): {} of {} cells scored, computed in {:.0f} ms "
+                    "(map {:.0f} ms, {} cells clustered)",
+                    state_.queryText, fields_[size_t(f)].label, s.scored, s.cells.size(),
+                    msSince(t0), mapMs, s.reclustered));
+}
+
+}  // namespace proreff::app
