@@ -8,6 +8,7 @@
 
 #include "app/studio/studio.h"
 #include "core/errors.h"
+#include "core/features/feature_store.h"
 #include "core/search/floor_grounds.h"
 
 namespace proreff::app {
@@ -88,9 +89,14 @@ void Studio::refreshCellScores() {
                 cameraZ.push_back(data_.viewpoints[v].position().z());
                 floors.push_back(data_.floors[v]);
             }
-            cellMap_ = std::make_unique<CellScoreMap>(
-                cloud.positions().data(), cloud.embeddings().data(), cloud.size(), cloud.dim(),
-                floorGrounds(cameraZ, floors, cellParams_.cameraHeight), cellParams_);
+            try {
+                cellMap_ = std::make_unique<CellScoreMap>(
+                    cloud.positions().data(), cloud.embeddings().data(), cloud.size(), cloud.dim(),
+                    floorGrounds(cameraZ, floors, cellParams_.cameraHeight), cellParams_);
+            } catch (const UsageError& e) {  // a bad point of the cloud: a data problem
+                throw DataError(featureDir(data_.folder.root, data_.scan, data_.encoder).string(),
+                                std::string("cells: ") + e.what());
+            }
             mapMs = msSince(t0);
         }
         cellScores_ = cellMap_->score(fields_[size_t(f)].loaded.field, queryVector_);
