@@ -114,6 +114,12 @@ void ProreffPlanner::setLevels(std::vector<ClusterSummary> levels) {
         throw UsageError("ProReFF: one prediction summary per context radius expected");
     levels_ = std::move(levels);
     runningBest_.assign(params_.radii.size(), kInf);
+    for (CachedCell& c : cellCache_) {
+        if (!c.valid) continue;
+        c.scores.resize(levels_.size());
+        for (size_t l = 0; l < levels_.size(); ++l)
+            c.scores[l] = angularWasserstein(levels_[l], c.summary);
+    }
 }
 
 const ClusterSummary* ProreffPlanner::cellSummary(int cell) const {

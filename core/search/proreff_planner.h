@@ -81,8 +81,8 @@ class ProreffPlanner {
     /// +inf, the cell cache cleared.
     void reset(std::vector<ClusterSummary> levels);
     /// New level summaries (a new query on the same map): the running best reset to +inf; the
-    /// cell cache kept (cell summaries depend on the embeddings only). Throws UsageError when
-    /// the count differs from the radii's.
+    /// cell clusterings kept (they depend on the embeddings only), their cached scores recomputed
+    /// against the new levels. Throws UsageError when the count differs from the radii's.
     void setLevels(std::vector<ClusterSummary> levels);
     /// One decision from `current` (the agent's position). The map needs a query.
     PlanResult plan(const SemanticMap& map, const Eigen::Vector3f& current);
