@@ -109,6 +109,19 @@ void ProreffPlanner::reset(std::vector<ClusterSummary> levels) {
     totalReclustered_ = 0;
 }
 
+void ProreffPlanner::setLevels(std::vector<ClusterSummary> levels) {
+    if (levels.size() != params_.radii.size())
+        throw UsageError("ProReFF: one prediction summary per context radius expected");
+    levels_ = std::move(levels);
+    runningBest_.assign(params_.radii.size(), kInf);
+    for (CachedCell& c : cellCache_) {
+        if (!c.valid) continue;
+        c.scores.resize(levels_.size());
+        for (size_t l = 0; l < levels_.size(); ++l)
+            c.scores[l] = angularWasserstein(levels_[l], c.summary);
+    }
+}
+
 const ClusterSummary* ProreffPlanner::cellSummary(int cell) const {
     if (cell < 0 || cell >= static_cast<int>(cellCache_.size())) return nullptr;
     const CachedCell& c = cellCache_[static_cast<size_t>(cell)];
