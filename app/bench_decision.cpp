@@ -17,6 +17,7 @@
 
 #include "app/bench.h"
 #include "core/io/float16.h"
+#include "core/search/map_options.h"
 #include "core/search/proreff_planner.h"
 #include "core/synthhouse/rng.h"
 
@@ -105,14 +106,9 @@ void run(const Options& o) {
     AgentParams params = o.agent;
     params.voxel = o.voxel;
     params.seed = o.seed;
-    SemanticMapOptions mo;
-    mo.voxel = params.voxel;
-    mo.cellSize = params.cellSize;
-    mo.visitRadius = params.visitRadius;
-    mo.cellVisitedShare = params.cellVisitedShare;
-    mo.floorSlack = params.floorSlack;
-    for (int f = 0; f < kFloors; ++f) mo.floorHeights.push_back(f * kStorey);
-    SemanticMap map(o.dim, mo);
+    std::vector<double> floorHeights;
+    for (int f = 0; f < kFloors; ++f) floorHeights.push_back(f * kStorey);
+    SemanticMap map(o.dim, semanticMapOptions(params, floorHeights));
 
     std::vector<float> pos;
     std::vector<uint16_t> halves;

@@ -8,29 +8,14 @@
 
 #include "core/errors.h"
 #include "core/search/cell_points.h"
+#include "core/search/map_options.h"
 
 namespace proreff {
-
-namespace {
-
-SemanticMapOptions mapOptions(const AgentParams& p, std::vector<double> floorHeights) {
-    SemanticMapOptions o;
-    o.voxel = p.voxel;
-    o.cellSize = p.cellSize;
-    o.visitRadius = p.visitRadius;
-    o.cellVisitedShare = p.cellVisitedShare;
-    o.floorSlack = p.floorSlack;
-    o.floorHeights = std::move(floorHeights);
-    o.threads = p.threads;
-    return o;
-}
-
-}  // namespace
 
 CellScoreMap::CellScoreMap(const float* positions, const uint16_t* embeddings, size_t n, int dim,
                            std::vector<double> floorHeights, AgentParams params)
     : params_(std::move(params)),
-      map_(dim, mapOptions(params_, std::move(floorHeights))),
+      map_(dim, semanticMapOptions(params_, std::move(floorHeights))),
       planner_(params_) {
     if (n > 0) map_.add(positions, embeddings, n);
     std::vector<Eigen::Vector3f> centres;

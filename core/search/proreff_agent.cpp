@@ -16,6 +16,7 @@
 #include "core/errors.h"
 #include "core/field/field_io.h"
 #include "core/search/floor_grounds.h"
+#include "core/search/map_options.h"
 #include "core/search/proreff_agent.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
@@ -46,15 +47,7 @@ class ProreffAgent final : public Agent {
         const NavGraph& graph = world_->graph();
         visited_.assign(static_cast<size_t>(graph.nodeCount()), 0);
         floorGround_ = floorGrounds();
-        SemanticMapOptions o;
-        o.voxel = params_.voxel;
-        o.cellSize = params_.cellSize;
-        o.visitRadius = params_.visitRadius;
-        o.cellVisitedShare = params_.cellVisitedShare;
-        o.floorSlack = params_.floorSlack;
-        o.floorHeights = floorGround_;
-        o.threads = params_.threads;
-        map_.emplace(cloud.dim(), o);
+        map_.emplace(cloud.dim(), semanticMapOptions(params_, floorGround_));
         const Eigen::VectorXf& q = world_->textQuery(kEncoder, context.challenge->target);
         map_->setQuery(q);
         AgentParams episode = params_;
