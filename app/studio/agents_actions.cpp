@@ -1,4 +1,5 @@
-// The agents mode's scripted actions: challenge, agents, step, run, timeline, play, reset-agents.
+// The agents mode's scripted actions: challenge, agents, step, wait, run, timeline, play,
+// reset-agents.
 #include <fmt/core.h>
 
 #include <sstream>
@@ -48,9 +49,16 @@ void addAgentsActions(ActionRegistry& r) {
           [](Studio& s, const Args& a) { active(s).selectChallenge(s, a[0]); });
     r.add("agents", 1, 1, "a,b[,c,d] (agents mode)",
           [](Studio& s, const Args& a) { active(s).setAgents(s, splitCommas(a[0])); });
-    r.add("step", 0, 1, "[N] (agents mode; default 1)", [](Studio& s, const Args& a) {
-        active(s).step(s, a.empty() ? 1 : count(a[0], 1, 100000));
-    });
+    r.add("step", 0, 2,
+          "[N] [background] (agents mode; default 1; background: as the Step "
+          "button, on the worker thread, taken in by the frames drawn or `wait`)",
+          [](Studio& s, const Args& a) {
+              if (a.size() == 2 && a[1] != "background")
+                  throw UsageError(fmt::format("expected 'background', got '{}'", a[1]));
+              active(s).step(s, a.empty() ? 1 : count(a[0], 1, 100000), a.size() < 2);
+          });
+    r.add("wait", 0, 0, "(agents mode: until the decisions in flight are done)",
+          [](Studio& s, const Args&) { active(s).wait(s); });
     r.add("run", 0, 0, "(agents mode: every agent to its end)",
           [](Studio& s, const Args&) { active(s).runAll(s); });
     r.add("timeline", 1, 1, "STEP (agents mode: show the first STEP decisions)",

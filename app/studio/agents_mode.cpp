@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <set>
 
 #include "app/studio/studio.h"
@@ -101,6 +102,7 @@ const Challenge* AgentsMode::challenge() const {
 }
 
 void AgentsMode::open(Studio& s) {
+    wait(s);
     const StudioOptions& o = s.options();
     if (!s.hasData()) throw UsageError("the agents mode needs --data DATA");
     if (!o.runs.empty() && !o.challenges.empty())
@@ -131,6 +133,7 @@ void AgentsMode::open(Studio& s) {
 
 void AgentsMode::selectChallenge(Studio& s, const std::string& id) {
     if (challenges_.empty()) requireOpened();
+    wait(s);
     size_t found = challenges_.size();
     std::string known;
     for (size_t i = 0; i < challenges_.size(); ++i) {
@@ -170,6 +173,7 @@ void AgentsMode::openWorld(Studio& s, const Challenge& c) {
 }
 
 void AgentsMode::makeTracks(Studio& s) {
+    wait(s);
     const Challenge& c = challenges_[challenge_];
     tracks_.clear();
     playing = false;
@@ -207,6 +211,7 @@ void AgentsMode::makeTracks(Studio& s) {
             t.runner = std::make_unique<EpisodeRunner>(*world_, c, *t.agent);
             tracks_.push_back(std::move(t));
         }
+        takeIn();
         timeline_ = 0;
     }
     s.notify(fmt::format("agents: challenge {} ({} in {}, from {}), {}", c.id, c.target, c.scan,
@@ -215,6 +220,7 @@ void AgentsMode::makeTracks(Studio& s) {
 
 void AgentsMode::setAgents(Studio& s, const std::vector<std::string>& names) {
     requireOpened();
+    wait(s);
     if (names.empty() || names.size() > kMaxAgents)
         throw UsageError(fmt::format("agents takes 1 to {} names", kMaxAgents));
     if (!replay_ && names.size() < 2)
@@ -238,25 +244,78 @@ int AgentsMode::maxStep() const {
     return n;
 }
 
-void AgentsMode::step(Studio& s, int n) {
+AgentsMode::~AgentsMode() {
+    if (work_.valid()) work_.wait();
+}
+
+void AgentsMode::launch(Studio& s, std::function<void()> work, bool wait) {
+    if (busy()) {
+        if (!wait) {
+            s.notify("agents: still deciding (the last step has not finished)");
+            return;
+        }
+        this->wait(s);
+    }
+    // The worker touches only the agents and runners; the UI reads the tracks' copies.
+    work_ = std::async(std::launch::async, std::move(work));
+    if (wait) {
+        this->wait(s);
+    } else {
+        s.notify("agents: deciding ...");
+    }
+}
+
+void AgentsMode::poll(Studio& s) {
+    if (!busy() || work_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    auto finished = std::move(work_);
+    takeIn();
+    timeline_ = maxStep();
+    finished.get();  // rethrows the worker's error, after taking in what it did
+    s.notify(summary());
+}
+
+void AgentsMode::wait(Studio& s) {
+    if (!busy()) return;
+    work_.wait();
+    poll(s);
+}
+
+void AgentsMode::takeIn() {
+    for (AgentTrack& t : tracks_)
+        if (t.runner) {
+            t.shown = t.runner->episode();
+            t.shownDone = t.runner->done();
+        }
+}
+
+void AgentsMode::step(Studio& s, int n, bool wait) {
     requireOpened();
     if (replay_) {
         setTimeline(s, timeline_ + n);
         return;
     }
-    for (int k = 0; k < n; ++k)
-        for (AgentTrack& t : tracks_)
-            if (!t.runner->done()) t.runner->step();
-    timeline_ = maxStep();
-    s.notify(summary());
+    launch(
+        s,
+        [this, n] {
+            for (int k = 0; k < n; ++k)
+                for (AgentTrack& t : tracks_)
+                    if (!t.runner->done()) t.runner->step();
+        },
+        wait);
 }
 
-void AgentsMode::runAll(Studio& s) {
+void AgentsMode::runAll(Studio& s, bool wait) {
     requireOpened();
-    if (!replay_)
-        for (AgentTrack& t : tracks_) t.runner->run();
-    timeline_ = maxStep();
-    s.notify(summary());
+    if (replay_) {
+        setTimeline(s, maxStep());
+        return;
+    }
+    launch(
+        s,
+        [this] {
+            for (AgentTrack& t : tracks_) t.runner->run();
+        },
+        wait);
 }
 
 void AgentsMode::setTimeline(Studio& s, int step) {

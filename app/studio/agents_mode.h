@@ -5,6 +5,10 @@
 // timeline step selects the prefix of each episode log drawn (observed cloud, path, decisions).
 // Colouring: the similarity to the target, or (the "cells" colouring) each ProReFF agent's cell
 // scores of its latest scored decision at the selected level (agents_cells.cpp).
+// From the UI (Step, Run, Play) live decisions run on a worker thread, so the window keeps
+// drawing while an agent thinks; scripts wait for them.
+#include <functional>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,18 +30,23 @@ struct AgentTrack {
     std::unique_ptr<Agent> agent;           ///< live only
     std::unique_ptr<EpisodeRunner> runner;  ///< live only
     Episode replay;                         ///< replay only
+    /// Live: the runner's log and end as of the last decisions taken in, copied on the UI
+    /// thread when no decision is in flight, so drawing never reads what the worker writes.
+    Episode shown;
+    bool shownDone = false;
     std::unique_ptr<LineRenderer> path;
     int uploadedStep = -1;      ///< the timeline step whose mask and path are on the GPU
     std::string uploadedView;   ///< the view settings (floor mask, colours) uploaded with it
     std::string uploadedColor;  ///< what its scalars show ("similarity", "cells STEP LEVEL")
     size_t observedPoints = 0;
 
-    const Episode& episode() const { return runner ? runner->episode() : replay; }
-    bool done() const { return !runner || runner->done(); }
+    const Episode& episode() const { return runner ? shown : replay; }
+    bool done() const { return !runner || shownDone; }
 };
 
 class AgentsMode : public StudioMode {
   public:
+    ~AgentsMode() override;  ///< waits for decisions in flight
     const char* name() const override { return "agents"; }
     void drawPanels(Studio& s) override;
     int viewportCount(const Studio& s) const override;
@@ -52,10 +61,18 @@ class AgentsMode : public StudioMode {
     /// Live: 2-4 agent names; replay: the run's agents to show. Throws UsageError.
     void setAgents(Studio& s, const std::vector<std::string>& names);
     /// Live: n decisions of every agent not done; the timeline follows the latest step.
-    /// Replay: moves the timeline n steps on.
-    void step(Studio& s, int n = 1);
-    /// Live: runs every agent to its end; replay: timeline to the end.
-    void runAll(Studio& s);
+    /// Replay: moves the timeline n steps on. wait = false (the UI): the decisions run on a
+    /// worker thread and are taken in by poll(); ignored (with a notice) while others are in
+    /// flight. A worker's error is rethrown by poll() / wait().
+    void step(Studio& s, int n = 1, bool wait = true);
+    /// Live: runs every agent to its end; replay: timeline to the end. wait as for step().
+    void runAll(Studio& s, bool wait = true);
+    /// True while live decisions run on the worker thread.
+    bool busy() const { return work_.valid(); }
+    /// Takes in finished worker decisions (the view follows); nothing when none finished.
+    void poll(Studio& s);
+    /// Blocks until the decisions in flight are done, then poll().
+    void wait(Studio& s);
     /// Shows the first `step` decisions (clamped to [0, maxStep()]).
     void setTimeline(Studio& s, int step);
     /// Live: restarts the episodes; replay: timeline to 0.
@@ -80,6 +97,10 @@ class AgentsMode : public StudioMode {
 
   private:
     void requireOpened() const;
+    /// Runs `work` (live decisions) on the worker thread, or here when wait.
+    void launch(Studio& s, std::function<void()> work, bool wait);
+    /// Copies every live runner's log into its track (UI thread, no decision in flight).
+    void takeIn();
     void openWorld(Studio& s, const Challenge& c);
     void makeTracks(Studio& s);
     void upload(Studio& s, size_t i);
@@ -104,13 +125,15 @@ class AgentsMode : public StudioMode {
     std::vector<float> similarity_;  ///< of the drawn cloud to the target
     int timeline_ = 0;
     float playClock_ = 0.f;
+    std::future<void> work_;  ///< the decisions in flight (invalid when none)
 };
 
 /// The studio's agents mode. Throws UsageError when it is missing.
 AgentsMode& agentsMode(Studio& s);
 /// Switches to the agents mode and opens it from the studio's options.
 void openAgentsMode(Studio& s);
-/// Adds `challenge`, `agents`, `step`, `run`, `timeline`, `play`, `reset-agents` to the registry.
+/// Adds `challenge`, `agents`, `step`, `wait`, `run`, `timeline`, `play`, `reset-agents` to the
+/// registry.
 void addAgentsActions(ActionRegistry& r);
 
 }  // namespace proreff::app

@@ -123,7 +123,9 @@ void AgentsMode::drawControls(Studio& s) {
         ImGui::Text("find %s from %s%s", c->target.c_str(), c->start.c_str(),
                     c->multiFloor ? " (other floor)" : "");
     ImGui::TextUnformatted(replaying() ? "replay of a run (no agent runs)" : "live agents");
-    if (ImGui::Button("Step")) act(s, [&] { step(s); });
+    if (ImGui::Button("Step")) act(s, [&] { step(s, 1, false); });
+    ImGui::SameLine();
+    if (ImGui::Button("Run")) act(s, [&] { runAll(s, false); });
     ImGui::SameLine();
     if (ImGui::Button(playing ? "Pause" : "Play")) playing = !playing;
     ImGui::SameLine();
@@ -159,7 +161,10 @@ void AgentsMode::drawControls(Studio& s) {
                 break;
             }
             act(s, [&] {
-                replaying() || timeline_ < maxStep() ? setTimeline(s, timeline_ + 1) : step(s);
+                if (replaying() || timeline_ < maxStep())
+                    setTimeline(s, timeline_ + 1);
+                else if (!busy())
+                    step(s, 1, false);
             });
         }
     }
@@ -201,6 +206,7 @@ void AgentsMode::drawAgentPanel(Studio& s, size_t i) {
 }
 
 void AgentsMode::drawPanels(Studio& s) {
+    act(s, [&] { poll(s); });
     drawControls(s);
     for (size_t i = 0; i < tracks_.size(); ++i) drawAgentPanel(s, i);
 }

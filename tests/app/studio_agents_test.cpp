@@ -125,6 +125,35 @@ TEST_F(StudioAgents, ProreffAndQfDinoStepSideBySideAndTheTimelineScrubsBack) {
     EXPECT_GT(cv::countNonZero(diff.reshape(1) > 20), 50) << "scrubbing changed no pixels";
 }
 
+TEST_F(StudioAgents, BackgroundStepsKeepDrawingAndEndWhereBlockingStepsDo) {
+    const std::string id = longChallenge();
+    const std::string agents = "--challenges " + quoted(path("c.json")) + " --challenge " + id +
+                               " --agents proreff,qf-dino --model " +
+                               quoted(path("field.safetensors"));
+    const fs::path mid = path("background_mid.png"), end = path("background_end.png");
+    const CliResult blocking = view("step 3\n", agents);
+    ASSERT_EQ(blocking.exitCode, 0) << blocking.err << blocking.out;
+    // As the Step button: the decisions run on the worker while frames are drawn from the
+    // tracks' copies; `wait` takes them in.
+    const CliResult background = view("step 3 background\nframes 4\nscreenshot " + mid.string() +
+                                          "\nwait\nscreenshot " + end.string() + "\n",
+                                      agents);
+    ASSERT_EQ(background.exitCode, 0) << background.err << background.out;
+    EXPECT_NE(background.out.find("agents: deciding"), std::string::npos) << background.out;
+    const int steps = lastStepShown(blocking.out + "\nEND", "END");
+    ASSERT_GE(steps, 2) << blocking.out;
+    EXPECT_EQ(lastStepShown(background.out + "\nEND", "END"), steps) << background.out;
+    EXPECT_EQ(pathPoints(background.out, steps), pathPoints(blocking.out, steps))
+        << background.out << "\n---\n"
+        << blocking.out;
+    EXPECT_FALSE(cv::imread(mid.string()).empty());
+    EXPECT_FALSE(cv::imread(end.string()).empty());
+
+    const CliResult bad = view("step 2 later\n", agents);
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.err.find("expected 'background', got 'later'"), std::string::npos) << bad.err;
+}
+
 TEST_F(StudioAgents, CellsColourOnlyTheProreffViewportByItsLoggedCellScores) {
     const std::string id = longChallenge();
     const fs::path sim = path("cells_sim.png"), cells = path("cells.png"), l1 = path("cells1.png");
