@@ -112,6 +112,8 @@ class AgentsMode : public StudioMode {
     void uploadColors(Studio& s, size_t i);
     void drawAgentPanel(Studio& s, size_t i);
     void drawControls(Studio& s);
+    /// The similarity range's colour bar, or the first scored ProReFF viewport's D range.
+    void drawAgentsColorBar(Studio& s);
 
     bool replay_ = false;
     std::vector<Challenge> challenges_;

@@ -205,9 +205,26 @@ void AgentsMode::drawAgentPanel(Studio& s, size_t i) {
     ImGui::End();
 }
 
+void AgentsMode::drawAgentsColorBar(Studio& s) {
+    if (!opened()) return;
+    if (s.state().color != ColorMode::Cells) {
+        drawColorBar(s, s.state().rangeLo, s.state().rangeHi);
+        return;
+    }
+    // Each ProReFF viewport has its own D range: the bar shows the first one's.
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+        if (!cellDecision(s, i)) continue;
+        const PointRenderer& r = s.view().points(kFirstSlot + i);
+        const std::string caption = "D of " + tracks_[i].name;
+        drawColorBar(s, r.rangeMin(), r.rangeMax(), caption.c_str(), "(low = promising)");
+        return;
+    }
+}
+
 void AgentsMode::drawPanels(Studio& s) {
     act(s, [&] { poll(s); });
     drawControls(s);
+    drawAgentsColorBar(s);
     for (size_t i = 0; i < tracks_.size(); ++i) drawAgentPanel(s, i);
 }
 

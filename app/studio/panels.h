@@ -24,6 +24,10 @@ void drawCellControls(Studio& studio);
 void drawCellTable(Studio& studio);
 /// The colour bar of the scalar colouring (when one is shown).
 void drawColorBar(Studio& studio);
+/// A colour bar of the studio's colour map from lo (bottom) to hi (top), with up to two lines of
+/// caption under it.
+void drawColorBar(Studio& studio, float lo, float hi, const char* caption = nullptr,
+                  const char* caption2 = nullptr);
 /// Bottom line: frame time, points drawn, GL renderer, last notice.
 void drawStatusBar(Studio& studio);
 /// Object labels over the scene (when the labels layer is on).

@@ -2,6 +2,8 @@
 #include <fmt/core.h>
 #include <imgui.h>
 
+#include <cmath>
+
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 #include "core/geometry/picking.h"
@@ -9,15 +11,12 @@
 
 namespace proreff::app {
 
-void drawColorBar(Studio& s) {
+void drawColorBar(Studio& s, float lo, float hi, const char* caption, const char* caption2) {
     const StudioState& st = s.state();
-    if (!s.hasData() || st.color == ColorMode::Rgb || st.color == ColorMode::Pca) return;
-    PointRenderer& r = s.view().points(0);
-    const bool cells = st.color == ColorMode::Cells;
-    if (cells && !s.cellScores()) return;
-    const float w = float(s.context().width()), width = cells ? 130.f : 88.f;
+    const bool wide = caption != nullptr;
+    const float w = float(s.context().width()), width = wide ? 130.f : 88.f;
     ImGui::SetNextWindowPos(ImVec2(w - width - 8, 40), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(width, cells ? 330.f : 300.f), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(width, wide ? 330.f : 300.f), ImGuiCond_Always);
     ImGui::Begin("##colourbar", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                      ImGuiWindowFlags_NoSavedSettings);
@@ -33,19 +32,30 @@ void drawColorBar(Studio& s) {
         const float y0 = o.y + barH * (1 - t1), y1 = o.y + barH * (1 - t0);
         dl->AddRectFilledMultiColor(ImVec2(o.x, y0), ImVec2(o.x + barW, y1), b, b, a, a);
     }
+    const bool fine = std::abs(hi - lo) < 1.f;
     for (int k = 0; k <= 4; ++k) {
         const float t = float(k) / 4.f;
-        const float v = r.rangeMin() + t * (r.rangeMax() - r.rangeMin());
+        const float v = lo + t * (hi - lo);
         const float y = o.y + barH * (1 - t) - 6;
         dl->AddText(ImVec2(o.x + barW + 4, y), IM_COL32(255, 255, 255, 255),
-                    (cells ? fmt::format("{:.3f}", v) : fmt::format("{:.2f}", v)).c_str());
+                    (fine && wide ? fmt::format("{:.3f}", v) : fmt::format("{:.2f}", v)).c_str());
     }
-    if (cells) {  // the range is reversed: the lowest D is drawn at the bright top
-        dl->AddText(ImVec2(o.x, o.y + barH + 6), IM_COL32(255, 255, 255, 255), "Wasserstein D");
-        dl->AddText(ImVec2(o.x, o.y + barH + 22), IM_COL32(255, 255, 255, 255),
-                    "(low = promising)");
-    }
+    if (caption) dl->AddText(ImVec2(o.x, o.y + barH + 6), IM_COL32(255, 255, 255, 255), caption);
+    if (caption2) dl->AddText(ImVec2(o.x, o.y + barH + 22), IM_COL32(255, 255, 255, 255), caption2);
     ImGui::End();
+}
+
+void drawColorBar(Studio& s) {
+    const StudioState& st = s.state();
+    if (!s.hasData() || st.color == ColorMode::Rgb || st.color == ColorMode::Pca) return;
+    const PointRenderer& r = s.view().points(0);
+    if (st.color != ColorMode::Cells) {
+        drawColorBar(s, r.rangeMin(), r.rangeMax());
+        return;
+    }
+    // The range is reversed: the lowest D is drawn at the bright top.
+    if (s.cellScores())
+        drawColorBar(s, r.rangeMin(), r.rangeMax(), "Wasserstein D", "(low = promising)");
 }
 
 void drawStatusBar(Studio& s) {

@@ -154,6 +154,29 @@ TEST_F(StudioAgents, BackgroundStepsKeepDrawingAndEndWhereBlockingStepsDo) {
     EXPECT_NE(bad.err.find("expected 'background', got 'later'"), std::string::npos) << bad.err;
 }
 
+TEST_F(StudioAgents, TheColourBarShowsTheSimilarityRange) {
+    const fs::path on = path("bar_on.png"), off = path("bar_off.png");
+    const CliResult r =
+        view("step 1\nscreenshot " + on.string() + "\nui off\nscreenshot " + off.string() + "\n",
+             "--challenges " + quoted(path("c.json")) + " --challenge " + longChallenge() +
+                 " --agents proreff,qf-dino --model " + quoted(path("field.safetensors")));
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    const cv::Mat a = cv::imread(on.string()), b = cv::imread(off.string());
+    ASSERT_FALSE(a.empty());
+    ASSERT_EQ(a.size(), b.size());
+    // The bar's top (viridis yellow) in the top-right corner, only with the UI drawn.
+    auto yellow = [](const cv::Mat& img) {
+        int n = 0;
+        for (int y = 40; y < 120; ++y)
+            for (int x = img.cols - 100; x < img.cols - 8; ++x) {
+                const cv::Vec3b p = img.at<cv::Vec3b>(y, x);  // BGR
+                n += p[2] > 200 && p[1] > 180 && p[0] < 90;
+            }
+        return n;
+    };
+    EXPECT_GE(yellow(a) - yellow(b), 40) << "no colour bar top in the corner";
+}
+
 TEST_F(StudioAgents, CellsColourOnlyTheProreffViewportByItsLoggedCellScores) {
     const std::string id = longChallenge();
     const fs::path sim = path("cells_sim.png"), cells = path("cells.png"), l1 = path("cells1.png");
