@@ -22,6 +22,18 @@ uint64_t cellSeed(uint64_t seed, const Eigen::Vector3i& key) {
     return h;
 }
 
+/// The agent's K-means options (K, subsample cap, iteration cap, tolerance).
+KMeansOptions clusterOptions(const AgentParams& p, uint64_t seed, int threads) {
+    KMeansOptions o;
+    o.k = p.clusters;
+    o.seed = seed;
+    o.sampleCap = p.clusterSampleCap;
+    o.maxIterations = p.clusterIterations;
+    o.tolerance = p.clusterTolerance;
+    o.threads = threads;
+    return o;
+}
+
 }  // namespace
 
 Eigen::Matrix3Xf fibonacciSphere(int n, double radius) {
@@ -51,13 +63,7 @@ const ClusterSummary& PredictionCache::summary(const FieldModel& field, const Ei
     Eigen::MatrixXf mu;
     Eigen::VectorXf var;
     field.predict(q.data(), fibonacciSphere(params.sphereOffsets, r), mu, var);
-    KMeansOptions o;
-    o.k = params.clusters;
-    o.seed = params.seed;
-    o.sampleCap = params.clusterSampleCap;
-    o.maxIterations = params.clusterIterations;
-    o.tolerance = params.clusterTolerance;
-    o.threads = params.threads;
+    const KMeansOptions o = clusterOptions(params, params.seed, params.threads);
     ++computed_;
     // mu is E x n column-major: each column (one prediction) is a contiguous row of E floats.
     return cache_
@@ -149,13 +155,7 @@ void ProreffPlanner::updateCellSummaries(const SemanticMap& map,
         [&](size_t i) {
             const int c = stale[i];
             const MapCell& cell = map.cells()[static_cast<size_t>(c)];
-            KMeansOptions o;
-            o.k = params_.clusters;
-            o.seed = cellSeed(params_.seed, cell.key);
-            o.sampleCap = params_.clusterSampleCap;
-            o.maxIterations = params_.clusterIterations;
-            o.tolerance = params_.clusterTolerance;
-            o.threads = inner;
+            KMeansOptions o = clusterOptions(params_, cellSeed(params_.seed, cell.key), inner);
             o.assignAll = false;  // sigma from the clustered sample: no pass over every point
             CachedCell& out = cellCache_[static_cast<size_t>(c)];
             if (params_.warmStart && out.valid) o.initialCentroids = out.summary.centroids;
