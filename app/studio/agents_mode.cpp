@@ -107,27 +107,33 @@ void AgentsMode::open(Studio& s) {
     if (!s.hasData()) throw UsageError("the agents mode needs --data DATA");
     if (!o.runs.empty() && !o.challenges.empty())
         throw UsageError("give --challenges (live agents) or --runs (replay), not both");
-    challenges_.clear();
-    runEpisodes_.clear();
-    replay_ = !o.runs.empty();
-    if (replay_) {
+    // Read everything first: a bad file leaves the mode as it was.
+    std::vector<Challenge> challenges;
+    std::vector<Episode> runEpisodes;
+    std::vector<std::string> agentNames;
+    const bool replay = !o.runs.empty();
+    if (replay) {
         std::set<std::string> seen;
         for (const auto& file : episodeFiles(o.runs)) {
             for (Episode& e : readEpisodeFile(file).episodes) {
-                if (seen.insert(e.challenge).second) challenges_.push_back(challengeOf(e));
-                runEpisodes_.push_back(std::move(e));
+                if (seen.insert(e.challenge).second) challenges.push_back(challengeOf(e));
+                runEpisodes.push_back(std::move(e));
             }
         }
-        if (runEpisodes_.empty()) throw DataError(o.runs.string(), "the run has no episodes");
-        agentNames_ = o.agents;
+        if (runEpisodes.empty()) throw DataError(o.runs.string(), "the run has no episodes");
+        agentNames = o.agents;
     } else {
-        challenges_ = readChallenges(o.challenges).challenges;
-        if (challenges_.empty()) throw DataError(o.challenges.string(), "no challenges");
-        agentNames_ = defaultAgents(o);
-        if (agentNames_.size() < 2 || agentNames_.size() > kMaxAgents)
+        challenges = readChallenges(o.challenges).challenges;
+        if (challenges.empty()) throw DataError(o.challenges.string(), "no challenges");
+        agentNames = defaultAgents(o);
+        if (agentNames.size() < 2 || agentNames.size() > kMaxAgents)
             throw UsageError(fmt::format("--agents takes 2 to {} agents, got {}", kMaxAgents,
-                                         agentNames_.size()));
+                                         agentNames.size()));
     }
+    replay_ = replay;
+    challenges_ = std::move(challenges);
+    runEpisodes_ = std::move(runEpisodes);
+    agentNames_ = std::move(agentNames);
     selectChallenge(s, o.challenge.empty() ? challenges_.front().id : o.challenge);
 }
 

@@ -22,6 +22,8 @@ void drawCellControls(Studio& studio);
 /// The cells colouring's window: a sortable table of the best scored cells (centre, points, D per
 /// level), the lowest D at the selected level first.
 void drawCellTable(Studio& studio);
+/// Buttons that open the file dialog: a data folder, a field, a base field, a run folder.
+void drawOpenButtons(Studio& studio);
 /// The colour bar of the scalar colouring (when one is shown).
 void drawColorBar(Studio& studio);
 /// A colour bar of the studio's colour map from lo (bottom) to hi (top), with up to two lines of

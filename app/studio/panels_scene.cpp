@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 #include <imgui.h>
 
+#include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 
@@ -34,6 +35,21 @@ void drawFloorSelector(Studio& s) {
     }
 }
 
+void drawOpenButtons(Studio& s) {
+    const StudioOptions& o = s.options();
+    auto start = [&](const std::filesystem::path& p, const std::filesystem::path& fallback) {
+        return p.empty() ? fallback : p;
+    };
+    if (ImGui::Button("Open data...")) s.fileDialog().open(OpenKind::Data, start(o.data, {}));
+    ImGui::SameLine();
+    if (ImGui::Button("field...")) s.fileDialog().open(OpenKind::Field, start(o.model, o.data));
+    ImGui::SameLine();
+    if (ImGui::Button("base..."))
+        s.fileDialog().open(OpenKind::BaseField, start(o.base, start(o.model, o.data)));
+    ImGui::SameLine();
+    if (ImGui::Button("run...")) s.fileDialog().open(OpenKind::Runs, start(o.runs, o.data));
+}
+
 void drawScenePanel(Studio& s) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(300, 420), ImGuiCond_FirstUseEver);
@@ -42,8 +58,11 @@ void drawScenePanel(Studio& s) {
     for (const auto& m : s.modes()) modes.push_back(m->name());
     nameCombo("mode", s.mode().name(), modes,
               [&](const std::string& n) { act(s, [&] { s.setMode(n); }); });
+    drawOpenButtons(s);
     if (!s.hasData()) {
-        ImGui::TextWrapped("No data folder: start with `proreff view --data DATA`.");
+        ImGui::TextWrapped(
+            "No data folder: open one above, or start with `proreff view --data "
+            "DATA`.");
         ImGui::End();
         return;
     }

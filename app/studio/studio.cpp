@@ -1,6 +1,7 @@
 #include "app/studio/studio.h"
 
 #include "app/studio/agents_mode.h"
+#include "app/studio/file_dialog.h"
 
 #include <fmt/core.h>
 #include <imgui.h>
@@ -20,6 +21,7 @@ Studio::Studio(const StudioOptions& options, bool headless) : options_(options) 
     context_ = createContext(backend, options.width, options.height);
     renderer_ = context_->description();
     view_ = std::make_unique<SceneView>();
+    fileDialog_ = std::make_unique<FileDialog>();
     modes_.push_back(makeExploreMode());
     modes_.push_back(makeAgentsMode());
     initImGui();

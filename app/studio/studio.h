@@ -30,6 +30,8 @@ struct StudioField {
     LoadedField loaded;
 };
 
+class FileDialog;
+
 class Studio {
   public:
     /// Creates the context (headless: `osmesa`) and ImGui, loads the data folder and the fields.
@@ -79,6 +81,17 @@ class Studio {
     /// The field the cells colouring scores with (index into fields(); -1: the aligned one, else
     /// the last). Throws UsageError when out of range.
     void setCellField(int index);
+
+    // Opening at run time (the file dialog and scripts). On failure the studio keeps what it
+    // had and the error (DataError naming the file, UsageError) is rethrown.
+    /// Opens a data folder (its first scan, the current encoder when the scan has it).
+    void openData(const std::filesystem::path& root);
+    /// Loads a trained field as the model (or, with base, the field shown beside it).
+    void openField(const std::filesystem::path& file, bool base = false);
+    /// Replays a `proreff search` run folder in the agents mode (needs a data folder).
+    void openRuns(const std::filesystem::path& runs);
+    /// The file dialog of the scene panel (drawn with the UI).
+    FileDialog& fileDialog() { return *fileDialog_; }
 
     /// Where point i lands in the window (pixels, y down) in the first viewport; nullopt when
     /// it is off screen.
@@ -131,6 +144,7 @@ class Studio {
     void refreshCellScores();
     void notifyLoaded();
 
+    std::unique_ptr<FileDialog> fileDialog_;
     StudioOptions options_;
     std::unique_ptr<GlContext> context_;
     ImGuiContext* imgui_ = nullptr;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "app/studio/agents_mode.h"
+#include "app/studio/file_dialog.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_script.h"
 #include "core/errors.h"
@@ -55,6 +56,28 @@ float radians(float degrees) {
 ActionRegistry makeActions() {
     ActionRegistry r;
     r.add("scan", 1, 1, "NAME", [](Studio& s, const Args& a) { s.selectScan(a[0]); });
+    r.add("open-data", 1, 1, "FOLDER", [](Studio& s, const Args& a) { s.openData(a[0]); });
+    r.add("open-field", 1, 2, "FILE.safetensors [base]", [](Studio& s, const Args& a) {
+        if (a.size() == 2 && a[1] != "base")
+            throw UsageError(fmt::format("expected 'base', got '{}'", a[1]));
+        s.openField(a[0], a.size() == 2);
+    });
+    r.add("open-runs", 1, 1, "RUNS (a `proreff search` run folder)",
+          [](Studio& s, const Args& a) { s.openRuns(a[0]); });
+    r.add("dialog", 1, 2, "data|field|base|runs [FOLDER] (shows the file dialog)",
+          [](Studio& s, const Args& a) {
+              const std::vector<std::pair<std::string, OpenKind>> kinds{
+                  {"data", OpenKind::Data},
+                  {"field", OpenKind::Field},
+                  {"base", OpenKind::BaseField},
+                  {"runs", OpenKind::Runs}};
+              for (const auto& [name, kind] : kinds)
+                  if (a[0] == name) {
+                      s.fileDialog().open(kind, a.size() == 2 ? a[1] : "");
+                      return;
+                  }
+              throw UsageError(fmt::format("expected data, field, base or runs, got '{}'", a[0]));
+          });
     r.add("encoder", 1, 1, "NAME", [](Studio& s, const Args& a) { s.selectEncoder(a[0]); });
     r.add("color", 1, 1, "rgb|pca|height|similarity|prediction|cells",
           [](Studio& s, const Args& a) {

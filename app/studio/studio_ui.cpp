@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <imgui.h>
 
+#include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 
@@ -26,6 +27,12 @@ void Studio::drawUi() {
         fg->AddText(at, IM_COL32(255, 255, 255, 255), title.c_str());
     }
     drawStatusBar(*this);
+    // Last: ImGui 1.86 asserts when a window begins after a modal popup in the same frame.
+    try {
+        fileDialog_->draw(*this);
+    } catch (const std::exception& e) {
+        notify(fmt::format("error: {}", e.what()));
+    }
 }
 
 }  // namespace proreff::app
