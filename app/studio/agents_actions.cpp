@@ -15,19 +15,6 @@ namespace {
 
 using Args = std::vector<std::string>;
 
-int count(const std::string& word, int lo, int hi) {
-    size_t used = 0;
-    long v = 0;
-    try {
-        v = std::stol(word, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != word.size() || v < lo || v > hi)
-        throw UsageError(fmt::format("expected an integer {} to {}, got '{}'", lo, hi, word));
-    return int(v);
-}
-
 std::vector<std::string> splitCommas(const std::string& text) {
     std::vector<std::string> out;
     std::stringstream in(text);
@@ -55,19 +42,18 @@ void addAgentsActions(ActionRegistry& r) {
           [](Studio& s, const Args& a) {
               if (a.size() == 2 && a[1] != "background")
                   throw UsageError(fmt::format("expected 'background', got '{}'", a[1]));
-              active(s).step(s, a.empty() ? 1 : count(a[0], 1, 100000), a.size() < 2);
+              active(s).step(s, a.empty() ? 1 : int(scriptInteger(a[0], 1, 100000)), a.size() < 2);
           });
     r.add("wait", 0, 0, "(agents mode: until the decisions in flight are done)",
           [](Studio& s, const Args&) { active(s).wait(s); });
     r.add("run", 0, 0, "(agents mode: every agent to its end)",
           [](Studio& s, const Args&) { active(s).runAll(s); });
     r.add("timeline", 1, 1, "STEP (agents mode: show the first STEP decisions)",
-          [](Studio& s, const Args& a) { active(s).setTimeline(s, count(a[0], 0, 1000000)); });
-    r.add("play", 1, 1, "on|off (agents mode)", [](Studio& s, const Args& a) {
-        if (a[0] != "on" && a[0] != "off")
-            throw UsageError(fmt::format("expected on or off, got '{}'", a[0]));
-        active(s).playing = a[0] == "on";
-    });
+          [](Studio& s, const Args& a) {
+              active(s).setTimeline(s, int(scriptInteger(a[0], 0, 1000000)));
+          });
+    r.add("play", 1, 1, "on|off (agents mode)",
+          [](Studio& s, const Args& a) { active(s).playing = scriptOnOff(a[0]); });
     r.add("reset-agents", 0, 0, "(agents mode: restart the episodes / timeline to 0)",
           [](Studio& s, const Args&) { active(s).reset(s); });
 }

@@ -214,21 +214,14 @@ using Args = std::vector<std::string>;
           [](Studio& s, const Args& a) { humanMode(s).setParticipant(s, a[0]); });
     r.add("move-to", 1, 1, "VIEWPOINT (human mode)",
           [](Studio& s, const Args& a) { humanMode(s).moveTo(s, a[0]); });
-    r.add("move-neighbour", 1, 1, "K (human mode: the K-th neighbour, 0-based)",
-          [](Studio& s, const Args& a) {
-              size_t used = 0;
-              int k = -1;
-              try {
-                  k = std::stoi(a[0], &used);
-              } catch (const std::exception&) {
-                  used = 0;
-              }
-              if (used != a[0].size()) throw UsageError("'" + a[0] + "' is not an integer");
-              humanMode(s).moveNeighbour(s, k);
-          });
+    r.add(
+        "move-neighbour", 1, 1, "K (human mode: the K-th neighbour, 0-based)",
+        [](Studio& s, const Args& a) { humanMode(s).moveNeighbour(s, int(scriptInteger(a[0]))); });
     r.add("give-up", 0, 0, "(human mode)", [](Studio& s, const Args&) { humanMode(s).giveUp(s); });
-    r.add("look", 2, 2, "YAW ELEVATION (human mode: steps to turn)",
-          [](Studio& s, const Args& a) { humanMode(s).look(std::stoi(a[0]), std::stoi(a[1])); });
+    r.add("look", 2, 2, "YAW ELEVATION (human mode: steps to turn)", [](Studio& s, const Args& a) {
+        humanMode(s).look(int(scriptInteger(a[0], -1000, 1000)),
+                          int(scriptInteger(a[1], -1000, 1000)));
+    });
     return true;
 }();
 

@@ -18,37 +18,6 @@ namespace {
 
 using Args = std::vector<std::string>;
 
-float number(const std::string& word) {
-    size_t used = 0;
-    float v = 0;
-    try {
-        v = std::stof(word, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != word.size() || !std::isfinite(v))
-        throw UsageError(fmt::format("'{}' is not a number", word));
-    return v;
-}
-
-long integer(const std::string& word) {
-    size_t used = 0;
-    long v = 0;
-    try {
-        v = std::stol(word, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != word.size()) throw UsageError(fmt::format("'{}' is not an integer", word));
-    return v;
-}
-
-bool onOff(const std::string& word) {
-    if (word == "on") return true;
-    if (word == "off") return false;
-    throw UsageError(fmt::format("expected on or off, got '{}'", word));
-}
-
 float radians(float degrees) {
     return degrees * std::numbers::pi_v<float> / 180.f;
 }
@@ -91,41 +60,44 @@ ActionRegistry makeActions() {
         s.setQuery(text);
     });
     r.add("pick", 2, 2, "X Y (window pixels, y down)",
-          [](Studio& s, const Args& a) { s.pickPixel(number(a[0]), number(a[1])); });
+          [](Studio& s, const Args& a) { s.pickPixel(scriptNumber(a[0]), scriptNumber(a[1])); });
     r.add("pick-point", 1, 1, "INDEX", [](Studio& s, const Args& a) {
-        const long i = integer(a[0]);
+        const long i = scriptInteger(a[0]);
         if (i < 0) throw UsageError("a point index is not negative");
         s.pickPoint(size_t(i));
     });
     r.add("clear-pick", 0, 0, "", [](Studio& s, const Args&) { s.clearPick(); });
-    r.add("floor", 1, 1, "N|all",
-          [](Studio& s, const Args& a) { s.setFloor(a[0] == "all" ? -1 : int(integer(a[0]))); });
+    r.add("floor", 1, 1, "N|all", [](Studio& s, const Args& a) {
+        s.setFloor(a[0] == "all" ? -1 : int(scriptInteger(a[0])));
+    });
     r.add("layer", 2, 2, "mesh|points|graph|cells|objects|labels on|off",
-          [](Studio& s, const Args& a) { s.setLayer(a[0], onOff(a[1])); });
+          [](Studio& s, const Args& a) { s.setLayer(a[0], scriptOnOff(a[1])); });
     r.add("camera", 3, 3, "YAW PITCH DISTANCE (degrees, degrees, metres)",
           [](Studio& s, const Args& a) {
-              s.setCamera(radians(number(a[0])), radians(number(a[1])), number(a[2]));
+              s.setCamera(radians(scriptNumber(a[0])), radians(scriptNumber(a[1])),
+                          scriptNumber(a[2]));
           });
     r.add("frame-all", 0, 0, "", [](Studio& s, const Args&) { s.frameAll(); });
     r.add("fly-to", 1, 1, "VIEWPOINT", [](Studio& s, const Args& a) { s.flyTo(a[0]); });
     r.add("colormap", 1, 1, "viridis|magma|turbo|coolwarm",
           [](Studio& s, const Args& a) { s.setColormap(a[0]); });
     r.add("range", 2, 2, "LO HI",
-          [](Studio& s, const Args& a) { s.setRange(number(a[0]), number(a[1])); });
+          [](Studio& s, const Args& a) { s.setRange(scriptNumber(a[0]), scriptNumber(a[1])); });
     r.add("level", 1, 1, "N (cells colouring: context level, 0-based)",
           [](Studio& s, const Args& a) {
-              s.setLevel(int(std::clamp(integer(a[0]), -1000000L, 1000000L)));
+              s.setLevel(int(std::clamp(scriptInteger(a[0]), -1000000L, 1000000L)));
           });
-    r.add("radius", 1, 1, "METRES", [](Studio& s, const Args& a) { s.setRadius(number(a[0])); });
+    r.add("radius", 1, 1, "METRES",
+          [](Studio& s, const Args& a) { s.setRadius(scriptNumber(a[0])); });
     r.add("cut", 1, 2, "on|off [METRES above the floor]", [](Studio& s, const Args& a) {
-        s.setCeilingCut(onOff(a[0]), a.size() > 1 ? number(a[1]) : s.state().cutHeight);
+        s.setCeilingCut(scriptOnOff(a[0]), a.size() > 1 ? scriptNumber(a[1]) : s.state().cutHeight);
     });
     r.add("point-size", 1, 1, "PIXELS",
-          [](Studio& s, const Args& a) { s.setPointSize(number(a[0])); });
+          [](Studio& s, const Args& a) { s.setPointSize(scriptNumber(a[0])); });
     r.add("mode", 1, 1, "NAME", [](Studio& s, const Args& a) { s.setMode(a[0]); });
-    r.add("ui", 1, 1, "on|off", [](Studio& s, const Args& a) { s.state().ui = onOff(a[0]); });
+    r.add("ui", 1, 1, "on|off", [](Studio& s, const Args& a) { s.state().ui = scriptOnOff(a[0]); });
     r.add("frames", 1, 1, "N", [](Studio& s, const Args& a) {
-        const long n = integer(a[0]);
+        const long n = scriptInteger(a[0]);
         if (n < 0 || n > 100000) throw UsageError("frames takes 0 to 100000");
         for (long i = 0; i < n; ++i) s.frame();
     });

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -19,6 +20,40 @@ std::string where(const fs::path& file, int line) {
 }
 
 }  // namespace
+
+long scriptInteger(const std::string& word, long lo, long hi) {
+    size_t used = 0;
+    long v = 0;
+    try {
+        v = std::stol(word, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != word.size() || word.empty())
+        throw UsageError(fmt::format("'{}' is not an integer", word));
+    if (v < lo || v > hi)
+        throw UsageError(fmt::format("expected an integer {} to {}, got '{}'", lo, hi, word));
+    return v;
+}
+
+float scriptNumber(const std::string& word) {
+    size_t used = 0;
+    float v = 0;
+    try {
+        v = std::stof(word, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != word.size() || word.empty() || !std::isfinite(v))
+        throw UsageError(fmt::format("'{}' is not a number", word));
+    return v;
+}
+
+bool scriptOnOff(const std::string& word) {
+    if (word == "on") return true;
+    if (word == "off") return false;
+    throw UsageError(fmt::format("expected on or off, got '{}'", word));
+}
 
 std::vector<ScriptLine> readScript(const fs::path& file) {
     std::ifstream in(file);

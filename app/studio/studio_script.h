@@ -23,6 +23,14 @@ struct ScriptLine {
 /// unterminated quote.
 std::vector<ScriptLine> readScript(const std::filesystem::path& file);
 
+/// An action's integer argument within [lo, hi]. Throws UsageError "'x' is not an integer" or
+/// "expected an integer LO to HI, got 'x'".
+long scriptInteger(const std::string& word, long lo = -1000000000L, long hi = 1000000000L);
+/// An action's (finite) number argument. Throws UsageError "'x' is not a number".
+float scriptNumber(const std::string& word);
+/// "on" -> true, "off" -> false. Throws UsageError "expected on or off, got 'x'".
+bool scriptOnOff(const std::string& word);
+
 class ActionRegistry {
   public:
     using Handler = std::function<void(Studio&, const std::vector<std::string>& args)>;
