@@ -17,6 +17,14 @@ int nearestUnvisited(const NavGraph& graph, int current, const std::vector<char>
     return best;
 }
 
+Decision towardNearestUnvisited(Decision out, const NavGraph& graph, int current,
+                                const std::vector<char>& visited) {
+    out.target = nearestUnvisited(graph, current, visited);
+    out.info.mode = out.target >= 0 ? "explore" : "stop";
+    out.stop = out.target < 0;
+    return out;
+}
+
 uint64_t agentRandomSeed(uint64_t episodeSeed, uint64_t paramsSeed) {
     return mix64(episodeSeed ^ mix64(paramsSeed + 0x51ED5EEDull));
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/search/agent_util.h"
 #include "core/search/point_owners.h"
@@ -74,10 +75,7 @@ class CowAgent : public Agent {
             out.info.mode = "random";
             return out;
         }
-        out.target = nearestUnvisited(graph, current, visited_);
-        out.info.mode = out.target >= 0 ? "explore" : "stop";
-        out.stop = out.target < 0;
-        return out;
+        return towardNearestUnvisited(std::move(out), graph, current, visited_);
     }
 
   private:

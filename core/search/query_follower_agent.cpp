@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/search/agent_util.h"
 #include "core/search/point_owners.h"
@@ -61,10 +62,7 @@ class QueryFollowerAgent : public Agent {
             out.info.goalPoint = {pos[3 * p], pos[3 * p + 1], pos[3 * p + 2]};
             return out;
         }
-        out.target = nearestUnvisited(graph, current, visited_);
-        out.info.mode = out.target >= 0 ? "explore" : "stop";
-        out.stop = out.target < 0;
-        return out;
+        return towardNearestUnvisited(std::move(out), graph, current, visited_);
     }
 
   private:
