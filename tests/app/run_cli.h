@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/field/field_io.h"
+
 namespace proreff::test {
 
 /// A fresh folder under the system temp dir, removed on destruction.
@@ -63,6 +65,22 @@ inline void makeTinyWorld(const std::filesystem::path& data, const std::filesyst
     const CliResult e =
         runCli("extract --data " + quoted(data) + " --grid 8 " + extractArgs, scratch);
     ASSERT_EQ(e.exitCode, 0) << e.err;
+}
+
+/// `proreff challenges` on the tiny world's test split (seed 2) into `out`.
+inline void makeTinyChallenges(const std::filesystem::path& data, const std::filesystem::path& out,
+                               const std::filesystem::path& scratch) {
+    const CliResult r =
+        runCli("challenges --data " + quoted(data) + " --split test --seed 2 --out " + quoted(out),
+               scratch);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+}
+
+/// A random-weight synth-dino field (E = 768, seed 3) written to `file`.
+inline void writeRandomField(const std::filesystem::path& file) {
+    FieldFileInfo info;
+    info.encoder = "synth-dino";
+    saveField(file, FieldModel(768, 3), nullptr, info);
 }
 
 }  // namespace proreff::test

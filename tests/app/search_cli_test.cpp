@@ -19,10 +19,8 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     CliResult r;
 
     const fs::path challenges = dir.path / "c.json";
-    r = runCli(
-        "challenges --data " + quoted(data) + " --split test --seed 2 --out " + quoted(challenges),
-        dir.path);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+    makeTinyChallenges(data, challenges, dir.path);
+    if (HasFatalFailure()) return;
     const ChallengeSet set = readChallenges(challenges);
     ASSERT_FALSE(set.challenges.empty());
     EXPECT_EQ(set.challenges.size() % 5, 0u);

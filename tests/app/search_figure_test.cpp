@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include "core/field/field_io.h"
 #include "core/search/challenge_io.h"
 #include "core/viz/image_ops.h"
 #include "run_cli.h"
@@ -24,14 +23,9 @@ class SearchFigure : public ::testing::Test {
         const fs::path data = dir_->path / "data";
         makeTinyWorld(data, dir_->path);
         if (HasFatalFailure()) return;
-        CliResult r;
-        r = runCli("challenges --data " + quoted(data) + " --split test --seed 2 --out " +
-                       quoted(dir_->path / "c.json"),
-                   dir_->path);
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        FieldFileInfo info;
-        info.encoder = "synth-dino";
-        saveField(dir_->path / "field.safetensors", FieldModel(768, 3), nullptr, info);
+        makeTinyChallenges(data, dir_->path / "c.json", dir_->path);
+        if (HasFatalFailure()) return;
+        writeRandomField(dir_->path / "field.safetensors");
     }
     static void TearDownTestSuite() {
         delete dir_;

@@ -8,7 +8,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
 
-#include "core/field/field_io.h"
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
 #include "run_cli.h"
@@ -53,14 +52,9 @@ class StudioAgents : public ::testing::Test {
         const fs::path data = dir_->path / "data";
         makeTinyWorld(data, dir_->path);
         if (HasFatalFailure()) return;
-        CliResult r;
-        r = runCli("challenges --data " + quoted(data) + " --split test --seed 2 --out " +
-                       quoted(dir_->path / "c.json"),
-                   dir_->path);
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        FieldFileInfo info;
-        info.encoder = "synth-dino";
-        saveField(dir_->path / "field.safetensors", FieldModel(768, 3), nullptr, info);
+        makeTinyChallenges(data, dir_->path / "c.json", dir_->path);
+        if (HasFatalFailure()) return;
+        writeRandomField(dir_->path / "field.safetensors");
     }
     static void TearDownTestSuite() {
         delete dir_;

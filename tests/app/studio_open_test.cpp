@@ -6,7 +6,6 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/field/field_io.h"
 #include "run_cli.h"
 #include "studio_world.h"
 
@@ -20,9 +19,7 @@ class StudioOpen : public ::testing::Test {
   protected:
     void SetUp() override {
         world_ = makeStudioWorld(dir_.path / "data");
-        FieldFileInfo info;
-        info.encoder = "synth-dino";
-        saveField(out("field.safetensors"), FieldModel(768, 3), nullptr, info);
+        writeRandomField(out("field.safetensors"));
     }
 
     /// `proreff view` with no --data (unless extra gives it) running the script text.
@@ -57,11 +54,10 @@ TEST(StudioOpenRuns, AnEmptyStudioOpensTheDataThenARunFolderOfSearch) {
     const fs::path data = dir.path / "data", runs = dir.path / "runs";
     makeTinyWorld(data, dir.path);
     if (HasFatalFailure()) return;
-    CliResult c = runCli("challenges --data " + quoted(data) + " --split test --seed 2 --out " +
-                             quoted(dir.path / "c.json"),
-                         dir.path);
-    ASSERT_EQ(c.exitCode, 0) << c.err;
-    c = runCli("search --data " + quoted(data) + " --challenges " + quoted(dir.path / "c.json") +
+    makeTinyChallenges(data, dir.path / "c.json", dir.path);
+    if (HasFatalFailure()) return;
+    const CliResult c =
+        runCli("search --data " + quoted(data) + " --challenges " + quoted(dir.path / "c.json") +
                    " --agents bfs,dfs --seed 1 --out " + quoted(runs),
                dir.path);
     ASSERT_EQ(c.exitCode, 0) << c.err;
