@@ -5,6 +5,7 @@
 #include <set>
 
 #include "app/commands.h"
+#include "core/errors.h"
 #include "core/search/challenge_io.h"
 #include "core/search/make_challenges.h"
 
@@ -23,16 +24,24 @@ void run(const Options& o) {
     const ChallengeSet set = makeChallenges(o.data, o.split, o.challenge, [](const std::string& s) {
         fmt::print(stderr, "goals of {} derived\n", s);
     });
+    if (set.challenges.empty())
+        throw DataError(o.data.string(), "no challenge could be made in split '" + o.split +
+                                             "' (no target with a goal viewpoint and a start)");
     writeChallenges(o.out, set);
     std::set<std::string> scans, targets;
     int multi = 0;
+    double share = 0;
     for (const Challenge& c : set.challenges) {
         scans.insert(c.scan);
         targets.insert(c.target);
         multi += c.multiFloor;
+        share += c.successShare;
     }
-    fmt::print("{} challenges in {} buildings ({} multi-floor), {} distinct targets -> {}\n",
-               set.challenges.size(), scans.size(), multi, targets.size(), o.out.string());
+    fmt::print(
+        "{} challenges in {} buildings ({} multi-floor), {} distinct targets, success region "
+        "{:.1f}% of a building on average -> {}\n",
+        set.challenges.size(), scans.size(), multi, targets.size(),
+        100.0 * share / double(set.challenges.size()), o.out.string());
 }
 
 void setup(CLI::App& root) {
@@ -56,6 +65,10 @@ void setup(CLI::App& root) {
         ->capture_default_str();
     cmd->add_option("--goal-distance", o->challenge.goals.maxDistance,
                     "A goal viewpoint sees the target within this distance, metres")
+        ->capture_default_str();
+    cmd->add_option("--tau-stop", o->challenge.tauStop,
+                    "Starts fail this stop test (use the value `search` runs with)")
+        ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
     cmd->add_option("--threads", o->challenge.goals.threads, "Worker threads (0 = all cores)");
     cmd->callback([o] { run(*o); });

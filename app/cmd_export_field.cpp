@@ -32,6 +32,11 @@ void run(const ExportOptions& o) {
         }
         stampFieldProvenance(m.info, o.data);
     }
+    // A shipped file names what it was trained on, never a folder of the training machine.
+    if (!m.info.training.data.empty())
+        m.info.training.data = !m.info.world.empty()
+                                   ? m.info.world
+                                   : fs::path(m.info.training.data).filename().string();
     const AlignModel* align = (m.align && !o.noAlign) ? &*m.align : nullptr;
     saveField(o.out, m.field, align, m.info,
               o.dtype == "f16" ? TensorDType::F16 : TensorDType::F32);

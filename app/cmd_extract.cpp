@@ -9,6 +9,7 @@
 #include "core/features/feature_store.h"
 #include "core/matterport/images.h"
 #include "core/synthhouse/synth_encoders.h"
+#include "core/synthhouse/world_manifest.h"
 #include "core/util/progress.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
@@ -28,7 +29,8 @@ struct ExtractOptions {
 };
 
 /// True when the scan already has a complete cloud from this encoder at this grid, over the
-/// scan's current viewpoints, newer than its camera parameters.
+/// scan's current viewpoints, newer than its camera parameters and the world manifest (whose
+/// encoder knobs it was made with).
 bool upToDate(const fs::path& data, const std::string& scan, const std::string& spec,
               const Encoder& encoder) {
     const fs::path dir = featureDir(data, scan, encoder.name());
@@ -42,7 +44,10 @@ bool upToDate(const fs::path& data, const std::string& scan, const std::string& 
                stored.dim() == encoder.dim() && stored.meta().gridRows == encoder.gridRows() &&
                stored.meta().gridCols == encoder.gridCols() && stored.meta().viewpoints == ids &&
                fs::last_write_time(dir / "meta.json") >=
-                   fs::last_write_time(cameraConfPath(data, scan));
+                   fs::last_write_time(cameraConfPath(data, scan)) &&
+               (!fs::exists(worldManifestPath(data)) ||
+                fs::last_write_time(dir / "meta.json") >=
+                    fs::last_write_time(worldManifestPath(data)));
     } catch (const DataError&) {
         return false;
     }
@@ -53,7 +58,7 @@ void run(const ExtractOptions& o) {
     const std::vector<std::string> scans = o.scans.empty() ? folder.scans : o.scans;
     for (const std::string& scan : scans) requireScan(folder, scan);
     for (const std::string& spec : o.encoders) {
-        const auto encoder = createWorldEncoder(spec, o.grid);
+        const auto encoder = createDataEncoder(o.data, spec, o.grid);
         std::vector<std::string> todo;
         size_t images = 0;
         for (const std::string& scan : scans) {

@@ -1,7 +1,8 @@
 // proreff figures: renders the figures headlessly (OSMesa): a building overview per floor, the
 // feature cloud coloured by a PCA of its embeddings, and a text-query similarity heatmap; with
 // --eval and/or --qualitative instead the evaluation figures (app/figures_eval.h); with
-// --challenges the agent-path figure of one challenge (app/figures_search.h).
+// --challenges the agent-path figure of one challenge (app/figures_search.h); with --sensitivity
+// the SPL-against-knob figure (app/figures_sensitivity.h).
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "app/commands.h"
 #include "app/figures_eval.h"
 #include "app/figures_search.h"
+#include "app/figures_sensitivity.h"
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/features/pca.h"
@@ -44,6 +46,7 @@ struct FiguresOptions {
     std::string challenge;
     std::vector<std::string> agents{"qf-dino", "proreff"};
     int maxSteps = 100;
+    std::vector<fs::path> sensitivity;
 };
 
 int objectLevel(const House& house, const HouseObject& o) {
@@ -201,6 +204,10 @@ void runSearchPaths(const FiguresOptions& o) {
 }
 
 void run(const FiguresOptions& o) {
+    if (!o.sensitivity.empty()) {
+        fmt::print("wrote {}\n", writeSensitivityFigure(o.sensitivity, o.out).string());
+        return;
+    }
     if (!o.challenges.empty()) return runSearchPaths(o);
     if (!o.eval.empty() || o.qualitative) return runEval(o);
     if (o.data.empty()) throw UsageError("figures: give --data (and/or --eval, --qualitative)");
@@ -235,7 +242,8 @@ void run(const FiguresOptions& o) {
         written.push_back(pcaPath);
 
         const bool learned = o.encoder.rfind("torchscript:", 0) == 0;  // its grid is the model's
-        const auto encoder = createWorldEncoder(o.encoder, learned ? 0 : cloud.meta().gridRows);
+        const auto encoder =
+            createDataEncoder(o.data, o.encoder, learned ? 0 : cloud.meta().gridRows);
         CloudStyle heat;
         heat.scalars =
             cosineToQueryHalf(fc.embeddings.data(), fc.index.size(), encoder->encodeText(o.query));
@@ -295,6 +303,10 @@ void setup(CLI::App& root) {
     cmd->add_option("--challenges", o->challenges,
                     "A challenge file: draw search_paths_<challenge>.png, the agents' paths, the "
                     "similarity heatmap and the cell scores (instead of the building figures)");
+    cmd->add_option("--sensitivity", o->sensitivity,
+                    "Run folders of `search` on worlds with other encoder knobs: SPL of every "
+                    "agent against each knob (sensitivity.png)")
+        ->expected(1, -1);
     cmd->add_option("--challenge", o->challenge, "Challenge id (default: the file's first)");
     cmd->add_option("--agents", o->agents, "Agents of the path figure (comma-separated)")
         ->delimiter(',')

@@ -1,15 +1,18 @@
 // proreff generate: SynthHouse buildings in the Matterport3D layout, images rendered headlessly.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "core/errors.h"
 #include "core/io/file_bytes.h"
 #include "core/matterport/images.h"
 #include "core/synthhouse/generate_building.h"
 #include "core/synthhouse/presets.h"
 #include "core/synthhouse/synth_writer.h"
+#include "core/synthhouse/world_manifest.h"
 #include "core/util/parallel.h"
 #include "core/util/progress.h"
 #include "renderer/gl_context.h"
@@ -27,6 +30,8 @@ struct GenerateOptions {
     int width = 320, height = 256;
     std::string backend = "osmesa";
     bool images = true;
+    SynthEncoderKnobs knobs;
+    std::vector<std::string> splits;  ///< empty: every split
 };
 
 void renderImages(const fs::path& root, const SynthBuilding& b, const Intrinsics& k,
@@ -48,7 +53,16 @@ void renderImages(const fs::path& root, const SynthBuilding& b, const Intrinsics
 }
 
 void run(const GenerateOptions& o) {
-    const std::vector<BuildingPlan> plans = presetPlan(o.preset, o.seed);
+    o.knobs.validate();
+    std::vector<BuildingPlan> plans = presetPlan(o.preset, o.seed);
+    if (!o.splits.empty()) {
+        for (const std::string& s : o.splits)
+            if (s != "train" && s != "val" && s != "test")
+                throw UsageError("--splits: unknown split '" + s + "' (train, val, test)");
+        std::erase_if(plans, [&](const BuildingPlan& p) {
+            return std::find(o.splits.begin(), o.splits.end(), p.split) == o.splits.end();
+        });
+    }
     const Intrinsics k = synthIntrinsics(o.width, o.height);
     std::unique_ptr<GlContext> context;
     std::unique_ptr<SceneRenderer> renderer;
@@ -76,8 +90,13 @@ void run(const GenerateOptions& o) {
     }
     writeSplitLists(o.out, scans);
     nlohmann::ordered_json meta{
-        {"generator", "synthhouse"},         {"preset", o.preset}, {"seed", o.seed},
-        {"image_size", {o.width, o.height}}, {"images", o.images}, {"buildings", buildings}};
+        {"generator", "synthhouse"},
+        {"preset", o.preset},
+        {"seed", o.seed},
+        {"image_size", {o.width, o.height}},
+        {"images", o.images},
+        {"encoder", nlohmann::ordered_json::parse(encoderKnobsJson(o.knobs))},
+        {"buildings", buildings}};
     writeFileAtomic(o.out / "synthhouse.json", meta.dump(1) + "\n");
     fmt::print("wrote {} buildings ({} preset, seed {}) to {}\n", plans.size(), o.preset, o.seed,
                o.out.string());
@@ -100,6 +119,18 @@ void setup(CLI::App& root) {
     cmd->add_option("--backend", o->backend, "GL context: osmesa | glfw | auto")
         ->capture_default_str();
     cmd->add_flag("!--no-images", o->images, "Write only the graphs and annotations");
+    cmd->add_option("--splits", o->splits, "Only the buildings of these splits (default: all)")
+        ->delimiter(',');
+    cmd->add_option("--encoder-noise", o->knobs.noiseScale,
+                    "World knob: scale of the stand-in encoders' per-patch noise (1 = calibrated)")
+        ->capture_default_str();
+    cmd->add_option("--prior-strength", o->knobs.priorStrength,
+                    "World knob: strength of the language prior's room context in text queries "
+                    "(1 = calibrated, 0 = none)")
+        ->capture_default_str();
+    cmd->add_option("--distractor-rate", o->knobs.distractorRate,
+                    "World knob: share of patches that resemble some target category")
+        ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }
 

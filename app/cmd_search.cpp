@@ -10,10 +10,14 @@
 #include "app/commands.h"
 #include "core/errors.h"
 #include "core/features/synth_random.h"
+#include "core/field/field_io.h"
 #include "core/io/file_bytes.h"
 #include "core/search/benchmark_run.h"
 #include "core/search/benchmark_table.h"
 #include "core/search/challenge_io.h"
+#include "core/synthhouse/field_provenance.h"
+#include "core/synthhouse/synth_encoders.h"
+#include "core/synthhouse/world_manifest.h"
 #include "core/util/progress.h"
 
 namespace proreff::app {
@@ -30,7 +34,23 @@ struct Options {
     EpisodeOptions episode;
     int threads = 2;
     bool noCells = false;
+    bool allowForeignField = false;
 };
+
+/// A field must have been trained on this data's world and encoder (its fingerprints), or the
+/// user says --allow-foreign-field and gets a loud warning.
+void checkFieldFits(const Options& o) {
+    if (o.params.model.empty()) return;
+    const std::string mismatch = fieldProvenanceMismatch(loadField(o.params.model).info, o.data);
+    if (mismatch.empty()) return;
+    if (!o.allowForeignField)
+        throw UsageError(o.params.model + " does not fit " + o.data.string() + ": " + mismatch +
+                         " (--allow-foreign-field runs it anyway)");
+    fmt::print(stderr,
+               "WARNING: {} does not fit {}: {}. Running it anyway (--allow-foreign-field): "
+               "ProReFF's results measure a field of another world.\n",
+               o.params.model, o.data.string(), mismatch);
+}
 
 /// What must not change between a run and its resumption (agents, taus and the model file may
 /// change: finished episodes are kept per (agent, challenge, tau)).
@@ -88,6 +108,7 @@ long peakRssKiB() {
 
 void run(const Options& o) {
     const auto started = std::chrono::steady_clock::now();
+    checkFieldFits(o);
     const auto [shardIndex, shardCount] = parseShard(o.shard);
     const std::string challengeText = readFileBytes(o.challenges);
     BenchmarkConfig config;
@@ -107,7 +128,12 @@ void run(const Options& o) {
     const Benchmark benchmark(std::move(config));
 
     fs::create_directories(o.out);
-    checkRunSettings(o.out, settings(o, challengeText), settings(Options{}, challengeText));
+    // The world's encoder knobs: a run folder is one world (and the sensitivity figure reads them).
+    nlohmann::json current = settings(o, challengeText),
+                   defaults = settings(Options{}, challengeText);
+    current["encoder_knobs"] = nlohmann::json::parse(encoderKnobsJson(worldEncoderKnobs(o.data)));
+    defaults["encoder_knobs"] = nlohmann::json::parse(encoderKnobsJson(SynthEncoderKnobs{}));
+    checkRunSettings(o.out, current, defaults);
     const std::string stem =
         shardCount > 1 ? fmt::format("shard-{}-of-{}", shardIndex, shardCount) : "";
     const fs::path file = o.out / (stem.empty() ? "episodes.jsonl" : "episodes." + stem + ".jsonl");
@@ -159,10 +185,13 @@ void setup(CLI::App& root) {
     cmd->add_option("--challenges", o->challenges, "Challenge file (proreff challenges)")
         ->required();
     cmd->add_option("--agents", o->agents,
-                    "Comma-separated: random,bfs,dfs,cow,qf-clip,qf-dino,proreff")
+                    "Comma-separated: random,bfs,dfs,cow,qf-clip,qf-dino,proreff; the controls "
+                    "proreff-blind, proreff-nofield")
         ->required()
         ->delimiter(',');
     cmd->add_option("--model", o->params.model, "Trained field (.safetensors), for proreff");
+    cmd->add_flag("--allow-foreign-field", o->allowForeignField,
+                  "Run a field trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Run folder (episodes, tables)")->required();
     cmd->add_option("--seed", o->episode.seed, "Random seed")->capture_default_str();
     cmd->add_option("--max-steps", o->episode.maxSteps, "Decisions per episode (T)")

@@ -100,7 +100,7 @@ RunConfig configFromFlags(const TrainOptions& o, const DataFolder& folder) {
     t.lr = o.lr;
     t.points = o.points;
     t.jitter = o.jitter;
-    t.rotate = o.rotate ? true : o.noRotate ? false : c.align;
+    t.rotate = !o.noRotate;  // the paper augments base and aligned alike
     t.batchViewpoints = o.batchViewpoints;
     t.maxViewpoints = o.maxViewpoints;
     t.data = fs::absolute(o.data).lexically_normal().string();
@@ -349,7 +349,7 @@ void setup(CLI::App& root) {
     cmd->add_option("--lr", o->lr, "Adam learning rate (default 1e-4)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-align", o->noAlign, "Train the base model (no alignment network)");
     auto* rot = cmd->add_flag("--rotate", o->rotate,
-                              "Random rotation per viewpoint (default: on with alignment)");
+                              "Random rotation per viewpoint (the default, for base and aligned)");
     cmd->add_flag("--no-rotate", o->noRotate, "No random rotation per viewpoint")->excludes(rot);
     cmd->add_option("--jitter", o->jitter, "Sigma of the perturbation of v, metres (default 0.02)")
         ->check(CLI::NonNegativeNumber);

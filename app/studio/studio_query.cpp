@@ -34,7 +34,8 @@ void Studio::setQuery(const std::string& text) {
     if (!encoder_) {
         const std::string spec = data_.cloud->meta().encoder;
         const bool learned = spec.rfind("torchscript", 0) == 0;
-        encoder_ = createWorldEncoder(spec, learned ? 0 : data_.cloud->meta().gridRows);
+        encoder_ =
+            createDataEncoder(data_.folder.root, spec, learned ? 0 : data_.cloud->meta().gridRows);
     }
     const Eigen::VectorXf q = encoder_->encodeText(text);
     scalars_.resize(std::max<size_t>(scalars_.size(), 1));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -60,6 +61,77 @@ bool imageShowsTarget(const cv::Mat& ids, const ScanData& s, const fs::path& pat
         }
     }
     return false;
+}
+
+EncoderInput readInput(const fs::path& root, const Encoder& encoder, const ScanData& s,
+                       const ConfImage& im) {
+    const fs::path path = instancePathOf(root, s, im);
+    EncoderInput input;
+    input.viewSeed = viewSeed(s.name, im.pano, im.camera * 6 + im.yaw);
+    input.instance = readInstanceImage(path);
+    input.instances = &s.infos;
+    if (!encoder.readsInstances())
+        input.rgb = readColorImage(colorImagePath(root, s.name, im.pano, im.camera, im.yaw),
+                                   input.instance.size());
+    return input;
+}
+
+/// The confusion table over whole spins (see CalibrationRunOptions::maxSpins).
+std::vector<TargetConfusion> confusionOnSpins(const fs::path& root, const Encoder& encoder,
+                                              const std::vector<ScanData>& scans,
+                                              CalibrationRun& run,
+                                              const CalibrationRunOptions& options) {
+    struct Spin {
+        size_t scan;
+        std::vector<size_t> images;
+    };
+    std::vector<Spin> spins;
+    for (size_t i = 0; i < scans.size(); ++i) {
+        std::map<std::string, size_t> byPano;
+        for (size_t k = 0; k < scans[i].conf.images.size(); ++k) {
+            const auto [it, added] = byPano.emplace(scans[i].conf.images[k].pano, spins.size());
+            if (added) spins.push_back({i, {}});
+            spins[it->second].images.push_back(k);
+        }
+    }
+    if (options.maxSpins > 0 && spins.size() > size_t(options.maxSpins)) {
+        std::vector<Spin> sample;
+        for (size_t i = 0; i < size_t(options.maxSpins); ++i)
+            sample.push_back(spins[i * spins.size() / size_t(options.maxSpins)]);
+        spins = std::move(sample);
+    }
+    std::vector<std::vector<bool>> present(scans.size());
+    for (size_t i = 0; i < scans.size(); ++i)
+        for (const std::string& target : run.targets) {
+            bool has = false;
+            for (size_t id = 1; id < scans[i].infos.size() && !has; ++id)
+                has = normalizeCategoryName(scans[i].infos[id].category) == target;
+            present[i].push_back(has);
+        }
+    size_t total = 0;
+    for (const Spin& s : spins) total += s.images.size();
+    ConfusionAccumulator acc(encoder, run.targets, options.confusion);
+    std::mutex progressMutex;
+    for (const Spin& spin : spins) {
+        const ScanData& s = scans[spin.scan];
+        std::vector<EncoderInput> inputs(spin.images.size());
+        std::vector<PatchGrid> grids(spin.images.size());
+        parallelFor(
+            spin.images.size(),
+            [&](size_t j) {
+                inputs[j] = readInput(root, encoder, s, s.conf.images[spin.images[j]]);
+                grids[j] = encoder.encode(inputs[j]);
+                if (options.onImage) {
+                    std::lock_guard lock(progressMutex);
+                    options.onImage(total);
+                }
+            },
+            options.threads);
+        acc.addSpin(inputs, grids, present[spin.scan],
+                    s.name + " viewpoint " + s.conf.images[spin.images.front()].pano);
+        ++run.spinsEncoded;
+    }
+    return acc.results();
 }
 
 }  // namespace
@@ -153,17 +225,9 @@ CalibrationRun calibrateOnData(const fs::path& root, const Encoder& encoder,
             [&](size_t j) {
                 const ScanData& s = scans[sample[begin + j].scan];
                 const ConfImage& im = s.conf.images[sample[begin + j].image];
-                const fs::path path = instancePathOf(root, s, im);
-                EncoderInput& input = inputs[j];
-                input.viewSeed = viewSeed(s.name, im.pano, im.camera * 6 + im.yaw);
-                input.instance = readInstanceImage(path);
-                input.instances = &s.infos;
-                if (!encoder.readsInstances())
-                    input.rgb =
-                        readColorImage(colorImagePath(root, s.name, im.pano, im.camera, im.yaw),
-                                       input.instance.size());
-                grids[j] = encoder.encode(input);
-                sources[j] = path.string();
+                inputs[j] = readInput(root, encoder, s, im);
+                grids[j] = encoder.encode(inputs[j]);
+                sources[j] = instancePathOf(root, s, im).string();
                 if (options.onImage) {
                     std::lock_guard lock(progressMutex);
                     options.onImage(sample.size());
@@ -182,6 +246,7 @@ CalibrationRun calibrateOnData(const fs::path& root, const Encoder& encoder,
 
     for (const CalibrationAccumulator& acc : accumulators) run.perTarget.push_back(acc.report());
     run.pooled = poolCalibration(run.perTarget);
+    if (options.maxSpins >= 0) run.confusion = confusionOnSpins(root, encoder, scans, run, options);
     return run;
 }
 

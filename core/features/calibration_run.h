@@ -11,6 +11,7 @@
 
 #include "core/features/calibration.h"
 #include "core/features/calibration_pool.h"
+#include "core/features/confusion.h"
 #include "core/features/encoder.h"
 
 namespace proreff {
@@ -30,8 +31,13 @@ struct CalibrationRunOptions {
     /// calibration.targetRooms (by default: the rooms its instances stand in, unusual placements
     /// included).
     std::map<std::string, std::vector<std::string>> targetRooms;
+    /// Spins (every rig image of a viewpoint) encoded for the confusion table, evenly spaced over
+    /// the scans' viewpoints in scan, .conf order. 0 (default): every viewpoint; -1: no table.
+    long maxSpins = 0;
+    ConfusionOptions confusion;
     int threads = 0;  ///< 0 = all cores
-    /// Called after each encoded image with the number of images to encode (progress).
+    /// Called after each encoded image with the number of images to encode (progress); the
+    /// confusion pass calls it again from 1 with its own total.
     std::function<void(size_t total)> onImage;
 };
 
@@ -43,13 +49,16 @@ struct CalibrationRun {
     size_t imagesEncoded = 0;
     std::vector<CalibrationReport> perTarget;  ///< in `targets` order
     PooledCalibration pooled;
+    size_t spinsEncoded = 0;
+    std::vector<TargetConfusion> confusion;  ///< in `targets` order; empty with maxSpins -1
 };
 
 /// Targets: the candidate categories with an object in one of the scans' .house files (names
 /// compared after normalizeCategoryName). Every image of the sample is encoded once and added to
 /// every target's accumulator, so a target's look-alike and room rows also come from images where
 /// it is not seen. Real encoders (not readsInstances) get the colour images; the instance images
-/// are read in any case. Throws DataError naming the file on any missing or bad file (.house,
+/// are read in any case. The confusion table encodes whole spins again (every image, target or
+/// not). Throws DataError naming the file on any missing or bad file (.house,
 /// .conf, instance or colour image), and naming DATA when no target is present or no image shows
 /// one. Throws UsageError when options.targetCategories is empty.
 CalibrationRun calibrateOnData(const std::filesystem::path& root, const Encoder& encoder,

@@ -48,6 +48,10 @@ std::unique_ptr<Encoder> createEncoder(const std::string& spec, const EncoderOpt
                                      fmt::join(knownEncoderSpecs(), ", ")));
     if (options.gridRows) config.rows = options.gridRows;
     if (options.gridCols) config.cols = options.gridCols;
+    config.applyKnobs(options.knobs);
+    config.distractorCategories = options.distractorCategories;
+    if (config.distractorRate > 0 && config.distractorCategories.empty())
+        throw UsageError(spec + ": a distractor rate needs distractor categories");
     return std::make_unique<SynthEncoder>(std::move(config), options.categoryRooms);
 }
 

@@ -15,6 +15,12 @@ struct EncoderOptions {
     int gridRows = 0;             ///< 0 (default): the encoder's own grid
     int gridCols = 0;             ///< 0 (default): the encoder's own grid
     CategoryRooms categoryRooms;  ///< prior for the synth encoders' text side; default empty
+    /// The synth encoders' confusion knobs. Default: calibrated noise and prior, no distractors
+    /// (a distractor rate needs distractorCategories).
+    SynthEncoderKnobs knobs{1.0f, 1.0f, 0.0f};
+    /// Categories the synth encoders' distractor patches resemble (needed when
+    /// knobs.distractorRate > 0).
+    std::vector<std::string> distractorCategories;
 };
 
 using TorchScriptFactory = std::function<std::unique_ptr<Encoder>(const std::string& path)>;
@@ -25,9 +31,9 @@ void registerTorchScriptFactory(TorchScriptFactory factory);
 /// The spec forms createEncoder accepts: {"synth-dino", "synth-clip", "torchscript:PATH"}.
 std::vector<std::string> knownEncoderSpecs();
 
-/// Throws UsageError for an unknown spec (listing the known ones), a negative grid, a grid
-/// override on a TorchScript encoder, or "torchscript encoder not built" when no TorchScript
-/// factory is registered.
+/// Throws UsageError for an unknown spec (listing the known ones), a negative grid, a knob out of
+/// range, a grid override on a TorchScript encoder, or "torchscript encoder not built" when no
+/// TorchScript factory is registered.
 std::unique_ptr<Encoder> createEncoder(const std::string& spec, const EncoderOptions& options = {});
 
 }  // namespace proreff

@@ -64,6 +64,25 @@ SynthEncoderConfig SynthEncoderConfig::clip() {
     return c;
 }
 
+void SynthEncoderKnobs::validate() const {
+    const auto check = [](float v, const char* name, float hi) {
+        if (!std::isfinite(v) || v < 0.f || v > hi)
+            throw UsageError(std::string(name) + " must be a finite number in [0, " +
+                             (hi > 1e30f ? std::string("inf") : std::to_string(hi).substr(0, 3)) +
+                             "], got " + std::to_string(v));
+    };
+    check(noiseScale, "encoder noise scale", 1e38f);
+    check(priorStrength, "language prior strength", 1e38f);
+    check(distractorRate, "distractor rate", 1.f);
+}
+
+void SynthEncoderConfig::applyKnobs(const SynthEncoderKnobs& knobs) {
+    knobs.validate();
+    noiseWeight *= knobs.noiseScale;
+    priorStrength = knobs.priorStrength;
+    distractorRate = knobs.distractorRate;
+}
+
 SynthEncoder::SynthEncoder(SynthEncoderConfig config, CategoryRooms categoryRooms)
     : config_(std::move(config)) {
     if (config_.dim <= 0 || config_.rows <= 0 || config_.cols <= 0)
@@ -72,9 +91,17 @@ SynthEncoder::SynthEncoder(SynthEncoderConfig config, CategoryRooms categoryRoom
         throw std::invalid_argument("SynthEncoder: familyShare must lie in [0, 1]");
     for (float w : {config_.instanceWeight, config_.roomWeight, config_.noiseWeight,
                     config_.typicalitySpread, config_.viewJitter, config_.textConcept,
-                    config_.textRoom, config_.textGap, config_.textNoise})
+                    config_.textRoom, config_.textGap, config_.textNoise, config_.priorStrength})
         if (!(w >= 0.f) || !std::isfinite(w))
             throw std::invalid_argument("SynthEncoder: weights must be finite and >= 0");
+    const auto unit = [](float v) { return v >= 0.f && v <= 1.f; };
+    if (!unit(config_.distractorRate) || !unit(config_.distractorMin) ||
+        !unit(config_.distractorMax) || config_.distractorMin > config_.distractorMax)
+        throw std::invalid_argument(
+            "SynthEncoder: distractor rate and share range must lie in [0, 1], min <= max");
+    if (config_.distractorRate > 0 && config_.distractorCategories.empty())
+        throw std::invalid_argument("SynthEncoder: a distractor rate needs distractor categories");
+    for (std::string& d : config_.distractorCategories) d = normalizeCategoryName(d);
     for (auto& [category, rooms] : categoryRooms) {
         auto& dst = categoryRooms_[normalizeCategoryName(category)];
         for (auto& [room, weight] : rooms)
@@ -100,6 +127,15 @@ void SynthEncoder::identity(const std::string& category, float* out) const {
     normalise(out, n);
 }
 
+void SynthEncoder::phantom(size_t index, float* out) const {
+    const int n = config_.dim;
+    const std::string& category = config_.distractorCategories[index];
+    identity(category, out);
+    std::vector<float> v(static_cast<size_t>(n));
+    unitVector("phantom:" + category, v.data());
+    Vec(out, n) += config_.instanceWeight * ConstVec(v.data(), n);
+}
+
 PatchGrid SynthEncoder::encode(const EncoderInput& input) const {
     const cv::Mat& img = input.instance;
     if (img.empty()) throw DataError(kInstanceImage, "synth encoders need an instance image");
@@ -116,8 +152,12 @@ PatchGrid SynthEncoder::encode(const EncoderInput& input) const {
     // Per-call tables, filled lazily for the ids that occur: A_i per id, room slot per id.
     std::vector<int> slotOf(std::max<size_t>(infos.size(), 1), -1);
     std::vector<int> roomOf;
-    std::vector<float> pool;   // A vectors, n floats each
-    std::vector<float> norms;  // |A| per slot
+    std::vector<float> pool;     // A vectors, n floats each
+    std::vector<float> norms;    // |A| per slot
+    std::vector<uint64_t> keys;  // per slot: picks the distractor category of the instance
+    std::vector<int> phantomSlot(config_.distractorCategories.size(), -1);
+    std::vector<float> phantomPool;  // A_D vectors, n floats each
+    std::vector<float> phantomNorms;
     std::unordered_map<std::string, int> roomSlot;
     std::vector<float> roomPool;
     std::vector<float> scratch(static_cast<size_t>(n));
@@ -137,6 +177,7 @@ PatchGrid SynthEncoder::encode(const EncoderInput& input) const {
             identity(kVoid, a);
             norms.push_back(1.f);
             roomOf.push_back(-1);
+            keys.push_back(synth::hashString(kVoid, base));
             return slot;
         }
         const InstanceInfo& info = infos[id];
@@ -144,6 +185,7 @@ PatchGrid SynthEncoder::encode(const EncoderInput& input) const {
         identity(category, a);
         uint64_t state =
             synth::hashCombine(synth::hashString("instance:" + category, base), info.seed);
+        keys.push_back(synth::hashCombine(state, 0xD157AC7u));
         const float t = 1.f + config_.typicalitySpread * (2.f * synth::uniform01(state) - 1.f);
         synth::fillUniform(state, scratch.data(), size_t(n));
         normalise(scratch.data(), n);
@@ -182,10 +224,21 @@ PatchGrid SynthEncoder::encode(const EncoderInput& input) const {
             const float jitter = 1.f + config_.viewJitter * (2.f * synth::uniform01(state) - 1.f);
             roomCounts.clear();
             float meanNorm = 0;
+            // The phantom share b of this patch (0: no distractor).
+            uint64_t coin =
+                synth::hashCombine(viewBase ^ 0xD157AC7ull, uint64_t(r) * grid.cols + c);
+            float phantomShare = 0;
+            if (config_.distractorRate > 0 && synth::uniform01(coin) < config_.distractorRate)
+                phantomShare =
+                    config_.distractorMin +
+                    (config_.distractorMax - config_.distractorMin) * synth::uniform01(coin);
+            const float keep = 1.f - phantomShare;
+            size_t largest = 0;
             for (size_t k = 0; k < counts.size(); ++k) {
                 const CellCount& e = counts[k];
                 const int slot = slotFor(e.id);
-                const float w = float(e.count) / float(total);
+                const float w = keep * float(e.count) / float(total);
+                if (e.count > counts[largest].count) largest = k;
                 meanNorm += w * norms[size_t(slot)];
                 const ConstVec a(pool.data() + size_t(slot) * n, n);
                 if (k == 0)
@@ -201,8 +254,22 @@ PatchGrid SynthEncoder::encode(const EncoderInput& input) const {
                 else
                     it->second += e.count;
             }
+            if (phantomShare > 0) {
+                const uint64_t key = keys[size_t(slotFor(counts[largest].id))];
+                const size_t d = size_t(key % config_.distractorCategories.size());
+                if (phantomSlot[d] < 0) {
+                    phantomSlot[d] = int(phantomNorms.size());
+                    phantomPool.resize(phantomNorms.size() * n + n);
+                    float* p = phantomPool.data() + phantomNorms.size() * n;
+                    phantom(d, p);
+                    phantomNorms.push_back(ConstVec(p, n).norm());
+                }
+                const size_t ps = size_t(phantomSlot[d]);
+                out += phantomShare * ConstVec(phantomPool.data() + ps * n, n);
+                meanNorm += phantomShare * phantomNorms[ps];
+            }
             // The mixture keeps the strength of a pure patch (for one instance this is 1).
-            const float mixNorm = counts.size() == 1 ? meanNorm : out.norm();
+            const float mixNorm = counts.size() == 1 && phantomShare == 0 ? meanNorm : out.norm();
             const float scale = jitter * meanNorm / std::max(mixNorm, 1e-30f);
             float roomWeight = 0;
             const float* roomVec = noRoom.data();
@@ -236,7 +303,11 @@ Eigen::VectorXf SynthEncoder::encodeText(const std::string& text) const {
             unitVector("room:" + room, v.data());
             mix += weight * v;
         }
-        t = config_.textConcept * t + config_.textRoom * mix.normalized();
+        const float s = config_.priorStrength;
+        const float conceptWeight =
+            std::sqrt(config_.textConcept * config_.textConcept +
+                      config_.textRoom * config_.textRoom * std::max(0.f, 1.f - s * s));
+        t = conceptWeight * t + s * config_.textRoom * mix.normalized();
     } else {
         t *= std::hypot(config_.textConcept, config_.textRoom);
     }

@@ -22,13 +22,22 @@
 //   M     = sum_i a_i A_i, rescaled to the length sum_i a_i |A_i| (area mixing that keeps the
 //           mixture as strong as a pure patch, so similarity grows monotonically with area),
 //   patch = normalise( j M  +  roomWeight R_k*  +  noiseWeight N ).
-// Text of category c, with the optional prior P(c) = {(room k, weight w_k)}:
+// Distractors (textures, clutter, reflections that look like something else): with probability
+// distractorRate (drawn per view and patch) a patch also shows a phantom of a category D, as if a
+// share b ~ U[distractorMin, distractorMax] of its cell showed an instance of D:
+//   M <- (1 - b) M + b A_D, rescaled as above.
+// D is one of distractorCategories, fixed per instance (key: category + seed of the patch's
+// largest instance), so a surface resembles the same thing from every view it is confused in.
+// The phantom adds no room context.
+// Text of category c, with the optional prior P(c) = {(room k, weight w_k)} (the language prior of
+// language_prior.h, not the generator's placement rules) and s = priorStrength:
 //   Rmix = normalise(sum_k w_k R_k),  G = one language-gap direction shared by every text,
 //   T_c  = per-text noise,
-//   text = normalise( textConcept O_c + textRoom Rmix + textGap G + textNoise T_c ).
-// Without a prior for c the room share goes to the concept: its weight becomes
-// sqrt(textConcept^2 + textRoom^2). G and T_c are orthogonal to every image vector: the language
-// gap that keeps text-image similarity below image-image similarity.
+//   text = normalise( a O_c + s textRoom Rmix + textGap G + textNoise T_c ),
+//   a    = sqrt(textConcept^2 + textRoom^2 max(0, 1 - s^2)),
+// so a weaker prior gives its share back to the concept, and a category without a prior (or
+// s = 0) has a = sqrt(textConcept^2 + textRoom^2). G and T_c are orthogonal to every image vector:
+// the language gap that keeps text-image similarity below image-image similarity.
 // Calibrated values (closed form, t = j = 1, the patch's room first in the prior; measured on
 // hand-made scenes in tests/core/features_calibration_test.cpp): synth-dino target filling 0.65,
 // target on half the patch 0.50 (0.27 at 20%), look-alike filling 0.35, other things of the
@@ -47,6 +56,18 @@ namespace proreff {
 /// category -> (room code, weight): where a category is usually found.
 using CategoryRooms = std::map<std::string, std::vector<std::pair<std::string, float>>>;
 
+/// The confusion knobs of a world (DATA/synthhouse.json, "encoder"), applied to both stand-ins on
+/// top of their calibrated configurations. The defaults are the calibrated world.
+struct SynthEncoderKnobs {
+    float noiseScale = 1.0f;        ///< multiplies the per-patch noise weight; >= 0
+    float priorStrength = 1.0f;     ///< s of the text model: 0 = no room prior in the text; >= 0
+    float distractorRate = 0.004f;  ///< share of patches with a distractor phantom; in [0, 1]
+
+    bool operator==(const SynthEncoderKnobs&) const = default;
+    /// Throws UsageError naming the knob and its range when one is out of range or not finite.
+    void validate() const;
+};
+
 struct SynthEncoderConfig {
     std::string name;
     int dim = 0;
@@ -58,6 +79,13 @@ struct SynthEncoderConfig {
     float typicalitySpread = 0;
     float viewJitter = 0;
     float textConcept = 0, textRoom = 0, textGap = 0, textNoise = 0;
+    float priorStrength = 1;                             ///< s above
+    float distractorRate = 0;                            ///< share of patches with a phantom
+    float distractorMin = 0.25f, distractorMax = 0.65f;  ///< range of the phantom's share b
+    std::vector<std::string> distractorCategories;       ///< D is drawn from these
+
+    /// noiseWeight *= noiseScale; priorStrength and distractorRate from the knobs.
+    void applyKnobs(const SynthEncoderKnobs& knobs);
 
     /// synth-dino: E = 768, 37 x 37.
     static SynthEncoderConfig dino();
@@ -67,8 +95,9 @@ struct SynthEncoderConfig {
 
 class SynthEncoder : public Encoder {
   public:
-    /// Throws std::invalid_argument on a non-positive dim or grid, a familyShare outside [0, 1]
-    /// or a negative weight. Prior keys are normalised
+    /// Throws std::invalid_argument on a non-positive dim or grid, a familyShare outside [0, 1],
+    /// a negative weight, a distractor rate or range outside [0, 1], or a positive rate with no
+    /// distractor categories. Prior keys are normalised
     /// with normalizeCategoryName; rooms with weight <= 0 are ignored.
     explicit SynthEncoder(SynthEncoderConfig config, CategoryRooms categoryRooms = {});
 
@@ -90,6 +119,8 @@ class SynthEncoder : public Encoder {
   private:
     void unitVector(const std::string& key, float* out) const;
     void identity(const std::string& category, float* out) const;
+    /// A_D of distractor category `index` (typicality 1, its own instance variation).
+    void phantom(size_t index, float* out) const;
 
     SynthEncoderConfig config_;
     std::map<std::string, std::vector<std::pair<std::string, float>>> categoryRooms_;

@@ -11,7 +11,8 @@
 namespace proreff {
 
 std::vector<std::string> knownAgentNames() {
-    return {"random", "bfs", "dfs", "cow", "qf-clip", "qf-dino", "proreff"};
+    return {"random",         "bfs", "dfs", "cow", "qf-clip", "qf-dino", "proreff", "proreff-blind",
+            "proreff-nofield"};
 }
 
 std::unique_ptr<Agent> createAgent(const std::string& name, const AgentParams& params) {
@@ -22,13 +23,15 @@ std::unique_ptr<Agent> createAgent(const std::string& name, const AgentParams& p
     if (name == "qf-clip") return createQueryFollowerAgent(name, "synth-clip", params);
     if (name == "qf-dino") return createQueryFollowerAgent(name, "synth-dino", params);
     if (name == "proreff") return createProreffAgent(params);
+    if (name == "proreff-blind") return createProreffAgent(params, FieldUse::Blind);
+    if (name == "proreff-nofield") return createProreffAgent(params, FieldUse::None);
     std::string known;
     for (const std::string& n : knownAgentNames()) known += (known.empty() ? "" : ", ") + n;
     throw UsageError("unknown agent '" + name + "' (known: " + known + ")");
 }
 
 std::vector<std::string> agentEncoders(const std::string& name) {
-    if (name == "proreff" || name == "qf-dino") return {"synth-dino"};
+    if (name.rfind("proreff", 0) == 0 || name == "qf-dino") return {"synth-dino"};
     if (name == "qf-clip" || name == "cow") return {"synth-clip"};
     return {};
 }

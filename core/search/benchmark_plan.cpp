@@ -10,7 +10,7 @@
 namespace proreff {
 
 bool agentUsesTau(const std::string& agent) {
-    return agent == "proreff";
+    return agent.rfind("proreff", 0) == 0;  // the method and its controls
 }
 
 double primaryTau(const std::vector<double>& taus) {

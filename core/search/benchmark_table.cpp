@@ -1,5 +1,7 @@
 #include "core/search/benchmark_table.h"
 
+#include "core/search/benchmark_plan.h"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -82,6 +84,7 @@ nlohmann::json rowJson(const TableRow& r) {
     return {{"agent", r.agent},
             {"label", r.label},
             {"tau", r.tau},
+            {"control", r.control},
             {"episodes", r.episodes},
             {"single_floor_episodes", r.single},
             {"multi_floor_episodes", r.multi},
@@ -96,15 +99,18 @@ nlohmann::json rowJson(const TableRow& r) {
 }  // namespace
 
 std::string agentLabel(const std::string& agent) {
-    static const std::map<std::string, std::string> labels = {{"random", "Random"},
-                                                              {"bfs", "BFS"},
-                                                              {"dfs", "DFS"},
-                                                              {"cow", "CLIP on Wheels"},
-                                                              {"qf-clip", "Query Follower (CLIP)"},
-                                                              {"qf-dino", "Query Follower (DINO)"},
-                                                              {"proreff", "ProReFF"},
-                                                              {"human", "Human Participants"},
-                                                              {"mean", "Mean"}};
+    static const std::map<std::string, std::string> labels = {
+        {"random", "Random"},
+        {"bfs", "BFS"},
+        {"dfs", "DFS"},
+        {"cow", "CLIP on Wheels"},
+        {"qf-clip", "Query Follower (CLIP)"},
+        {"qf-dino", "Query Follower (DINO)"},
+        {"proreff", "ProReFF"},
+        {"proreff-blind", "ProReFF, query-blind field"},
+        {"proreff-nofield", "ProReFF planner, no field"},
+        {"human", "Human Participants"},
+        {"mean", "Mean"}};
     const auto it = labels.find(agent);
     return it == labels.end() ? agent : it->second;
 }
@@ -126,7 +132,7 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
 
     std::map<std::string, std::vector<const Episode*>> byAgent;
     for (const Episode* e : all)
-        if (e->agent != "proreff" || sameTau(e->tau, t.table1Tau)) byAgent[e->agent].push_back(e);
+        if (!agentUsesTau(e->agent) || sameTau(e->tau, t.table1Tau)) byAgent[e->agent].push_back(e);
     std::vector<std::string> order = knownAgentNames();
     for (const auto& [agent, list] : byAgent)
         if (agent != "human" && std::find(order.begin(), order.end(), agent) == order.end())
@@ -137,9 +143,10 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
         const auto it = byAgent.find(agent);
         if (it == byAgent.end()) continue;
         TableRow row = summarise(agent, it->second);
-        if (agent == "proreff") row.tau = t.table1Tau;
+        if (agentUsesTau(agent)) row.tau = t.table1Tau;
+        row.control = agentUsesTau(agent) && agent != "proreff";
         t.table1.push_back(row);
-        if (agent != "human") agents.push_back(row);
+        if (agent != "human" && !row.control) agents.push_back(row);
     }
     t.mean.agent = "mean";
     t.mean.label = agentLabel("mean");
@@ -171,8 +178,20 @@ std::string formatTablesMarkdown(const BenchmarkTables& t) {
         "SPL multi-floor | episodes |\n"
         "|---|---|---|---|---|---|---|---|\n",
         t.table1Tau);
-    for (const TableRow& r : t.table1) out += markdownRow(r, r.label);
+    for (const TableRow& r : t.table1)
+        if (!r.control && r.agent != "human") out += markdownRow(r, r.label);
     if (!t.table1.empty()) out += markdownRow(t.mean, "*" + t.mean.label + "*");
+    bool rule = false;
+    for (const TableRow& r : t.table1) {
+        if (!r.control) continue;
+        if (!rule)
+            out +=
+                "| *controls: the same planner without what the field learned* | | | | | | | |\n";
+        rule = true;
+        out += markdownRow(r, r.label);
+    }
+    for (const TableRow& r : t.table1)
+        if (r.agent == "human") out += markdownRow(r, r.label);
     if (!t.table2.empty()) {
         out +=
             "\nTable II: ProReFF's exploit threshold tau (SR and SPL in %)\n\n"

@@ -1,9 +1,10 @@
 #pragma once
 // The paper's tables from episodes. Table I: SR and SPL overall, single-floor and multi-floor
 // per agent (paper order, then other names, then "human" as "Human Participants"), and the mean
-// row over the agents (humans excluded). Table II: ProReFF's SR and SPL per tau, when its
-// episodes hold several. Rates are fractions in [0, 1]; NaN where a row has no such episode.
-// The result depends only on the set of episodes, not on their order.
+// row over the agents (humans and the controls proreff-blind / proreff-nofield excluded; the
+// controls, at ProReFF's Table I tau, print below a rule after the mean). Table II: ProReFF's SR
+// and SPL per tau, when its episodes hold several. Rates are fractions in [0, 1]; NaN where a row
+// has no such episode. The result depends only on the set of episodes, not on their order.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -14,9 +15,10 @@
 namespace proreff {
 
 struct TableRow {
-    std::string agent;  ///< agent name ("mean" for the mean row)
-    std::string label;  ///< as printed: "Query Follower (DINO)" ...
-    double tau = 0.3;   ///< Table II rows
+    std::string agent;     ///< agent name ("mean" for the mean row)
+    std::string label;     ///< as printed: "Query Follower (DINO)" ...
+    double tau = 0.3;      ///< Table II rows
+    bool control = false;  ///< proreff-blind / proreff-nofield: below a rule, not in the mean
     int episodes = 0, single = 0, multi = 0;
     double sr = 0, spl = 0, srSingle = 0, splSingle = 0, srMulti = 0, splMulti = 0;
 };

@@ -3,7 +3,7 @@
 // viewpoints that count as reaching the target. Stored as one JSON file:
 //   {"format":"proreff-challenges","version":1,"data":DATA,"split":"test","seed":S,
 //    "challenges":[{"id","scan","start","target","goals":[ids],"multi_floor",
-//                   "start_floor","goal_floors":[..]}, ...]}
+//                   "start_floor","goal_floors":[..],"success_share"}, ...]}
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -20,6 +20,9 @@ struct Challenge {
     bool multiFloor = false;         ///< no goal on the start's floor
     int startFloor = 0;
     std::vector<int> goalFloors;  ///< floor of each goal, same order
+    /// Share of the building's viewpoints where the episode succeeds on arrival (goals and
+    /// spins passing the stop test); -1 when unknown (files written before it was recorded).
+    double successShare = -1;
 };
 
 struct ChallengeSet {

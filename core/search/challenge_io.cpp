@@ -57,6 +57,12 @@ Challenge parseChallenge(const json& j) {
     } else {
         c.goalFloors.assign(c.goals.size(), 0);
     }
+    const auto share = j.find("success_share");
+    if (share != j.end()) {
+        if (!share->is_number() || !(share->get<double>() >= 0 && share->get<double>() <= 1))
+            throw std::invalid_argument("\"success_share\" must be a number in [0, 1]");
+        c.successShare = share->get<double>();
+    }
     return c;
 }
 
@@ -107,15 +113,18 @@ ChallengeSet readChallenges(const std::filesystem::path& file) {
 
 std::string formatChallenges(const ChallengeSet& set) {
     json list = json::array();
-    for (const Challenge& c : set.challenges)
-        list.push_back({{"id", c.id},
-                        {"scan", c.scan},
-                        {"start", c.start},
-                        {"target", c.target},
-                        {"goals", c.goals},
-                        {"multi_floor", c.multiFloor},
-                        {"start_floor", c.startFloor},
-                        {"goal_floors", c.goalFloors}});
+    for (const Challenge& c : set.challenges) {
+        json one = {{"id", c.id},
+                    {"scan", c.scan},
+                    {"start", c.start},
+                    {"target", c.target},
+                    {"goals", c.goals},
+                    {"multi_floor", c.multiFloor},
+                    {"start_floor", c.startFloor},
+                    {"goal_floors", c.goalFloors}};
+        if (c.successShare >= 0) one["success_share"] = c.successShare;
+        list.push_back(std::move(one));
+    }
     const json j = {{"format", "proreff-challenges"},
                     {"version", 1},
                     {"data", set.data},

@@ -99,7 +99,7 @@ StepRecord parseStep(const json& j) {
     i.runningBest = reals(j, "running_best");
     i.chosenCell = integer(j, "chosen_cell", -1);
     i.goalPoint = point(j, "goal_point");
-    i.milliseconds = j.contains("ms") ? real(j["ms"], "ms") : 0.0;
+    i.milliseconds = j.contains("ms") ? real(j["ms"], "ms") : 0.0;  // files before "timing"
     if (j.contains("cells")) {
         const json& cells = j["cells"];
         if (!cells.is_array()) throw std::invalid_argument("\"cells\" is not an array");
@@ -138,9 +138,11 @@ std::string formatEpisode(const Episode& e) {
                              {"running_best", doubles(s.info.runningBest)},
                              {"chosen_cell", s.info.chosenCell},
                              {"goal_point", vector3(s.info.goalPoint)},
-                             {"cells", cells},
-                             {"ms", number(s.info.milliseconds)}});
+                             {"cells", cells}});
     }
+    // Every wall-clock figure under one key: same-seed runs differ only there.
+    json decisionMs = json::array();
+    for (const StepRecord& s : e.decisions) decisionMs.push_back(number(s.info.milliseconds));
     const json j = {{"agent", e.agent},
                     {"challenge", e.challenge},
                     {"scan", e.scan},
@@ -157,7 +159,8 @@ std::string formatEpisode(const Episode& e) {
                     {"multi_floor", e.multiFloor},
                     {"seed", e.seed},
                     {"tau", number(e.tau)},
-                    {"decisions", decisions}};
+                    {"decisions", decisions},
+                    {"timing", {{"decision_ms", decisionMs}}}};
     return j.dump();
 }
 
@@ -202,6 +205,19 @@ Episode parseEpisode(std::string_view line) {
         const json& d = j["decisions"];
         if (!d.is_array()) throw std::invalid_argument("\"decisions\" is not an array");
         for (const json& s : d) e.decisions.push_back(parseStep(s));
+    }
+    if (j.contains("timing")) {
+        const json& t = j["timing"];
+        if (!t.is_object()) throw std::invalid_argument("\"timing\" is not an object");
+        if (t.contains("decision_ms")) {
+            const std::vector<double> ms = reals(t, "decision_ms");
+            if (ms.size() != e.decisions.size() && !e.decisions.empty())
+                throw std::invalid_argument("\"timing\".\"decision_ms\" has " +
+                                            std::to_string(ms.size()) + " values for " +
+                                            std::to_string(e.decisions.size()) + " decisions");
+            for (size_t k = 0; k < e.decisions.size(); ++k)
+                e.decisions[k].info.milliseconds = ms[k];
+        }
     }
     return e;
 }

@@ -15,7 +15,9 @@
 
 namespace proreff {
 
-/// One JSON line, without the newline. Non-finite numbers are written as null.
+/// One JSON line, without the newline. Non-finite numbers are written as null. Every wall-clock
+/// figure sits under the one key "timing" ({"decision_ms": [per decision]}), so two runs with
+/// the same seed write identical lines once that key is dropped.
 std::string formatEpisode(const Episode& episode);
 
 /// Parses one line. Throws std::invalid_argument saying what is wrong. Required keys: agent, scan,

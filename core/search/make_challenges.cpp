@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "core/features/synth_random.h"
 #include "core/search/search_world.h"
+#include "core/search/success_region.h"
 #include "core/synthhouse/rng.h"
 #include "core/world/data_folder.h"
 #include "core/world/floors.h"
@@ -25,14 +26,18 @@ struct TargetInfo {
     std::vector<int> goals;
     std::vector<double> toGoal;  ///< graph distance of every node to the nearest goal
     std::set<int> goalFloors;
-    std::vector<int> starts;  ///< non-goal nodes with a finite path to a goal
+    std::vector<int> starts;  ///< nodes outside the success region with a finite path to a goal
     bool allowsMulti = false;
+    double successShare = 0;  ///< of the building's nodes
 };
 
 TargetInfo targetInfo(const SearchWorld& world, const std::string& name,
-                      const std::vector<int>& goals) {
+                      const std::vector<int>& goals, const ChallengeOptions& o) {
     const NavGraph& graph = world.graph();
-    TargetInfo t{name, goals, {}, {}, {}, false};
+    TargetInfo t{name, goals, {}, {}, {}, false, 0};
+    const std::vector<char> region = successRegion(world, name, goals, o.stopEncoder, o.tauStop);
+    t.successShare = double(std::count(region.begin(), region.end(), 1)) /
+                     double(std::max(1, graph.nodeCount()));
     t.toGoal.assign(size_t(graph.nodeCount()), std::numeric_limits<double>::infinity());
     std::vector<char> isGoal(size_t(graph.nodeCount()), 0);
     for (int g : goals) {
@@ -42,7 +47,7 @@ TargetInfo targetInfo(const SearchWorld& world, const std::string& name,
         for (size_t n = 0; n < row.size(); ++n) t.toGoal[n] = std::min(t.toGoal[n], row[n]);
     }
     for (int n = 0; n < graph.nodeCount(); ++n) {
-        if (isGoal[size_t(n)] || !std::isfinite(t.toGoal[size_t(n)])) continue;
+        if (region[size_t(n)] || !std::isfinite(t.toGoal[size_t(n)])) continue;
         t.starts.push_back(n);
         if (!t.goalFloors.count(world.floors()[size_t(n)])) t.allowsMulti = true;
     }
@@ -62,7 +67,7 @@ std::vector<Challenge> buildingChallenges(const SearchWorld& world,
     Rng rng(synth::hashString(world.scan(), mix64(o.seed)));
     std::vector<TargetInfo> candidates;
     for (const auto& [name, goals] : world.goalNodes()) {
-        TargetInfo t = targetInfo(world, name, goals);
+        TargetInfo t = targetInfo(world, name, goals, o);
         if (!t.starts.empty()) candidates.push_back(std::move(t));
     }
     if (candidates.empty()) return {};
@@ -117,6 +122,7 @@ std::vector<Challenge> buildingChallenges(const SearchWorld& world,
             c.goalFloors.push_back(world.floors()[size_t(g)]);
         }
         c.multiFloor = !t.goalFloors.count(c.startFloor);
+        c.successShare = t.successShare;
         multiCount += c.multiFloor;
         out.push_back(std::move(c));
     }
@@ -145,7 +151,7 @@ ChallengeSet makeChallenges(const fs::path& root, const std::string& split,
     if (options.perBuilding < 1) throw UsageError("--per-building must be at least 1");
 
     SearchWorldOptions worldOptions;
-    worldOptions.encoders.clear();
+    worldOptions.encoders = {options.stopEncoder};
     worldOptions.goalOptions = options.goals;
     std::vector<std::unique_ptr<SearchWorld>> worlds;
     std::map<std::string, int> buildingsWith;

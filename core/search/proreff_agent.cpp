@@ -20,6 +20,7 @@
 #include "core/search/proreff_agent.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
+#include "core/synthhouse/catalogue.h"
 
 namespace proreff {
 namespace {
@@ -29,19 +30,25 @@ constexpr int kDinoDim = 768;
 
 class ProreffAgent final : public Agent {
   public:
-    ProreffAgent(const AgentParams& params, LoadedField loaded)
-        : params_(params), field_(std::move(loaded.field)), planner_(params) {}
+    ProreffAgent(const AgentParams& params, FieldUse use, std::optional<LoadedField> loaded)
+        : params_(params), use_(use), planner_(params) {
+        if (loaded) field_ = std::move(loaded->field);
+    }
 
-    std::string name() const override { return "proreff"; }
+    std::string name() const override {
+        return use_ == FieldUse::Query   ? "proreff"
+               : use_ == FieldUse::Blind ? "proreff-blind"
+                                         : "proreff-nofield";
+    }
 
     void reset(const EpisodeContext& context) override {
         if (!context.world || !context.challenge)
             throw UsageError("proreff agent: reset() needs a world and a challenge");
         world_ = context.world;
         const StoredFeatureCloud& cloud = world_->cloud(kEncoder);
-        if (cloud.dim() != field_.embeddingDim())
+        if (field_ && cloud.dim() != field_->embeddingDim())
             throw DataError(params_.model, "the field's embedding width " +
-                                               std::to_string(field_.embeddingDim()) +
+                                               std::to_string(field_->embeddingDim()) +
                                                " differs from the " + kEncoder + " cloud's " +
                                                std::to_string(cloud.dim()));
         const NavGraph& graph = world_->graph();
@@ -53,7 +60,7 @@ class ProreffAgent final : public Agent {
         AgentParams episode = params_;
         episode.seed = context.seed;
         planner_ = ProreffPlanner(episode);
-        planner_.reset(predictions_.levels(field_, q, params_));
+        planner_.reset(levels(q));
     }
 
     void observe(int node) override {
@@ -84,6 +91,17 @@ class ProreffAgent final : public Agent {
     }
 
   private:
+    std::vector<ClusterSummary> levels(const Eigen::VectorXf& q) {
+        if (use_ == FieldUse::None)
+            return std::vector<ClusterSummary>(params_.radii.size(),
+                                               queryOnlySummary(q.normalized(), params_.clusters));
+        if (use_ == FieldUse::Query) return predictions_.levels(*field_, q, params_);
+        Eigen::VectorXf blind = Eigen::VectorXf::Zero(q.size());
+        for (const std::string& t : synthCatalogue().targetCategories())
+            blind += world_->textQuery(kEncoder, t);
+        return predictions_.levels(*field_, blind.normalized(), params_);
+    }
+
     Eigen::Vector3f position(int node) const {
         return world_->graph().position(node).cast<float>();
     }
@@ -135,7 +153,8 @@ class ProreffAgent final : public Agent {
     }
 
     AgentParams params_;
-    FieldModel field_;
+    FieldUse use_;
+    std::optional<FieldModel> field_;
     PredictionCache predictions_;
     ProreffPlanner planner_;
     const SearchWorld* world_ = nullptr;
@@ -146,11 +165,20 @@ class ProreffAgent final : public Agent {
 
 }  // namespace
 
-std::unique_ptr<Agent> createProreffAgent(const AgentParams& params) {
+ClusterSummary queryOnlySummary(const Eigen::VectorXf& q, int k) {
+    ClusterSummary s;
+    s.centroids = q.transpose().replicate(k, 1);
+    s.sigma = Eigen::VectorXf::Zero(k);
+    s.sizes.assign(size_t(k), 1);
+    return s;
+}
+
+std::unique_ptr<Agent> createProreffAgent(const AgentParams& params, FieldUse use) {
+    if (use == FieldUse::None) return std::make_unique<ProreffAgent>(params, use, std::nullopt);
     if (params.model.empty())
         throw UsageError("the proreff agent needs a trained field (--model MODEL.safetensors)");
     LoadedField loaded = loadField(params.model, kDinoDim, "the synth-dino encoder");
-    return std::make_unique<ProreffAgent>(params, std::move(loaded));
+    return std::make_unique<ProreffAgent>(params, use, std::move(loaded));
 }
 
 }  // namespace proreff

@@ -91,10 +91,10 @@ int chooseLevel(const std::vector<double>& radii, const std::vector<double>& cos
     return best;
 }
 
-int coarsestLevel(const std::vector<double>& radii) {
+int lowestLevel(const std::vector<double>& costs) {
     int best = 0;
-    for (size_t l = 1; l < radii.size(); ++l)
-        if (radii[l] > radii[static_cast<size_t>(best)]) best = static_cast<int>(l);
+    for (size_t l = 1; l < costs.size(); ++l)
+        if (costs[l] < costs[static_cast<size_t>(best)]) best = static_cast<int>(l);
     return best;
 }
 
@@ -179,7 +179,7 @@ PlanResult ProreffPlanner::plan(const SemanticMap& map, const Eigen::Vector3f& c
     DecisionInfo& info = out.info;
     const size_t L = params_.radii.size();
     const auto& cells = map.cells();
-    info.bestSimilarity = map.bestSimilarity();
+    info.bestSimilarity = map.bestUnvisitedSimilarity();  // s*: unvisited points only
     lastReclustered_ = 0;
 
     info.cells.resize(cells.size());
@@ -191,7 +191,7 @@ PlanResult ProreffPlanner::plan(const SemanticMap& map, const Eigen::Vector3f& c
 
     if (map.hasQuery() && info.bestSimilarity > params_.tau) {
         info.mode = "exploit";
-        out.goal = map.mostSimilar();
+        out.goal = map.mostSimilarUnvisited();
     } else {
         std::vector<int> scoreable;
         for (size_t c = 0; c < cells.size(); ++c)
@@ -218,8 +218,8 @@ PlanResult ProreffPlanner::plan(const SemanticMap& map, const Eigen::Vector3f& c
         } else {
             int level = chooseLevel(params_.radii, info.levelCosts, runningBest_, params_.epsilon);
             info.mode = "explore";
-            if (level < 0) {
-                level = coarsestLevel(params_.radii);
+            if (level < 0) {  // the lowest cost over every level and every scoreable cell
+                level = lowestLevel(info.levelCosts);
                 info.mode = "fallback";
             }
             info.level = level;

@@ -1,10 +1,10 @@
 #pragma once
-// The ProReFF decision (DESIGN.md section 1.7), on a SemanticMap whose query is the target's
-// DINO-space text embedding q. Our reading of the paper (the stored corpus holds only its
-// abstract, not the agent's section, so the exact rule could not be checked against the text):
+// The ProReFF decision, on a SemanticMap whose query is the target's DINO-space text embedding q:
+// the paper's appendix rule (README, "Object search"), step by step:
 //
-//  1. Exploit: if the map's best similarity > tau, the goal is the most similar point
-//     (mode "exploit"; levelCosts stay empty).
+//  1. Exploit: s* = the best similarity over the map's *unvisited* points; if s* > tau, the goal
+//     is that point p* (mode "exploit"; levelCosts stay empty). Visited points never count, so a
+//     target seen once does not lock the agent out of the field.
 //  2. Explore: for every context level l (radius r_l of params.radii), P_l is the K-means summary
 //     (K = clusters) of the field's predictions mu = f(q, v) for sphereOffsets offsets v on a
 //     Fibonacci sphere of radius r_l (computed once per (q, r) by PredictionCache). Every
@@ -18,9 +18,9 @@
 //     runningBest[l] = min over this episode's explore steps (this one included) of levelCosts[l].
 //  3. Level: the finest level (smallest radius) with levelCosts[l] <= runningBest[l] + epsilon
 //     (its context is still about as good as the best it has seen) -> mode "explore"; if none
-//     qualifies, the coarsest level (largest radius) -> mode "fallback". The goal is the
-//     unvisited point of that level's best cell (lowest D_l, lowest index on ties) nearest to
-//     the agent's position.
+//     qualifies, the cell of lowest cost over all levels and all scoreable cells -> mode
+//     "fallback". The goal is the unvisited point of the chosen cell (lowest D_l, lowest index
+//     on ties) nearest to the agent's position. A cell with fewer than K points is not scored.
 //  4. No scoreable cell: no goal point (NaN), mode "fallback"; the agent then goes to the
 //     nearest unvisited viewpoint.
 // Deterministic: the cell clusterings are seeded by params.seed and the cell key.
@@ -64,8 +64,9 @@ class PredictionCache {
 int chooseLevel(const std::vector<double>& radii, const std::vector<double>& costs,
                 const std::vector<double>& runningBest, double epsilon);
 
-/// The level with the largest radius (the first of equal ones).
-int coarsestLevel(const std::vector<double>& radii);
+/// The level of the lowest cost (the first of equal ones; 0 for an empty list): with each level's
+/// best cell, the lowest cost over all levels and cells.
+int lowestLevel(const std::vector<double>& costs);
 
 struct PlanResult {
     DecisionInfo info;  ///< mode, similarity, level, costs, cells (indices = map cell indices)

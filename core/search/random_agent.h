@@ -1,7 +1,8 @@
 #pragma once
-// "random": each decision moves to a uniformly random neighbour of the current viewpoint (visited
-// or not), drawn from a generator seeded by the episode's seed and AgentParams::seed. Stops only
-// on a viewpoint without neighbours.
+// "random" (the paper's Random): each decision moves to a viewpoint drawn uniformly from the
+// unvisited viewpoints reachable from the current one (any distance away; the simulator walks the
+// shortest path and observes every viewpoint passed), from a generator seeded by the episode's
+// seed and AgentParams::seed. Stops when every reachable viewpoint is visited.
 #include <memory>
 
 #include "core/search/agent.h"

@@ -168,7 +168,7 @@ const Eigen::VectorXf& SearchWorld::textQuery(const std::string& encoder,
     std::lock_guard lock(textMutex_);
     const auto it = data.texts.find(target);
     if (it != data.texts.end()) return it->second;
-    if (!data.encoder) data.encoder = createWorldEncoder(data.cloud->meta().encoder);
+    if (!data.encoder) data.encoder = createDataEncoder(root_, data.cloud->meta().encoder);
     Eigen::VectorXf text = data.encoder->encodeText(target);
     if (text.size() != data.cloud->dim())
         throw DataError((data.dir / "meta.json").string(),

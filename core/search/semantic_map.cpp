@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/io/float16.h"
@@ -117,13 +118,18 @@ float SemanticMap::similarityOf(const uint16_t* half, std::vector<float>& scratc
 }
 
 void SemanticMap::refreshMax(MapCell& c) const {
-    c.maxSimilarity = -std::numeric_limits<float>::infinity();
-    c.argMax = -1;
-    for (int i = 0; i < static_cast<int>(c.similarity.size()); ++i)
+    c.maxSimilarity = c.maxUnvisited = -std::numeric_limits<float>::infinity();
+    c.argMax = c.argMaxUnvisited = -1;
+    for (int i = 0; i < static_cast<int>(c.similarity.size()); ++i) {
         if (c.similarity[i] > c.maxSimilarity) {
             c.maxSimilarity = c.similarity[i];
             c.argMax = i;
         }
+        if (!c.visited[size_t(i)] && c.similarity[i] > c.maxUnvisited) {
+            c.maxUnvisited = c.similarity[i];
+            c.argMaxUnvisited = i;
+        }
+    }
 }
 
 void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t n) {
@@ -230,11 +236,14 @@ void SemanticMap::markVisited(const Eigen::Vector3f& viewpoint, double floorHeig
     for (MapCell& c : cells_) {
         if (!cellInReach(visit, c.key)) continue;
         c.visits.push_back(index);
+        bool changed = false;
         for (int i = 0; i < c.size(); ++i)
             if (!c.visited[static_cast<size_t>(i)] && reaches(visit, c.position(i))) {
                 c.visited[static_cast<size_t>(i)] = 1;
                 ++c.visitedCount;
+                changed = true;
             }
+        if (changed && hasQuery()) refreshMax(c);
     }
 }
 
@@ -260,21 +269,34 @@ void SemanticMap::setQuery(const Eigen::VectorXf& query) {
         options_.threads);
 }
 
-float SemanticMap::bestSimilarity() const {
-    float best = -std::numeric_limits<float>::infinity();
-    for (const MapCell& c : cells_) best = std::max(best, c.maxSimilarity);
+namespace {
+
+/// The largest of a per-cell maximum over the map, and where it is (lowest cell on ties).
+std::pair<float, MapPointRef> largest(const std::vector<MapCell>& cells, float MapCell::*value,
+                                      int MapCell::*at) {
+    std::pair<float, MapPointRef> best{-std::numeric_limits<float>::infinity(), {}};
+    for (size_t c = 0; c < cells.size(); ++c)
+        if (cells[c].*at >= 0 && cells[c].*value > best.first)
+            best = {cells[c].*value, {static_cast<int>(c), cells[c].*at}};
     return best;
 }
 
+}  // namespace
+
+float SemanticMap::bestSimilarity() const {
+    return largest(cells_, &MapCell::maxSimilarity, &MapCell::argMax).first;
+}
+
 MapPointRef SemanticMap::mostSimilar() const {
-    MapPointRef best;
-    float value = -std::numeric_limits<float>::infinity();
-    for (size_t c = 0; c < cells_.size(); ++c)
-        if (cells_[c].argMax >= 0 && cells_[c].maxSimilarity > value) {
-            value = cells_[c].maxSimilarity;
-            best = {static_cast<int>(c), cells_[c].argMax};
-        }
-    return best;
+    return largest(cells_, &MapCell::maxSimilarity, &MapCell::argMax).second;
+}
+
+float SemanticMap::bestUnvisitedSimilarity() const {
+    return largest(cells_, &MapCell::maxUnvisited, &MapCell::argMaxUnvisited).first;
+}
+
+MapPointRef SemanticMap::mostSimilarUnvisited() const {
+    return largest(cells_, &MapCell::maxUnvisited, &MapCell::argMaxUnvisited).second;
 }
 
 bool SemanticMap::cellVisited(int cell) const {

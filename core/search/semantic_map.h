@@ -26,7 +26,8 @@
 //
 // Similarity: after setQuery(q), every point's cosine similarity to q (computed from the stored
 // float16 direction, so it equals a full rescan exactly) is kept, updated as points arrive or
-// merge, with each cell's maximum; bestSimilarity() never rescans the map.
+// merge, with each cell's maximum over all and over unvisited points (refreshed when a visit
+// marks points); bestSimilarity() and bestUnvisitedSimilarity() never rescan the map.
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
@@ -69,6 +70,8 @@ struct MapCell {
     uint64_t version = 0;
     float maxSimilarity = -std::numeric_limits<float>::infinity();
     int argMax = -1;
+    float maxUnvisited = -std::numeric_limits<float>::infinity();  ///< over unvisited points
+    int argMaxUnvisited = -1;
 
     int size() const { return static_cast<int>(counts.size()); }
     Eigen::Map<const Eigen::Vector3f> position(int i) const {
@@ -101,6 +104,10 @@ class SemanticMap {
     float bestSimilarity() const;
     /// The most similar point (lowest cell, then index, on ties); invalid when none.
     MapPointRef mostSimilar() const;
+    /// The same two over unvisited points only (the agent's s* and p*): -inf / invalid when
+    /// every point is visited.
+    float bestUnvisitedSimilarity() const;
+    MapPointRef mostSimilarUnvisited() const;
 
     const std::vector<MapCell>& cells() const { return cells_; }
     bool cellVisited(int cell) const;

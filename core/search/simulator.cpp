@@ -9,6 +9,7 @@
 #include "core/features/synth_random.h"
 #include "core/search/episode_metrics.h"
 #include "core/search/search_world.h"
+#include "core/search/success_region.h"
 
 namespace proreff {
 
@@ -82,10 +83,8 @@ bool EpisodeRunner::arrive(int node) {
             episode_.success = true;
             episode_.stopReason = "goal";
         } else {
-            const PointRange r = world_.observation(options_.stopEncoder, node);
-            float best = -std::numeric_limits<float>::infinity();
-            for (size_t i = r.begin; i < r.end; ++i) best = std::max(best, stopSimilarity_[i]);
-            if (best > options_.tauStop) {
+            if (observationBest(world_, options_.stopEncoder, stopSimilarity_, node) >
+                options_.tauStop) {
                 episode_.success = true;
                 episode_.stopReason = "similarity";
             }

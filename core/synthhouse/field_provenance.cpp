@@ -13,7 +13,8 @@ void stampFieldProvenance(FieldFileInfo& info, const std::filesystem::path& data
     if (!manifest) return;
     info.world = manifest->name();
     info.worldFingerprint = worldFingerprint(manifest->preset, manifest->seed);
-    if (!info.encoder.empty()) info.encoderFingerprint = encoderFingerprint(info.encoder);
+    if (!info.encoder.empty())
+        info.encoderFingerprint = encoderFingerprint(info.encoder, manifest->encoder);
 }
 
 std::string fieldProvenanceMismatch(const FieldFileInfo& info, const std::filesystem::path& data) {
@@ -25,9 +26,12 @@ std::string fieldProvenanceMismatch(const FieldFileInfo& info, const std::filesy
     if (info.worldFingerprint != worldFingerprint(manifest->preset, manifest->seed))
         return "the generator now builds " + info.world +
                " differently from the world the field was trained on";
-    if (info.encoder.empty() || info.encoderFingerprint != encoderFingerprint(info.encoder))
+    if (info.encoder.empty() ||
+        info.encoderFingerprint != encoderFingerprint(info.encoder, manifest->encoder))
         return "the encoder " + info.encoder +
-               " now embeds differently from when the field was trained";
+               " now embeds differently from when the field was trained (or the world's encoder "
+               "knobs differ: " +
+               encoderKnobsJson(manifest->encoder) + ")";
     return {};
 }
 

@@ -64,10 +64,16 @@ std::vector<BuildingPlan> presetPlan(const std::string& name, uint64_t seed) {
         out.push_back({small(2), planSeed(seed, 1, 1), "val"});
         out.push_back({small(1), planSeed(seed, 1, 2), "test"});
     } else if (name == "default") {
-        const int floors[5] = {1, 2, 1, 2, 1};
-        const char* splits[5] = {"train", "train", "train", "val", "test"};
-        for (size_t i = 0; i < 5; ++i)
+        // Small train and val houses keep the shipped fields quick to train; the test houses
+        // are of real size (the paper split's large houses), so the benchmark means something.
+        const int floors[4] = {1, 2, 1, 2};
+        const char* splits[4] = {"train", "train", "train", "val"};
+        for (size_t i = 0; i < 4; ++i)
             out.push_back({medium(floors[i]), planSeed(seed, 2, i), splits[i]});
+        Rng rng(planSeed(seed, 2, 999));
+        const int testFloors[3] = {2, 3, 3};
+        for (size_t i = 0; i < 3; ++i)
+            out.push_back({large(testFloors[i], rng), planSeed(seed, 2, 4 + i), "test"});
     } else if (name == "paper") {
         Rng rng(planSeed(seed, 3, 999));
         for (size_t i = 0; i < 46; ++i) {

@@ -1,7 +1,8 @@
 #pragma once
 // The SynthHouse presets: which buildings `proreff generate --preset NAME` makes.
 //   tiny:    3 small buildings (train, val, test; the val one has 2 floors), ~10-20 viewpoints
-//   default: 5 buildings (3 train, 1 val, 1 test), 1-2 floors, ~20-30 viewpoints each
+//   default: 7 buildings: 3 train and 1 val of 1-2 floors and ~20-30 viewpoints, 3 test houses
+//            of real size (2, 3 and 3 floors; 83, 117 and 100 viewpoints at seed 1)
 //   paper:   20 train, 6 val, 20 test; mostly large houses of 2-4 floors
 #include <cstdint>
 #include <string>

@@ -1,16 +1,30 @@
 #pragma once
-// The encoders of a SynthHouse world: the stand-ins get the catalogue's category -> room prior, so
-// the text embedding of "kettle" carries kitchen context. Every caller (extract, figures, agents)
-// creates encoders here, so image and text sides always agree.
+// The encoders of a SynthHouse world: the stand-ins get the language prior of
+// core/features/language_prior.h (their own idea of where things are, not the generator's
+// placement rules), the catalogue's target categories as what distractor patches resemble, and
+// the world's confusion knobs. Every caller (extract, figures, agents, calibration) creates
+// encoders here, so image and text sides always agree.
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "core/features/encoder.h"
+#include "core/features/synth_encoder.h"
 
 namespace proreff {
 
 /// spec: "synth-dino" | "synth-clip" | "torchscript:PATH". grid 0 = the encoder's default.
-/// Throws UsageError for an unknown spec (listing the known ones).
-std::unique_ptr<Encoder> createWorldEncoder(const std::string& spec, int grid = 0);
+/// knobs apply to the stand-ins only. Throws UsageError for an unknown spec (listing the known
+/// ones) or a knob out of range.
+std::unique_ptr<Encoder> createWorldEncoder(const std::string& spec, int grid = 0,
+                                            const SynthEncoderKnobs& knobs = {});
+
+/// The knobs of DATA/synthhouse.json; the defaults for a folder without one (real data).
+/// Throws DataError naming the manifest when it is malformed.
+SynthEncoderKnobs worldEncoderKnobs(const std::filesystem::path& data);
+
+/// createWorldEncoder with the knobs of the data folder `data`.
+std::unique_ptr<Encoder> createDataEncoder(const std::filesystem::path& data,
+                                           const std::string& spec, int grid = 0);
 
 }  // namespace proreff

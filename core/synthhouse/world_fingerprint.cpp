@@ -58,13 +58,15 @@ std::string worldFingerprint(const std::string& preset, uint64_t seed) {
     return h.hex();
 }
 
-std::string encoderFingerprint(const std::string& spec) {
-    const auto encoder = createWorldEncoder(spec);
+std::string encoderFingerprint(const std::string& spec, const SynthEncoderKnobs& knobs) {
+    const auto encoder = createWorldEncoder(spec, 0, knobs);
     Hasher h;
     h.text(encoder->name());
     h.integer(encoder->dim());
     h.integer(encoder->gridRows());
     h.integer(encoder->gridCols());
+    for (float knob : {knobs.noiseScale, knobs.priorStrength, knobs.distractorRate})
+        h.quantized(knob, 1e-6);
     for (const CategoryInfo& c : synthCatalogue().categories) {
         const Eigen::VectorXf e = encoder->encodeText(c.name);
         for (int i = 0; i < e.size(); ++i) h.quantized(e(i), 1e-4);

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/features/synth_encoder.h"
+
 namespace proreff {
 
 /// 16 hex digits over a preset's generated buildings (scan names, viewpoint ids and positions,
@@ -13,8 +15,8 @@ namespace proreff {
 std::string worldFingerprint(const std::string& preset, uint64_t seed);
 
 /// 16 hex digits over the text embeddings (at 1e-4) of every catalogue category under the encoder
-/// createWorldEncoder(spec) makes, plus its name, size and grid. Throws UsageError for an unknown
-/// spec.
-std::string encoderFingerprint(const std::string& spec);
+/// createWorldEncoder(spec, 0, knobs) makes, its name, size and grid, and the knobs (at 1e-6:
+/// noise and distractors change the image side only). Throws UsageError for an unknown spec.
+std::string encoderFingerprint(const std::string& spec, const SynthEncoderKnobs& knobs = {});
 
 }  // namespace proreff

@@ -82,10 +82,11 @@ Frame drawFrame(cv::Mat& img, const std::string& title, const std::string& xLabe
 }  // namespace
 
 cv::Scalar chartColor(size_t i) {
-    static const cv::Scalar palette[] = {{31, 119, 180}, {214, 39, 40},   {44, 160, 44},
-                                         {255, 127, 14}, {148, 103, 189}, {127, 127, 127},
-                                         {140, 86, 75},  {23, 190, 207}};
-    return palette[i % 8];
+    static const cv::Scalar palette[] = {{31, 119, 180},  {214, 39, 40},   {44, 160, 44},
+                                         {255, 127, 14},  {148, 103, 189}, {127, 127, 127},
+                                         {140, 86, 75},   {23, 190, 207},  {188, 189, 34},
+                                         {227, 119, 194}, {96, 64, 32},    {120, 180, 255}};
+    return palette[i % 12];
 }
 
 double niceTickStep(double range, int ticks) {
@@ -123,9 +124,23 @@ cv::Mat linePlot(const std::vector<ChartSeries>& series, const ChartAxes& axes, 
             pts.emplace_back(f.px(s.x[i]) - f.area.x,
                              f.py(std::clamp(s.y[i], yMin, yMax)) - f.area.y);
         if (pts.size() > 1) cv::polylines(plot, pts, false, s.color, 2, cv::LINE_AA);
+        if (axes.markers)
+            for (const cv::Point& p : pts) cv::circle(plot, p, 4, s.color, cv::FILLED, cv::LINE_AA);
     }
+    if (axes.legend)
+        for (size_t i = 0; i < series.size(); ++i) {
+            const cv::Point at(f.area.x + 14, f.area.y + 16 + 22 * int(i));
+            cv::line(img, at, at + cv::Point(26, 0), series[i].color, 3, cv::LINE_AA);
+            text(img, series[i].name, at + cv::Point(34, 0), 0.5, 0, 1);
+        }
+    return img;
+}
+
+cv::Mat chartLegend(const std::vector<ChartSeries>& series, int width, int height) {
+    checkSize(width, height);
+    cv::Mat img(height, width, CV_8UC3, kWhite);
     for (size_t i = 0; i < series.size(); ++i) {
-        const cv::Point at(f.area.x + 14, f.area.y + 16 + 22 * int(i));
+        const cv::Point at(14, 60 + 26 * int(i));
         cv::line(img, at, at + cv::Point(26, 0), series[i].color, 3, cv::LINE_AA);
         text(img, series[i].name, at + cv::Point(34, 0), 0.5, 0, 1);
     }

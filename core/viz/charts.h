@@ -8,7 +8,7 @@
 
 namespace proreff {
 
-/// The i-th colour of a qualitative palette (RGB, cycles after 8).
+/// The i-th colour of a qualitative palette (RGB, cycles after 12).
 cv::Scalar chartColor(size_t i);
 
 /// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `ticks` steps over `range`.
@@ -25,12 +25,18 @@ struct ChartAxes {
     std::string title, xLabel, yLabel;
     double xMin = 0, xMax = 1;  ///< the x range shown
     double yMin = 0, yMax = 0;  ///< yMax <= yMin: from the data (0 to the largest value + 5%)
+    bool legend = true;         ///< the legend at the top left (else: none; see chartLegend)
+    bool markers = false;       ///< a dot at every data point
 };
 
 /// The series as lines over the axes, legend at the top left. Throws UsageError when a
 /// series' x and y differ in size, the x range is empty, or the size is below 200 x 150.
 cv::Mat linePlot(const std::vector<ChartSeries>& series, const ChartAxes& axes, int width = 960,
                  int height = 560);
+
+/// The legend of `series` alone (colour line + name per row), for a figure that places it beside
+/// its panels. Throws UsageError below 200 x 150.
+cv::Mat chartLegend(const std::vector<ChartSeries>& series, int width = 320, int height = 560);
 
 struct ChartBar {
     std::string label;

@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/features/language_prior.h"
 #include "core/synthhouse/catalogue.h"
 
 using namespace std::string_literals;
@@ -73,7 +74,7 @@ const nlohmann::json& row(const nlohmann::json& rows, const std::string& key) {
 TEST_F(CalibrationTest, JsonHasEveryBandedRowInTableOrder) {
     const fs::path json = *dir_ / "calib.json", md = *dir_ / "calib.md";
     const Result r = run("calibration --data " + quoted(data()) + " --json " + quoted(json) +
-                         " --markdown " + quoted(md) + " --max-images 200");
+                         " --markdown " + quoted(md) + " --max-images 200 --spins 6");
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     const auto j = nlohmann::json::parse(slurp(json));
     EXPECT_EQ(j.at("encoder"), "synth-dino");
@@ -108,6 +109,61 @@ TEST_F(CalibrationTest, JsonHasEveryBandedRowInTableOrder) {
     EXPECT_EQ(slurp(md), r.out.substr(0, slurp(md).size()));
     EXPECT_NE(r.out.find("| target filling the patch | > 0.55 |"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("| unrelated, elsewhere | < 0.15 |"), std::string::npos) << r.out;
+
+    // The language prior's agreement with the generator, and the confusion table of 6 spins.
+    const auto& a = j.at("prior_agreement");
+    EXPECT_GT(a.at("correlation").get<double>(), 0.0);
+    EXPECT_LT(a.at("correlation").get<double>(), 0.9);
+    EXPECT_NE(r.out.find("Language prior vs the generator's placement rules"), std::string::npos);
+    EXPECT_EQ(j.at("spins"), 6);
+    EXPECT_NEAR(j.at("tau").get<double>(), 0.3, 1e-6);
+    ASSERT_EQ(j.at("confusion").size(), j.at("targets").size());
+    size_t stops = 0, above = 0;
+    for (const auto& t : j.at("confusion")) {
+        EXPECT_LE(t.at("spins").get<int>(), 6);
+        EXPECT_LE(t.at("above_tau_not_target").get<int>(), t.at("above_tau").get<int>());
+        EXPECT_LE(t.at("above_tau_stop").get<int>(), t.at("above_tau").get<int>());
+        EXPECT_LE(t.at("false_stop_spins").get<int>(), t.at("stop_spins").get<int>());
+        EXPECT_LE(t.at("stop_spins").get<int>(), t.at("spins").get<int>());
+        stops += t.at("stop_spins").get<size_t>();
+        above += t.at("above_tau").get<size_t>();
+    }
+    EXPECT_GT(above, 0u);
+    EXPECT_GT(stops, 0u);
+    EXPECT_NE(r.out.find("| **all targets** |"), std::string::npos) << r.out;
+}
+
+TEST_F(CalibrationTest, TheWorldsKnobsComeFromTheManifestAndMoveTheTable) {
+    // A second world with every patch noisier and many distractors: more points above tau are off
+    // their target. Same houses (same preset and seed), so the difference is the knobs'.
+    const fs::path noisy = *dir_ / "noisy";
+    const Result g = run("generate --preset tiny --out " + quoted(noisy) +
+                         " --width 160 --height 128 --encoder-noise 2 --distractor-rate 0.05");
+    ASSERT_EQ(g.exitCode, 0) << g.err;
+    const auto manifest = nlohmann::json::parse(slurp(noisy / "synthhouse.json"));
+    EXPECT_DOUBLE_EQ(manifest.at("encoder").at("noise_scale").get<double>(), 2.0);
+    EXPECT_DOUBLE_EQ(manifest.at("encoder").at("distractor_rate").get<double>(), 0.05);
+    EXPECT_DOUBLE_EQ(manifest.at("encoder").at("prior_strength").get<double>(), 1.0);
+    const auto offShare = [&](const fs::path& world) {
+        const fs::path json = *dir_ / "knobs.json";
+        const Result r = run("calibration --data " + quoted(world) + " --json " + quoted(json) +
+                             " --max-images 1 --spins 8 --targets 6");
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        const auto j = nlohmann::json::parse(slurp(json));
+        size_t off = 0, above = 0;
+        for (const auto& t : j.at("confusion")) {
+            off += t.at("above_tau_not_target").get<size_t>();
+            above += t.at("above_tau").get<size_t>();
+        }
+        return above ? double(off) / double(above) : 0.0;
+    };
+    EXPECT_GT(offShare(noisy), offShare(data()) + 0.05);  // measured: 0.39 against 0.29
+
+    const Result bad = run("generate --preset tiny --no-images --out " + quoted(*dir_ / "bad") +
+                           " --distractor-rate 1.5");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("distractor rate"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(*dir_ / "bad" / "synthhouse.json"));
 }
 
 TEST_F(CalibrationTest, TargetAndScanLimits) {
@@ -126,10 +182,10 @@ TEST_F(CalibrationTest, TargetAndScanLimits) {
     EXPECT_EQ(j.at("rooms"), "prior");
     for (const auto& t : j.at("per_target")) {
         std::vector<std::string> expected;
-        for (const auto& [category, rooms] : proreff::synthCatalogue().categoryRoomPrior())
+        for (const auto& [category, rooms] : proreff::languagePrior())
             if (category == t.at("target"))
                 for (const auto& [room, weight] : rooms)
-                    if (weight > 0 && room != "*") expected.push_back(room);
+                    if (weight > 0) expected.push_back(room);
         EXPECT_FALSE(expected.empty()) << t.at("target");
         EXPECT_EQ(t.at("target_rooms").get<std::vector<std::string>>(), expected);
     }

@@ -1,6 +1,10 @@
 // The benchmark from the command line on the tiny preset: challenges -> search -> report.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include <fstream>
 
 #include "core/search/challenge_io.h"
@@ -40,6 +44,24 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     EXPECT_NE(table.find("| BFS |"), std::string::npos) << table;
     EXPECT_TRUE(fs::exists(runs / "table.json"));
 
+    // A second run with the same seed writes the same episodes apart from "timing".
+    const auto withoutTiming = [](const fs::path& file) {
+        std::vector<std::string> lines;
+        std::istringstream in(slurpFile(file));
+        for (std::string line; std::getline(in, line);) {
+            nlohmann::json j = nlohmann::json::parse(line);
+            EXPECT_TRUE(j.contains("timing"));
+            j.erase("timing");
+            lines.push_back(j.dump());
+        }
+        std::sort(lines.begin(), lines.end());  // episodes finish in any order
+        return lines;
+    };
+    r = runCli(search.substr(0, search.rfind(quoted(runs))) + quoted(dir.path / "again"), dir.path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(withoutTiming(dir.path / "again" / "episodes.jsonl"),
+              withoutTiming(runs / "episodes.jsonl"));
+
     // Run again: nothing left to do, the same table.
     r = runCli(search, dir.path);
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -64,4 +86,23 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     r = runCli(search + " --max-steps 7", dir.path);
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("max_steps"), std::string::npos) << r.err;
+
+    // A field that does not say it was trained on this world is refused, unless allowed loudly.
+    const fs::path field = dir.path / "random.safetensors";
+    writeRandomField(field);
+    const std::string withField = "search --data " + quoted(data) + " --challenges " +
+                                  quoted(challenges) + " --agents proreff --model " +
+                                  quoted(field) + " --max-steps 2 --seed 3 --out ";
+    r = runCli(withField + quoted(dir.path / "foreign"), dir.path);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("does not fit"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--allow-foreign-field"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir.path / "foreign" / "episodes.jsonl"));
+    r = runCli(withField + quoted(dir.path / "foreign") + " --allow-foreign-field", dir.path);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("WARNING"), std::string::npos) << r.err;
+    EXPECT_EQ(readEpisodeFile(dir.path / "foreign" / "episodes.jsonl").episodes.size(),
+              set.challenges.size());
+    // run.json records the world's encoder knobs (the sensitivity figure reads them).
+    EXPECT_NE(slurpFile(runs / "run.json").find("\"distractor_rate\""), std::string::npos);
 }

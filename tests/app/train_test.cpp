@@ -129,7 +129,10 @@ TEST_F(TrainCli, BaseModelWithoutAlignment) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const LoadedField f = loadField(model);
     EXPECT_FALSE(f.align.has_value());
-    EXPECT_FALSE(f.info.training.rotate);  // rotation defaults to off without alignment
+    EXPECT_TRUE(f.info.training.rotate);  // the paper augments base and aligned alike
+    const fs::path plain = dir_->path / "base_norot.safetensors";
+    ASSERT_EQ(train(plain, "--epochs 1 --no-align --no-rotate").exitCode, 0);
+    EXPECT_FALSE(loadField(plain).info.training.rotate);  // kept for the study
 }
 
 TEST_F(TrainCli, ExportedHalfFieldIsStampedAndFitsOnlyItsWorld) {
@@ -148,6 +151,10 @@ TEST_F(TrainCli, ExportedHalfFieldIsStampedAndFitsOnlyItsWorld) {
     ASSERT_TRUE(half.align.has_value());
     EXPECT_EQ(half.info.worldFingerprint, trained.info.worldFingerprint);
     EXPECT_NEAR(half.field.parameters()[7], trained.field.parameters()[7], 1e-3);
+    // The shipped file names its world, not a folder of the machine it was trained on.
+    EXPECT_EQ(half.info.training.data, "synthhouse:tiny:5");
+    EXPECT_EQ(trained.info.training.data.find(data_.filename().string()) != std::string::npos,
+              true);
 
     const CliResult fits =
         runCli("field-info " + quoted(shipped) + " --data " + quoted(data_), dir_->path);

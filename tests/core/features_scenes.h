@@ -35,6 +35,15 @@ inline KitchenScene kitchenScene(uint32_t variant) {
     return s;
 }
 
+/// The encoder input of a scene under one view seed.
+inline EncoderInput inputOf(const KitchenScene& s, uint64_t viewSeed) {
+    EncoderInput in;
+    in.instance = s.instance;
+    in.instances = &s.infos;
+    in.viewSeed = viewSeed;
+    return in;
+}
+
 inline CategoryRooms kitchenPrior() {
     return {{"kettle", {{"k", 1.0f}}}, {"pot", {{"k", 0.9f}, {"l", 0.1f}}}};
 }

@@ -14,13 +14,7 @@ Eigen::Map<const Eigen::VectorXf> patchVec(const PatchGrid& g, int r, int c) {
     return Eigen::Map<const Eigen::VectorXf>(g.patch(r, c), g.dim);
 }
 
-EncoderInput inputOf(const test::KitchenScene& s, uint64_t viewSeed) {
-    EncoderInput in;
-    in.instance = s.instance;
-    in.instances = &s.infos;
-    in.viewSeed = viewSeed;
-    return in;
-}
+using test::inputOf;
 
 TEST(SynthEncoder, DefaultConfigurations) {
     const SynthEncoder dino(SynthEncoderConfig::dino()), clip(SynthEncoderConfig::clip());

@@ -5,10 +5,13 @@
 
 #include <filesystem>
 
+#include "core/errors.h"
 #include "core/field/field_io.h"
 #include "core/io/file_bytes.h"
 #include "core/synthhouse/field_provenance.h"
+#include "core/synthhouse/synth_encoders.h"
 #include "core/synthhouse/world_fingerprint.h"
+#include "core/synthhouse/world_manifest.h"
 
 using namespace proreff;
 namespace fs = std::filesystem;
@@ -68,6 +71,42 @@ TEST_F(FieldProvenanceTest, MalformedManifestIsNamed) {
     } catch (const std::exception& e) {
         EXPECT_NE(std::string(e.what()).find("synthhouse.json"), std::string::npos) << e.what();
     }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(WorldManifest, EncoderKnobsReadWithDefaultsAndValidated) {
+    const auto dir = fs::temp_directory_path() / "proreff_manifest_knobs_test";
+    fs::create_directories(dir);
+    writeFileAtomic(dir / "synthhouse.json", R"({"preset":"tiny","seed":2})");
+    auto m = readWorldManifest(dir);
+    ASSERT_TRUE(m.has_value());
+    EXPECT_EQ(m->encoder, SynthEncoderKnobs{});
+    writeFileAtomic(dir / "synthhouse.json", R"({"preset":"tiny","seed":2,"encoder":)" +
+                                                 encoderKnobsJson({2.f, 0.5f, 0.01f}) + "}");
+    m = readWorldManifest(dir);
+    EXPECT_EQ(m->encoder, (SynthEncoderKnobs{2.f, 0.5f, 0.01f}));
+    EXPECT_EQ(worldEncoderKnobs(dir), (SynthEncoderKnobs{2.f, 0.5f, 0.01f}));
+    // A field stamped on this world does not fit the same houses with the default knobs.
+    FieldFileInfo info;
+    info.encoder = "synth-dino";
+    stampFieldProvenance(info, dir);
+    EXPECT_EQ(fieldProvenanceMismatch(info, dir), "");
+    writeFileAtomic(dir / "synthhouse.json", R"({"preset":"tiny","seed":2})");
+    EXPECT_NE(fieldProvenanceMismatch(info, dir).find("knobs"), std::string::npos);
+
+    writeFileAtomic(dir / "synthhouse.json",
+                    R"({"preset":"tiny","seed":2,"encoder":{"distractor_rate":-1}})");
+    try {
+        readWorldManifest(dir);
+        FAIL() << "accepted a negative distractor rate";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("synthhouse.json"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("distractor rate"), std::string::npos);
+    }
+    fs::remove_all(dir);
 }
 
 }  // namespace

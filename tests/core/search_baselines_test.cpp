@@ -1,10 +1,13 @@
 // Each baseline's rule on hand-made graphs, and the agent factory.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
 #include "core/search/search_world.h"
 #include "core/search/simulator.h"
+#include "core/search/success_region.h"
 #include "search_test_world.h"
 
 using namespace proreff;
@@ -80,7 +83,8 @@ TEST_F(StarTest, BfsVisitsLevelByLevelNearestFirst) {
     EXPECT_EQ(d.path, (std::vector<std::string>{"v0", "v1", "v4", "v1", "v0", "v2", "v0", "v3"}));
 }
 
-TEST_F(StarTest, RandomMovesToNeighboursReproducibly) {
+TEST_F(StarTest, RandomGoesToAnyUnvisitedViewpointReproducibly) {
+    // The paper's Random: any unvisited viewpoint, not only a neighbour; never one it has seen.
     w_->write();
     const SearchWorld world(w_->root(), "mini");
     auto agent = createAgent("random", {});
@@ -89,17 +93,36 @@ TEST_F(StarTest, RandomMovesToNeighboursReproducibly) {
     const Episode a = runEpisode(world, w_->challenge("v0", {"v4"}), *agent, o);
     const Episode b = runEpisode(world, w_->challenge("v0", {"v4"}), *agent, o);
     EXPECT_EQ(a.path, b.path);
+    std::set<std::string> seen{"v0"};
     for (const StepRecord& s : a.decisions) {
-        EXPECT_TRUE(world.graph().adjacent(world.graph().nodeOf(s.at), world.graph().nodeOf(s.to)))
-            << s.at << " -> " << s.to;
         EXPECT_EQ(s.info.mode, "random");
+        EXPECT_FALSE(seen.count(s.to)) << s.to << " was visited already";
+        const std::vector<int> leg =
+            world.graph().shortestPath(world.graph().nodeOf(s.at), world.graph().nodeOf(s.to));
+        for (int n : leg) seen.insert(world.graph().id(n));
     }
-    bool differs = false;
-    for (int k = 0; k < 5 && !differs; ++k) {
+    // Over seeds, its first move reaches v4 (two hops away) directly: no one-hop walk can.
+    bool farFirst = false;
+    std::set<std::string> firsts;
+    for (int k = 0; k < 40; ++k) {
         o.seed = 100 + k;
-        differs = runEpisode(world, w_->challenge("v0", {"v4"}), *agent, o).path != a.path;
+        const Episode e = runEpisode(world, w_->challenge("v0", {"v4"}), *agent, o);
+        firsts.insert(e.decisions.at(0).to);
+        farFirst = farFirst || e.decisions.at(0).to == "v4";
     }
-    EXPECT_TRUE(differs);
+    EXPECT_TRUE(farFirst);
+    EXPECT_EQ(firsts.size(), 4u);  // v1 .. v4 all drawn
+    // Everything visited and no goal reachable: it stops.
+    SearchTestWorld island(dir_.path() / "island2");
+    island.addViewpoint(0, 0);
+    island.addViewpoint(1, 0);
+    island.addViewpoint(50, 50);
+    island.link(0, 1);
+    island.write();
+    const SearchWorld iw(island.root(), "mini");
+    const Episode stuck = runEpisode(iw, island.challenge("v0", {"v2"}), *agent, o);
+    EXPECT_EQ(stuck.stopReason, "agent_stop");
+    EXPECT_EQ(targets(stuck), (std::vector<std::string>{"v1", ""}));
 }
 
 TEST_F(StarTest, QueryFollowerGoesWhereTheBestObservedPointIs) {
@@ -159,15 +182,17 @@ TEST_F(StarTest, CowGoesToFrontierPointsAboveItsThresholdElseExploresRandomly) {
 }
 
 TEST(AgentFactory, NamesEncodersAndErrors) {
-    EXPECT_EQ(knownAgentNames(), (std::vector<std::string>{"random", "bfs", "dfs", "cow", "qf-clip",
-                                                           "qf-dino", "proreff"}));
+    EXPECT_EQ(knownAgentNames(),
+              (std::vector<std::string>{"random", "bfs", "dfs", "cow", "qf-clip", "qf-dino",
+                                        "proreff", "proreff-blind", "proreff-nofield"}));
     for (const std::string& name : knownAgentNames()) {
-        if (name == "proreff") continue;
+        if (name == "proreff" || name == "proreff-blind") continue;  // need a field
         EXPECT_EQ(createAgent(name, {})->name(), name);
     }
     EXPECT_EQ(agentEncoders("qf-dino"), std::vector<std::string>{"synth-dino"});
     EXPECT_EQ(agentEncoders("cow"), std::vector<std::string>{"synth-clip"});
     EXPECT_TRUE(agentEncoders("bfs").empty());
+    EXPECT_EQ(agentEncoders("proreff-nofield"), std::vector<std::string>{"synth-dino"});
     try {
         createAgent("astar", {});
         FAIL();
@@ -175,4 +200,27 @@ TEST(AgentFactory, NamesEncodersAndErrors) {
         EXPECT_NE(std::string(e.what()).find("qf-dino"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("astar"), std::string::npos) << e.what();
     }
+}
+
+TEST_F(StarTest, SuccessRegionHoldsGoalsAndSpinsThatPassTheStopTest) {
+    w_->addPoint(2, {2.2f, 0.1f, 1.0f}, 0.70f);  // v2's spin sees a kettle-like patch
+    w_->addPoint(3, {0.1f, 2.9f, 1.0f}, 0.50f);  // v3's best stays below tau_stop
+    w_->write();
+    const SearchWorld world(w_->root(), "mini");
+    const int v4 = world.graph().nodeOf("v4");
+    const std::vector<char> region = successRegion(world, "kettle", {v4}, "synth-dino", 0.55);
+    EXPECT_EQ(region, (std::vector<char>{0, 0, 1, 0, 1}));
+    EXPECT_NEAR(observationBest(world, "synth-dino", world.similarities("synth-dino", "kettle"),
+                                world.graph().nodeOf("v3")),
+                0.50f, 1e-4f);
+    // The simulator applies the same test: arriving at v2 ends the episode.
+    auto bfs = createAgent("bfs", {});
+    const Episode e = runEpisode(world, w_->challenge("v0", {"v4"}), *bfs);
+    EXPECT_TRUE(e.success);
+    EXPECT_EQ(e.stopReason, "similarity");
+    EXPECT_EQ(e.path.back(), "v2");
+    SearchWorldOptions none;
+    none.encoders.clear();
+    const SearchWorld blind(w_->root(), "mini", none);
+    EXPECT_THROW(successRegion(blind, "kettle", {v4}, "synth-dino", 0.55), UsageError);
 }

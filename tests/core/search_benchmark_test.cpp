@@ -2,6 +2,8 @@
 // from shards giving the same tables, challenge making, and bad input found before any episode.
 #include <gtest/gtest.h>
 
+#include "core/search/success_region.h"
+
 #include <algorithm>
 #include <fstream>
 #include <random>
@@ -166,13 +168,23 @@ TEST_F(BenchmarkTest, ChallengesAreValidDiverseAndSeeded) {
     EXPECT_EQ(set.split, "test");
     int multi = 0;
     for (const std::string scan : {"b0", "b1"}) {
-        SearchWorldOptions wo;
-        wo.encoders.clear();
-        const SearchWorld world(root_, scan, wo);
+        const SearchWorld world(root_, scan);
         std::set<std::string> targets;
         for (const Challenge& c : set.challenges) {
             if (c.scan != scan) continue;
             targets.insert(c.target);
+            // The start is outside the success region: its spin fails the stop test.
+            const int s = world.graph().nodeOf(c.start);
+            EXPECT_LE(
+                observationBest(world, "synth-dino", world.similarities("synth-dino", c.target), s),
+                o.tauStop)
+                << c.id;
+            const std::vector<char> region = successRegion(
+                world, c.target, world.goalNodes().at(c.target), "synth-dino", o.tauStop);
+            EXPECT_DOUBLE_EQ(c.successShare, double(std::count(region.begin(), region.end(), 1)) /
+                                                 double(world.graph().nodeCount()))
+                << c.id;
+            EXPECT_FALSE(region[size_t(s)]) << c.id;
             const auto& goals = world.goalNodes().at(c.target);
             ASSERT_EQ(c.goals.size(), goals.size());
             const int start = world.graph().nodeOf(c.start);

@@ -57,8 +57,10 @@ TEST(ProreffLevels, FinestLevelWithinEpsilonOfItsRunningBest) {
     EXPECT_EQ(chooseLevel(radii, {0.60, 0.80}, {0.50, 0.70}, 0.05), -1);
     EXPECT_EQ(chooseLevel(radii, {INFINITY, 0.7}, {INFINITY, 0.7}, 0.05), 1);
     EXPECT_EQ(chooseLevel({1.0, 0.1}, {0.5, 0.5}, {0.5, 0.5}, 0.05), 1);  // finest by radius
-    EXPECT_EQ(coarsestLevel({0.1, 1.0}), 1);
-    EXPECT_EQ(coarsestLevel({1.0, 0.1}), 0);
+    EXPECT_EQ(lowestLevel({0.5, 0.7}), 0);
+    EXPECT_EQ(lowestLevel({0.7, 0.5}), 1);
+    EXPECT_EQ(lowestLevel({0.6, 0.6}), 0);
+    EXPECT_EQ(lowestLevel({INFINITY, 0.9}), 1);
     EXPECT_THROW(chooseLevel(radii, {0.5}, {0.5, 0.5}, 0.05), UsageError);
 }
 
@@ -76,10 +78,19 @@ TEST(ProreffPlanner, ExploitsTheMostSimilarPointAboveTau) {
     const MapPointRef best = map.mostSimilar();
     EXPECT_EQ(r.goal.cell, best.cell);
     EXPECT_EQ(r.goal.index, best.index);
-    EXPECT_EQ(r.info.bestSimilarity, map.bestSimilarity());
+    EXPECT_EQ(r.info.bestSimilarity, map.bestSimilarity());  // nothing visited yet
     EXPECT_GT(r.info.bestSimilarity, p.tau);
     EXPECT_EQ(r.info.level, -1);
     EXPECT_TRUE(r.info.levelCosts.empty());
+
+    // Visited points never count: once the bedroom is visited its 0.98 is gone from s*, and the
+    // planner consults the field again instead of locking onto a point it has been to.
+    map.markVisited({4.5f, 1.5f, 1.5f}, 0.0);
+    const PlanResult after = planner.plan(map, {4.5f, 1.5f, 1});
+    EXPECT_EQ(after.info.mode, "explore");
+    EXPECT_LT(after.info.bestSimilarity, p.tau);
+    EXPECT_EQ(after.info.bestSimilarity, map.bestUnvisitedSimilarity());
+    EXPECT_GT(map.bestSimilarity(), 0.9f);  // the visited points are still in the map
 
     AgentParams strict = p;
     strict.tau = 1.5;
@@ -139,7 +150,43 @@ TEST(ProreffPlanner, ReclustersOnlyCellsThatChanged) {
     }
 }
 
-TEST(ProreffPlanner, RunningBestAndEpsilonFallBackToTheCoarsestLevel) {
+TEST(ProreffPlanner, FallbackTakesTheLowestCostOverAllLevelsAndCells) {
+    // Level 0 (r = 0.1) predicts a bedroom, level 1 (r = 1.0) a kitchen. Step 1 takes the bedroom
+    // at level 0; with bedroom and kitchen visited only an office is left, which resembles the
+    // bedroom (two of its three features): both levels are worse than their running best, and
+    // the fallback takes level 0, whose cost is the lower one (the coarsest level would be 1).
+    const AgentParams p = smallParams();
+    SemanticMap map = twoRooms();
+    Rng rng(5);
+    clusterPatch(rng, kDim, {8, 9, 11}, 60, {7.5f, 1.5f, 1.f}, 1.0, 0.2).addTo(map);
+    map.setQuery(Eigen::VectorXf::Unit(kDim, 15));
+    KMeansOptions k;
+    k.k = p.clusters;
+    Rng lr(99);
+    const Observation bed = clusterPatch(lr, kDim, kBedroom, 300, {0, 0, 0}, 1.0, 0.2);
+    std::vector<ClusterSummary> levels = kitchenLevels(p);
+    levels[0] = summarize(bed.rows.data(), bed.size(), kDim, k);
+    ProreffPlanner planner(p);
+    planner.reset(levels);
+    const PlanResult first = planner.plan(map, {0, 0, 1});
+    ASSERT_EQ(first.info.mode, "explore");
+    ASSERT_EQ(first.info.level, 0);
+    ASSERT_EQ(first.info.chosenCell, 1);  // the bedroom
+    map.markVisited({4.5f, 1.5f, 1.5f}, 0.0);
+    map.markVisited({1.5f, 1.5f, 1.5f}, 0.0);
+    const PlanResult second = planner.plan(map, {4.5f, 1.5f, 1});
+    ASSERT_EQ(second.info.mode, "fallback");
+    EXPECT_EQ(second.info.chosenCell, 2);
+    EXPECT_LT(second.info.levelCosts[0], second.info.levelCosts[1]);
+    EXPECT_EQ(second.info.level, 0);
+    // Line by line: the chosen (level, cell) is the minimum over every scored cell and level.
+    double lowest = INFINITY;
+    for (const auto& cell : second.info.cells)
+        for (double s : cell.score) lowest = std::min(lowest, s);
+    EXPECT_EQ(second.info.cells[2].score[size_t(second.info.level)], lowest);
+}
+
+TEST(ProreffPlanner, RunningBestAndEpsilonFallBack) {
     const AgentParams p = smallParams();
     SemanticMap map = twoRooms();
     ProreffPlanner planner(p);
@@ -155,7 +202,7 @@ TEST(ProreffPlanner, RunningBestAndEpsilonFallBackToTheCoarsestLevel) {
     EXPECT_GT(second.info.levelCosts[0], first.info.levelCosts[0] + p.epsilon);
     EXPECT_EQ(second.info.runningBest, first.info.levelCosts);
     EXPECT_EQ(second.info.mode, "fallback");
-    EXPECT_EQ(second.info.level, 1);
+    EXPECT_EQ(second.info.level, lowestLevel(second.info.levelCosts));
 
     AgentParams lenient = p;  // a huge epsilon keeps the finest level
     lenient.epsilon = 10;

@@ -126,3 +126,40 @@ TEST_F(ProreffAgentTest, BadModelsAreNamed) {
 }
 
 }  // namespace
+
+TEST_F(ProreffAgentTest, ControlsChangeOnlyWhatTheLevelsAreMadeOf) {
+    const SearchWorld world(world_->root(), "mini", dinoOnly());
+    EpisodeOptions one;
+    one.maxSteps = 1;
+    const auto firstCosts = [&](const std::string& agentName, const AgentParams& p,
+                                const std::string& target) {
+        Challenge c = world_->challenge("v0", {"v5"});
+        c.target = target;  // nothing in the map passes tau for these
+        auto agent = createAgent(agentName, p);
+        const Episode e = runEpisode(world, c, *agent, one);
+        EXPECT_FALSE(e.decisions.empty());
+        EXPECT_NE(e.decisions.front().info.mode, "exploit") << agentName;
+        return e.decisions.front().info.levelCosts;
+    };
+    // The method: the field's predictions depend on the query.
+    EXPECT_NE(firstCosts("proreff", params_, "towel"), firstCosts("proreff", params_, "cup"));
+    // Query-blind: the same predictions whatever the target, so the same costs.
+    EXPECT_EQ(firstCosts("proreff-blind", params_, "towel"),
+              firstCosts("proreff-blind", params_, "cup"));
+    // No field: no model needed, every level the query itself, so the levels cost the same.
+    AgentParams noModel = params_;
+    noModel.model.clear();
+    EXPECT_EQ(createAgent("proreff-nofield", noModel)->name(), "proreff-nofield");
+    EXPECT_THROW(createAgent("proreff-blind", noModel), UsageError);
+    const std::vector<double> towel = firstCosts("proreff-nofield", noModel, "towel");
+    ASSERT_EQ(towel.size(), 2u);
+    EXPECT_DOUBLE_EQ(towel[0], towel[1]);
+    EXPECT_NE(towel, firstCosts("proreff-nofield", noModel, "cup"));
+
+    const Eigen::VectorXf q = Eigen::VectorXf::Unit(768, 3);
+    const ClusterSummary s = queryOnlySummary(q, 10);
+    ASSERT_EQ(s.centroids.rows(), 10);
+    EXPECT_TRUE(s.centroids.row(7).transpose().isApprox(q));
+    EXPECT_EQ(s.sigma.sum(), 0.f);
+    EXPECT_EQ(s.sizes, std::vector<int>(10, 1));
+}

@@ -99,9 +99,10 @@ TEST(SynthPresets, PlansHaveTheAgreedShape) {
     EXPECT_EQ(twoFloors, 1);
 
     const auto def = presetPlan("default", 1);
-    ASSERT_EQ(def.size(), 5u);
+    ASSERT_EQ(def.size(), 7u);
     EXPECT_EQ(std::count_if(def.begin(), def.end(), [](auto& p) { return p.split == "train"; }), 3);
-    for (const auto& p : def) EXPECT_LE(p.spec.floors, 2);
+    EXPECT_EQ(std::count_if(def.begin(), def.end(), [](auto& p) { return p.split == "test"; }), 3);
+    for (const auto& p : def) EXPECT_LE(p.spec.floors, p.split == "test" ? 3 : 2);
 
     const auto paper = presetPlan("paper", 1);
     ASSERT_EQ(paper.size(), 46u);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -219,12 +221,30 @@ TEST(SynthGenerate, TinyPresetIsSmallAndFast) {
     EXPECT_EQ(twoFloor, 1);
 }
 
-TEST(SynthGenerate, DefaultPresetKeepsViewpointCountsSmall) {
-    for (const auto& b : testing::generatePreset("default", 3)) {
-        EXPECT_GE(b.viewpoints.size(), 12u) << b.scan;
-        EXPECT_LE(b.viewpoints.size(), b.house.levels.size() == 2 ? 42u : 30u) << b.scan;
-        EXPECT_EQ(componentCount(components(b)), 1);
+TEST(SynthGenerate, DefaultPresetHasSmallTrainHousesAndRealSizeTestHouses) {
+    // The main job's world (seed 1): train and val houses stay small (the shipped fields train in
+    // minutes); the test houses are of real size, so its benchmark means something.
+    const auto plans = presetPlan("default", 1);
+    std::vector<size_t> test;
+    int multiFloorTest = 0;
+    for (const auto& p : plans) {
+        const SynthBuilding b = generateBuilding(p.spec, p.seed);
+        EXPECT_EQ(componentCount(components(b)), 1) << b.scan;
+        if (p.split != "test") {
+            EXPECT_GE(b.viewpoints.size(), 12u) << b.scan;
+            EXPECT_LE(b.viewpoints.size(), b.house.levels.size() == 2 ? 42u : 30u) << b.scan;
+            continue;
+        }
+        test.push_back(b.viewpoints.size());
+        multiFloorTest += b.house.levels.size() >= 2;
     }
+    // At least 15 challenges at the paper's 5 per building, a median near Matterport3D's 102.
+    ASSERT_GE(test.size(), 3u);
+    std::sort(test.begin(), test.end());
+    const size_t median = test[test.size() / 2];
+    EXPECT_GE(median, 80u);
+    EXPECT_LE(median, 130u);
+    EXPECT_GE(multiFloorTest, 1);
 }
 
 TEST(SynthGenerate, InvalidSpecThrowsUsageError) {
