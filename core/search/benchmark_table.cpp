@@ -1,11 +1,10 @@
 #include "core/search/benchmark_table.h"
 
-#include "core/search/benchmark_plan.h"
-
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -14,6 +13,7 @@
 
 #include "core/io/file_bytes.h"
 #include "core/search/agent_factory.h"
+#include "core/search/benchmark_plan.h"
 
 namespace proreff {
 
@@ -58,7 +58,36 @@ TableRow summarise(const std::string& agent, const std::vector<const Episode*>& 
     r.splSingle = rate(spl[1], r.single);
     r.srMulti = rate(sr[2], r.multi);
     r.splMulti = rate(spl[2], r.multi);
+    // One resampling unit per challenge: the mean over its episodes (several seeds).
+    std::map<std::string, std::pair<double, double>> perChallenge;  // sums of success, SPL
+    std::map<std::string, int> counts;
+    for (const Episode* e : list) {
+        auto& [s, p] = perChallenge[e->challenge];
+        s += e->success ? 1.0 : 0.0;
+        p += e->spl;
+        ++counts[e->challenge];
+    }
+    std::vector<double> srs, spls;
+    for (const auto& [c, sums] : perChallenge) {
+        srs.push_back(sums.first / counts[c]);
+        spls.push_back(sums.second / counts[c]);
+    }
+    const uint64_t seed = std::hash<std::string>{}(agent);
+    r.srCi = bootstrapMean(srs, seed);
+    r.splCi = bootstrapMean(spls, seed + 1);
     return r;
+}
+
+/// Per challenge, the mean SPL of an agent's episodes.
+std::map<std::string, double> splByChallenge(const std::vector<const Episode*>& list) {
+    std::map<std::string, std::pair<double, int>> sums;
+    for (const Episode* e : list) {
+        sums[e->challenge].first += e->spl;
+        ++sums[e->challenge].second;
+    }
+    std::map<std::string, double> out;
+    for (const auto& [c, s] : sums) out[c] = s.first / s.second;
+    return out;
 }
 
 double meanOf(const std::vector<TableRow>& rows, double TableRow::*field) {
@@ -73,10 +102,20 @@ std::string percent(double v) {
     return std::isfinite(v) ? fmt::format("{:.1f}", 100 * v) : "-";
 }
 
+std::string interval(const Interval& i) {
+    return std::isfinite(i.lo) ? fmt::format("[{:.1f}, {:.1f}]", 100 * i.lo, 100 * i.hi) : "-";
+}
+
 std::string markdownRow(const TableRow& r, const std::string& first) {
-    return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", first, percent(r.sr),
-                       percent(r.spl), percent(r.srSingle), percent(r.splSingle),
-                       percent(r.srMulti), percent(r.splMulti), r.episodes);
+    return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", first,
+                       percent(r.sr), percent(r.spl), percent(r.srSingle), percent(r.splSingle),
+                       percent(r.srMulti), percent(r.splMulti), r.episodes, interval(r.srCi),
+                       interval(r.splCi));
+}
+
+nlohmann::json intervalJson(const Interval& i) {
+    if (!std::isfinite(i.lo)) return nullptr;
+    return {i.lo, i.hi};
 }
 
 nlohmann::json rowJson(const TableRow& r) {
@@ -93,6 +132,8 @@ nlohmann::json rowJson(const TableRow& r) {
             {"sr_single_floor", num(r.srSingle)},
             {"spl_single_floor", num(r.splSingle)},
             {"sr_multi_floor", num(r.srMulti)},
+            {"sr_ci95", intervalJson(r.srCi)},
+            {"spl_ci95", intervalJson(r.splCi)},
             {"spl_multi_floor", num(r.splMulti)}};
 }
 
@@ -159,6 +200,26 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
         t.mean.multi += r.multi;
     }
 
+    const auto method = byAgent.find("proreff");
+    if (method != byAgent.end()) {
+        const std::map<std::string, double> ours = splByChallenge(method->second);
+        for (const TableRow& row : t.table1) {
+            if (row.agent == "proreff") continue;
+            const std::map<std::string, double> theirs = splByChallenge(byAgent.at(row.agent));
+            std::vector<double> d;
+            for (const auto& [c, spl] : ours)
+                if (theirs.count(c)) d.push_back(spl - theirs.at(c));
+            PairedDifference p{row.agent, row.label, int(d.size()), kNaN, {}};
+            if (!d.empty()) {
+                double sum = 0;
+                for (double x : d) sum += x;
+                p.splDifference = sum / double(d.size());
+                p.ci = bootstrapMean(d, std::hash<std::string>{}("paired:" + row.agent));
+            }
+            t.paired.push_back(p);
+        }
+    }
+
     if (taus.size() > 1)
         for (double tau : taus) {
             std::vector<const Episode*> list;
@@ -173,10 +234,11 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
 
 std::string formatTablesMarkdown(const BenchmarkTables& t) {
     std::string out = fmt::format(
-        "Table I: object search (SR and SPL in %; ProReFF at tau = {})\n\n"
+        "Table I: object search (SR and SPL in %; ProReFF at tau = {}; 95% bootstrap intervals "
+        "over challenges)\n\n"
         "| Agent | SR | SPL | SR single-floor | SPL single-floor | SR multi-floor | "
-        "SPL multi-floor | episodes |\n"
-        "|---|---|---|---|---|---|---|---|\n",
+        "SPL multi-floor | episodes | SR 95% | SPL 95% |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n",
         t.table1Tau);
     for (const TableRow& r : t.table1)
         if (!r.control && r.agent != "human") out += markdownRow(r, r.label);
@@ -186,18 +248,31 @@ std::string formatTablesMarkdown(const BenchmarkTables& t) {
         if (!r.control) continue;
         if (!rule)
             out +=
-                "| *controls: the same planner without what the field learned* | | | | | | | |\n";
+                "| *controls: the same planner without what the field learned* | | | | | | | | | "
+                "|\n";
         rule = true;
         out += markdownRow(r, r.label);
     }
     for (const TableRow& r : t.table1)
         if (r.agent == "human") out += markdownRow(r, r.label);
+    if (!t.paired.empty()) {
+        out +=
+            "\nProReFF minus each agent, SPL in points on the challenges both ran (positive: "
+            "ProReFF better; 95% bootstrap interval)\n\n"
+            "| against | challenges | SPL difference | 95% |\n|---|---|---|---|\n";
+        for (const PairedDifference& p : t.paired)
+            out += fmt::format("| {} | {} | {} | {} |\n", p.label, p.challenges,
+                               std::isfinite(p.splDifference)
+                                   ? fmt::format("{:+.1f}", 100 * p.splDifference)
+                                   : "-",
+                               interval(p.ci));
+    }
     if (!t.table2.empty()) {
         out +=
             "\nTable II: ProReFF's exploit threshold tau (SR and SPL in %)\n\n"
             "| tau | SR | SPL | SR single-floor | SPL single-floor | SR multi-floor | "
-            "SPL multi-floor | episodes |\n"
-            "|---|---|---|---|---|---|---|---|\n";
+            "SPL multi-floor | episodes | SR 95% | SPL 95% |\n"
+            "|---|---|---|---|---|---|---|---|---|---|\n";
         for (const TableRow& r : t.table2) out += markdownRow(r, fmt::format("{}", r.tau));
     }
     return out;
@@ -207,8 +282,18 @@ std::string formatTablesJson(const BenchmarkTables& t) {
     nlohmann::json rows = nlohmann::json::array(), tau = nlohmann::json::array();
     for (const TableRow& r : t.table1) rows.push_back(rowJson(r));
     for (const TableRow& r : t.table2) tau.push_back(rowJson(r));
+    nlohmann::json paired = nlohmann::json::array();
+    for (const PairedDifference& p : t.paired)
+        paired.push_back(
+            {{"agent", p.agent},
+             {"label", p.label},
+             {"challenges", p.challenges},
+             {"spl_difference",
+              std::isfinite(p.splDifference) ? nlohmann::json(p.splDifference) : nlohmann::json()},
+             {"ci95", intervalJson(p.ci)}});
     const nlohmann::json j = {
         {"table1", {{"tau", t.table1Tau}, {"rows", rows}, {"mean", rowJson(t.mean)}}},
+        {"paired_with_proreff", paired},
         {"table2", tau}};
     return j.dump(1) + "\n";
 }

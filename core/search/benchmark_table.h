@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/search/bootstrap.h"
 #include "core/search/episode.h"
 
 namespace proreff {
@@ -21,13 +22,26 @@ struct TableRow {
     bool control = false;  ///< proreff-blind / proreff-nofield: below a rule, not in the mean
     int episodes = 0, single = 0, multi = 0;
     double sr = 0, spl = 0, srSingle = 0, splSingle = 0, srMulti = 0, splMulti = 0;
+    /// 95% bootstrap intervals of SR and SPL over challenges (episodes of one challenge, e.g.
+    /// several seeds, count as one resampling unit: their mean). NaN for the mean row.
+    Interval srCi, splCi;
+};
+
+/// ProReFF minus another row's agent on the challenges both ran: the mean per-challenge SPL
+/// difference with its 95% bootstrap interval (positive: ProReFF better).
+struct PairedDifference {
+    std::string agent, label;
+    int challenges = 0;
+    double splDifference = 0;
+    Interval ci;
 };
 
 struct BenchmarkTables {
     double table1Tau = 0.3;  ///< the tau of ProReFF's Table I row
     std::vector<TableRow> table1;
     TableRow mean;
-    std::vector<TableRow> table2;  ///< empty unless ProReFF ran with several tau values
+    std::vector<TableRow> table2;          ///< empty unless ProReFF ran with several tau values
+    std::vector<PairedDifference> paired;  ///< one per Table I row other than ProReFF's
 };
 
 /// `tableTau`: ProReFF's tau for Table I; default 0.3 when present, else the smallest present.
@@ -37,7 +51,8 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
 /// The paper's label of an agent name ("qf-dino" -> "Query Follower (DINO)").
 std::string agentLabel(const std::string& agent);
 
-/// Markdown: Table I, then Table II when present. Percentages with one decimal.
+/// Markdown: Table I (with the intervals), the paired differences, then Table II when present.
+/// Percentages with one decimal.
 std::string formatTablesMarkdown(const BenchmarkTables& tables);
 /// JSON: {"table1":{"tau","rows":[...],"mean":{...}},"table2":[...]}.
 std::string formatTablesJson(const BenchmarkTables& tables);

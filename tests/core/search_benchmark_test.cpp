@@ -149,8 +149,25 @@ TEST(BenchmarkTable, RatesPerFloorTypeMeanRowHumansAndTauTable) {
     EXPECT_EQ(t.table2[0].tau, 0.2);
     EXPECT_DOUBLE_EQ(t.table2[0].sr, 0.0);
     EXPECT_DOUBLE_EQ(t.table2[1].sr, 0.5);
+    // Intervals over challenges, and ProReFF paired with each row on the challenges both ran.
+    EXPECT_GE(qf.splCi.lo, 0.25);
+    EXPECT_LE(qf.splCi.hi, 1.0);
+    EXPECT_LT(qf.splCi.lo, qf.splCi.hi);
+    EXPECT_TRUE(std::isnan(t.mean.splCi.lo));
+    ASSERT_EQ(t.paired.size(), 3u);  // bfs, qf-dino, human
+    EXPECT_EQ(t.paired[1].agent, "qf-dino");
+    EXPECT_EQ(t.paired[1].challenges, 2);
+    EXPECT_DOUBLE_EQ(t.paired[1].splDifference, ((0.8 - 1.0) + (0.0 - 0.25)) / 2);
+    EXPECT_LE(t.paired[1].ci.lo, t.paired[1].splDifference);
+    EXPECT_GE(t.paired[1].ci.hi, t.paired[1].splDifference);
+    EXPECT_EQ(t.paired[2].challenges, 1);  // the humans ran challenge a only (twice: one unit)
+    EXPECT_DOUBLE_EQ(t.paired[2].splDifference, 0.8 - 0.45);
     const std::string md = formatTablesMarkdown(t);
     EXPECT_NE(md.find("| Query Follower (DINO) | 100.0 | 62.5 |"), std::string::npos) << md;
+    EXPECT_NE(md.find("ProReFF minus each agent"), std::string::npos) << md;
+    EXPECT_NE(md.find("| Query Follower (DINO) | 2 | -22.5 |"), std::string::npos) << md;
+    EXPECT_NE(formatTablesJson(t).find("\"spl_ci95\""), std::string::npos);
+    EXPECT_NE(formatTablesJson(t).find("\"paired_with_proreff\""), std::string::npos);
     EXPECT_NE(md.find("Table II"), std::string::npos);
     EXPECT_NE(formatTablesJson(t).find("\"sr_multi_floor\""), std::string::npos);
     // Order does not matter.
@@ -296,4 +313,23 @@ TEST_F(BenchmarkTest, BadInputIsFoundBeforeAnyEpisode) {
     c.challenges.challenges[0].target = "piano";
     expectUsage(c, "piano");
     EXPECT_ANY_THROW(Benchmark(config({"proreff"})));  // no model given
+}
+
+TEST(Bootstrap, PercentileIntervalOfTheMean) {
+    EXPECT_TRUE(std::isnan(bootstrapMean({}, 1).lo));
+    const Interval one = bootstrapMean({0.4}, 1);
+    EXPECT_DOUBLE_EQ(one.lo, 0.4);
+    EXPECT_DOUBLE_EQ(one.hi, 0.4);
+    std::vector<double> v;
+    for (int i = 0; i < 40; ++i) v.push_back(i % 2 ? 1.0 : 0.0);  // mean 0.5
+    const Interval a = bootstrapMean(v, 7), b = bootstrapMean(v, 7);
+    EXPECT_EQ(a.lo, b.lo);
+    EXPECT_EQ(a.hi, b.hi);
+    EXPECT_LT(a.lo, 0.5);
+    EXPECT_GT(a.hi, 0.5);
+    // About 1.96 standard errors each side: se = 0.5 / sqrt(40) = 0.079.
+    EXPECT_NEAR(a.hi - a.lo, 2 * 1.96 * 0.079, 0.06);
+    v.resize(10);  // fewer challenges, a wider interval
+    const Interval w = bootstrapMean(v, 7);
+    EXPECT_GT(w.hi - w.lo, a.hi - a.lo);
 }
