@@ -118,14 +118,7 @@ std::string confusionMarkdown(const CalibrationRun& run, const ConfusionOptions&
                            percent(t.aboveTauOff ? double(t.aboveTauLookAlike) / t.aboveTauOff : 0),
                            t.aboveStop, percent(t.offShareStop()), percent(t.stopShare()),
                            percent(t.falseStopShare()));
-        all.viewpoints += t.viewpoints;
-        all.aboveTau += t.aboveTau;
-        all.aboveTauOff += t.aboveTauOff;
-        all.aboveTauLookAlike += t.aboveTauLookAlike;
-        all.aboveStop += t.aboveStop;
-        all.aboveStopOff += t.aboveStopOff;
-        all.stopViewpoints += t.stopViewpoints;
-        all.falseStopViewpoints += t.falseStopViewpoints;
+        all += t;
     }
     out +=
         fmt::format("| **all targets** | {} | {} | {} | {} | {} | {} | {} | {} |\n", all.viewpoints,

@@ -29,6 +29,19 @@ double TargetConfusion::falseStopShare() const {
     return share(falseStopViewpoints, viewpoints);
 }
 
+TargetConfusion& TargetConfusion::operator+=(const TargetConfusion& o) {
+    viewpoints += o.viewpoints;
+    patches += o.patches;
+    aboveTau += o.aboveTau;
+    aboveTauOff += o.aboveTauOff;
+    aboveTauLookAlike += o.aboveTauLookAlike;
+    aboveStop += o.aboveStop;
+    aboveStopOff += o.aboveStopOff;
+    stopViewpoints += o.stopViewpoints;
+    falseStopViewpoints += o.falseStopViewpoints;
+    return *this;
+}
+
 ConfusionAccumulator::ConfusionAccumulator(const Encoder& encoder, std::vector<std::string> targets,
                                            ConfusionOptions options)
     : options_(options) {

@@ -34,6 +34,8 @@ struct TargetConfusion {
     double offShareStop() const;
     double stopShare() const;
     double falseStopShare() const;  ///< of all viewpoints
+    /// Adds every count of `other` (pooling targets; the name stays).
+    TargetConfusion& operator+=(const TargetConfusion& other);
 };
 
 /// Streams spins one by one. Targets are normalised category names.
