@@ -1,5 +1,5 @@
-// proreff train: trains the field f (and the alignment network g) on the train split's feature
-// clouds; a validation loss on the val split each epoch; an atomic checkpoint per epoch.
+// proreff train: the options of a training run (core/field/training_run.h), checked against the
+// checkpoint when resuming.
 #include <fmt/core.h>
 #include <malloc.h>
 
@@ -16,11 +16,8 @@
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/field/field_io.h"
-#include "core/field/field_trainer.h"
-#include "core/field/triplet_sampler.h"
-#include "core/io/atomic_file.h"
+#include "core/field/training_run.h"
 #include "core/synthhouse/field_provenance.h"
-#include "core/util/progress.h"
 #include "core/world/data_folder.h"
 
 namespace proreff::app {
@@ -43,6 +40,11 @@ struct TrainOptions {
     int threads = 2;
     int maxViewpoints = 0;
     int batchViewpoints = 1;
+    double checkpointMinutes = 5;
+    long maxSteps = 0;
+    long valEvery = 0;
+    long logEvery = 20;
+    int valViewpoints = 0;
 };
 
 /// The run as configured: from the flags, or from the checkpoint when resuming.
@@ -71,12 +73,6 @@ Clouds openClouds(const fs::path& data, const std::vector<std::string>& scans,
 std::vector<std::string> splitScans(const DataFolder& folder, const std::string& split) {
     const auto it = folder.splits.find(split);
     return it == folder.splits.end() ? std::vector<std::string>{} : it->second;
-}
-
-bool allFinite(const std::vector<float>& v) {
-    for (float x : v)
-        if (!std::isfinite(x)) return false;
-    return true;
 }
 
 /// A flag given on the command line that disagrees with the checkpoint.
@@ -134,69 +130,27 @@ RunConfig configFromCheckpoint(const TrainOptions& o, const CLI::App& cmd,
     return c;
 }
 
-/// Keeps the log lines of epochs <= `epoch` (a resumed run rewrites what follows).
-void truncateLog(const fs::path& log, int epoch) {
-    if (!fs::exists(log)) return;
-    std::ifstream in(log);
-    std::string kept, line;
-    while (std::getline(in, line)) {
-        try {
-            const auto j = nlohmann::json::parse(line);
-            if (j.value("epoch", 0) <= epoch) kept += line + "\n";
-        } catch (const nlohmann::json::exception&) {
-        }
-    }
-    AtomicFileWriter w(log, false);
-    w.write(kept.data(), kept.size());
-    w.commit();
-}
-
-void appendLog(const fs::path& log, const nlohmann::json& record) {
-    std::ofstream out(log, std::ios::app);
-    out << record.dump() << "\n";
-    out.flush();
-    if (!out) throw DataError(log.string(), "cannot append to the training log");
-}
-
-/// Mean loss over `selection` (weighted by triplets); `augment` as in training.
-double validationLoss(FieldTrainer& trainer, const TripletSampler& sampler,
-                      const std::vector<size_t>& selection, bool augment) {
-    double sum = 0;
-    size_t count = 0;
-    for (size_t k : selection) {
-        TripletBatch batch;
-        sampler.addViewpoint(batch, k, -1, augment);
-        const float loss = trainer.evaluate(batch);
-        sum += double(loss) * batch.numTriplets();
-        count += size_t(batch.numTriplets());
-    }
-    return count ? sum / double(count) : std::nan("");
-}
-
-[[noreturn]] void diverged(const std::string& what, int epoch, long step, const RunConfig& c,
-                           const fs::path& out, int lastGood) {
-    throw std::runtime_error(fmt::format(
-        "training diverged: {} in epoch {} at step {} (lr {}); stopped without writing a model. "
-        "{}",
-        what, epoch + 1, step, c.training.lr,
-        lastGood > 0
-            ? fmt::format("{} keeps the last good checkpoint (epoch {})", out.string(), lastGood)
-            : std::string("No checkpoint exists yet.")));
-}
-
 void run(const TrainOptions& o, const CLI::App& cmd) {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     mallopt(M_TOP_PAD, 256 << 20);
+    if (fs::is_directory(o.out))
+        throw UsageError("--out " + o.out.string() + " is a folder; give a model file name");
     const DataFolder folder = openDataFolder(o.data);
-    const fs::path optimPath = optimizerStatePath(o.out), logPath = trainingLogPath(o.out);
+    const fs::path ckptPath = checkpointPath(o.out);
 
-    std::optional<LoadedField> checkpoint;
+    std::optional<LoadedCheckpoint> checkpoint;
     RunConfig cfg;
     if (o.resume) {
-        if (!fs::exists(o.out)) throw UsageError("--resume: no checkpoint at " + o.out.string());
-        checkpoint.emplace(loadField(o.out));
-        cfg = configFromCheckpoint(o, cmd, checkpoint->info, folder);
+        if (!fs::exists(ckptPath)) {
+            throw UsageError("--resume: no checkpoint at " + ckptPath.string() +
+                             (fs::exists(o.out) ? " (" + o.out.string() +
+                                                      " alone cannot resume: it holds no "
+                                                      "optimiser state)"
+                                                : std::string()));
+        }
+        checkpoint.emplace(loadCheckpoint(ckptPath));
+        cfg = configFromCheckpoint(o, cmd, checkpoint->model.info, folder);
     } else {
         cfg = configFromFlags(o, folder);
     }
@@ -204,134 +158,46 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     if (t.scans.empty())
         throw DataError(splitListPath(o.data, "train").string(), "no train scans listed");
 
+    FieldFileInfo info;
+    info.training = t;
     const Clouds trainClouds = openClouds(o.data, t.scans, cfg.encoder);
-    const std::vector<std::string> valScans = splitScans(folder, "val");
-    const Clouds valClouds = openClouds(o.data, valScans, cfg.encoder);
-    TripletSamplerOptions so;
-    so.points = t.points;
-    so.jitter = t.jitter;
-    so.rotate = t.rotate;
-    so.seed = t.seed;
-    const TripletSampler trainSampler(trainClouds, so);
-    const TripletSampler valSampler(valClouds, so);
-    const int dim = trainSampler.dim();
-    if (!valClouds.empty() && valSampler.dim() != dim) {
-        throw DataError(valScans.front(),
-                        "val feature clouds have E=" + std::to_string(valSampler.dim()) +
-                            " but the train clouds E=" + std::to_string(dim));
-    }
-    const std::vector<size_t> trainSel = trainSampler.subset(t.maxViewpoints, 1);
-    const std::vector<size_t> valSel = valSampler.subset(t.maxViewpoints, 2);
-    if (trainSel.empty()) throw DataError(o.data.string(), "the train split has no feature points");
-
-    FieldModel field(dim, uint32_t(t.seed * 2 + 1));
-    std::optional<AlignModel> align;
-    if (cfg.align) align.emplace(dim, uint32_t(t.seed * 2 + 2));
-    TrainerOptions topt;
-    topt.adam.lr = t.lr;
-    topt.threads = o.threads;
-    int startEpoch = 0;
-    long step = 0;
+    info.encoder = trainClouds.front()->meta().encoder;
+    stampFieldProvenance(info, o.data);
+    TrainingRunOptions ro;
+    ro.threads = o.threads;
+    ro.checkpointSeconds = o.checkpointMinutes * 60.0;
+    ro.maxSteps = o.maxSteps;
+    ro.valEvery = o.valEvery;
+    ro.logEvery = o.logEvery;
+    ro.valViewpoints = o.valViewpoints;
+    TrainingRun trainingRun(trainClouds, openClouds(o.data, splitScans(folder, "val"), cfg.encoder),
+                            info, cfg.align, o.out, ro);
     if (checkpoint) {
-        if (checkpoint->field.embeddingDim() != dim) {
-            throw DataError(o.out.string(), "the model's embedding size is E=" +
-                                                std::to_string(checkpoint->field.embeddingDim()) +
-                                                " but the " + cfg.encoder +
-                                                " clouds give E=" + std::to_string(dim));
-        }
-        field.parameters() = checkpoint->field.parameters();
-        if (align) align->parameters() = checkpoint->align->parameters();
-        startEpoch = checkpoint->info.epoch;
-        step = checkpoint->info.step;
+        trainingRun.resume(*checkpoint);
+        const TrainingPosition& p = trainingRun.position();
+        fmt::print("resuming {} in epoch {} at step {} ({} of its batches done)\n", o.out.string(),
+                   p.epoch + 1, p.step, p.batch);
     }
-    FieldTrainer trainer(field, align ? &*align : nullptr, topt);
-    FieldTrainer worldEval(field, nullptr, topt);
-    if (checkpoint) {
-        const int optimEpoch = loadOptimizerState(optimPath, field, align ? &*align : nullptr,
-                                                  trainer.fieldOptimizer(),
-                                                  align ? &trainer.alignOptimizer() : nullptr);
-        if (optimEpoch != startEpoch) {
-            throw DataError(optimPath.string(), fmt::format("optimiser state is from epoch {} but "
-                                                            "the model from epoch {}",
-                                                            optimEpoch, startEpoch));
-        }
-        truncateLog(logPath, startEpoch);
-        fmt::print("resuming {} at epoch {} (step {})\n", o.out.string(), startEpoch, step);
-    } else {
-        std::error_code ec;
-        fs::remove(logPath, ec);
-    }
-    if (startEpoch >= t.epochs) {
+    if (trainingRun.position().epoch >= t.epochs) {
         fmt::print("{} already has {} epochs; nothing to do (raise --epochs)\n", o.out.string(),
-                   startEpoch);
+                   trainingRun.position().epoch);
         return;
     }
-    size_t epochTriplets = 0;
-    for (size_t k : trainSel) epochTriplets += trainSampler.tripletCount(k);
     fmt::print(
         "train: {} on {} train viewpoints ({} scans), {} val viewpoints; E={}, N={}, {} "
-        "triplets/epoch, align {}, rotate {}, jitter {} m, lr {}, {} threads\n",
-        cfg.encoder, trainSel.size(), t.scans.size(), valSel.size(), dim, t.points, epochTriplets,
-        cfg.align ? "on" : "off", t.rotate ? "on" : "off", t.jitter, t.lr, trainer.threads());
+        "triplets/epoch, {} viewpoint(s) a step, align {}, rotate {}, jitter {} m, lr {}, {} "
+        "threads; checkpoint every {} min\n",
+        cfg.encoder, trainingRun.trainViewpoints(), t.scans.size(), trainingRun.valViewpoints(),
+        trainingRun.dim(), t.points, trainingRun.tripletsPerEpoch(), t.batchViewpoints,
+        cfg.align ? "on" : "off", t.rotate ? "on" : "off", t.jitter, t.lr, o.threads,
+        o.checkpointMinutes);
     std::fflush(stdout);
-
-    FieldFileInfo info;
-    info.encoder = trainClouds.front()->meta().encoder;
-    info.training = t;
-    stampFieldProvenance(info, o.data);
-    int lastGood = startEpoch;
-    for (int epoch = startEpoch; epoch < t.epochs; ++epoch) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const std::vector<size_t> order = trainSampler.epochOrder(trainSel, epoch);
-        ProgressBar bar(fmt::format("epoch {}/{}", epoch + 1, t.epochs), epochTriplets, "triplets");
-        double lossSum = 0;
-        size_t lossCount = 0;
-        for (size_t b = 0; b < order.size(); b += size_t(t.batchViewpoints)) {
-            TripletBatch batch;
-            for (size_t k = b; k < std::min(order.size(), b + size_t(t.batchViewpoints)); ++k)
-                trainSampler.addViewpoint(batch, order[k], epoch);
-            const float loss = trainer.step(batch);
-            ++step;
-            if (!std::isfinite(loss))
-                diverged(fmt::format("loss {}", loss), epoch, step, cfg, o.out, lastGood);
-            lossSum += double(loss) * batch.numTriplets();
-            lossCount += size_t(batch.numTriplets());
-            bar.advance(size_t(batch.numTriplets()),
-                        fmt::format("loss {:.4f}", lossSum / double(lossCount)));
-        }
-        bar.finish();
-        const double trainSeconds = bar.elapsedSeconds();
-        if (!allFinite(field.parameters()) || (align && !allFinite(align->parameters())))
-            diverged("parameters became NaN or inf", epoch, step, cfg, o.out, lastGood);
-        const double trainLoss = lossSum / double(lossCount);
-        const double valLoss = validationLoss(trainer, valSampler, valSel, true);
-        const double valWorld = validationLoss(worldEval, valSampler, valSel, false);
-        if (!valSel.empty() && !std::isfinite(valLoss))
-            diverged("validation loss is not finite", epoch, step, cfg, o.out, lastGood);
-
-        info.epoch = epoch + 1;
-        info.step = step;
-        saveOptimizerState(optimPath, field, align ? &*align : nullptr, trainer.fieldOptimizer(),
-                           align ? &trainer.alignOptimizer() : nullptr, info.epoch, step);
-        saveField(o.out, field, align ? &*align : nullptr, info);
-        lastGood = info.epoch;
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        nlohmann::json record{{"epoch", info.epoch},
-                              {"step", step},
-                              {"train_loss", trainLoss},
-                              {"seconds", seconds},
-                              {"train_seconds", trainSeconds},
-                              {"triplets_per_s", double(epochTriplets) / trainSeconds}};
-        record["val_loss"] = valSel.empty() ? nlohmann::json() : nlohmann::json(valLoss);
-        record["val_loss_world"] = valSel.empty() ? nlohmann::json() : nlohmann::json(valWorld);
-        appendLog(logPath, record);
+    const TrainingOutcome done = trainingRun.run();
+    if (done.stoppedAtMaxSteps) {
         fmt::print(
-            "epoch {}/{}: train loss {:.5f}, val loss {:.5f} (field alone, world frame "
-            "{:.5f}), {:.0f} triplets/s, {:.1f} s; checkpoint {}\n",
-            info.epoch, t.epochs, trainLoss, valLoss, valWorld,
-            double(epochTriplets) / trainSeconds, seconds, o.out.string());
-        std::fflush(stdout);
+            "stopped at step {} (--max-steps) in epoch {}; checkpoint {} (continue with "
+            "--resume)\n",
+            trainingRun.position().step, trainingRun.position().epoch + 1, ckptPath.string());
     }
 }
 
@@ -339,7 +205,9 @@ void setup(CLI::App& root) {
     auto o = std::make_shared<TrainOptions>();
     auto* cmd = root.add_subcommand("train", "Train the field (+ alignment network)");
     cmd->add_option("--data", o->data, "Data folder with extracted feature clouds")->required();
-    cmd->add_option("--out", o->out, "Model file (.safetensors); rewritten at every epoch end")
+    cmd->add_option("--out", o->out,
+                    "Model file (.safetensors); rewritten at every checkpoint, beside M.ckpt."
+                    "safetensors (what --resume reads) and the log M.log.jsonl")
         ->required();
     cmd->add_option("--encoder", o->encoder, "Feature clouds to train on (default synth-dino)");
     cmd->add_option("--epochs", o->epochs, "Epochs (each train viewpoint once; default 10)")
@@ -362,6 +230,23 @@ void setup(CLI::App& root) {
     cmd->add_option("--batch-viewpoints", o->batchViewpoints,
                     "Whole viewpoints per optimiser step (default 1: N^2 triplets)")
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--checkpoint-minutes", o->checkpointMinutes,
+                    "Checkpoint at least this often, besides every epoch end (default 5; 0: "
+                    "after every step)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-steps", o->maxSteps,
+                    "Stop with a checkpoint once the run has made this many optimiser steps in "
+                    "all (0: no limit; --resume continues)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--val-every", o->valEvery,
+                    "A validation loss every this many steps besides epoch ends (0: epoch ends)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--log-every", o->logEvery,
+                    "A train-loss log record every this many steps (default 20)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--val-viewpoints", o->valViewpoints,
+                    "Validate on a seeded subset of this many val viewpoints (0: all)")
+        ->check(CLI::NonNegativeNumber);
     cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 

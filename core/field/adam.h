@@ -29,6 +29,8 @@ class Adam {
     /// First and second moment estimates (for checkpoints).
     std::vector<float>& firstMoment() { return m_; }
     std::vector<float>& secondMoment() { return v_; }
+    const std::vector<float>& firstMoment() const { return m_; }
+    const std::vector<float>& secondMoment() const { return v_; }
 
   private:
     AdamOptions options_;

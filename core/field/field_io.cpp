@@ -134,6 +134,39 @@ void rejectUnused(const SafeTensors& file, const std::set<std::string>& used,
     }
 }
 
+/// The metadata of a field file (info.embeddingDim and info.align already set).
+Metadata fieldMetadata(const FieldFileInfo& info) {
+    const TrainingConfig& t = info.training;
+    return Metadata{
+        {"format", "pt"},
+        {"format_version", std::to_string(info.formatVersion)},
+        {"embedding_dim", std::to_string(info.embeddingDim)},
+        {"encoder", info.encoder},
+        {"align", info.align ? "true" : "false"},
+        {"epochs", std::to_string(t.epochs)},
+        {"seed", std::to_string(t.seed)},
+        {"lr", floatText(t.lr)},
+        {"points", std::to_string(t.points)},
+        {"jitter", floatText(t.jitter)},
+        {"rotate", t.rotate ? "true" : "false"},
+        {"batch_viewpoints", std::to_string(t.batchViewpoints)},
+        {"max_viewpoints", std::to_string(t.maxViewpoints)},
+        {"data", t.data},
+        {"scans", joined(t.scans)},
+        {"epoch", std::to_string(info.epoch)},
+        {"step", std::to_string(info.step)},
+        {"world", info.world},
+        {"world_fingerprint", info.worldFingerprint},
+        {"encoder_fingerprint", info.encoderFingerprint},
+    };
+}
+
+std::string doubleText(double d) {
+    char buf[40];
+    const auto r = std::to_chars(buf, buf + sizeof buf, d);
+    return {buf, r.ptr};
+}
+
 fs::path withSuffix(const fs::path& model, const std::string& suffix) {
     fs::path p = model;
     if (p.extension() == ".safetensors") p.replace_extension();
@@ -165,36 +198,17 @@ void saveField(const fs::path& path, const FieldModel& field, const AlignModel* 
     std::vector<NamedTensor> tensors;
     addModel(tensors, "field.", field.tensors(), field.parameters());
     if (align) addModel(tensors, "align.", align->tensors(), align->parameters());
-    const TrainingConfig& t = info.training;
-    const Metadata meta{
-        {"format", "pt"},
-        {"format_version", std::to_string(info.formatVersion)},
-        {"embedding_dim", std::to_string(info.embeddingDim)},
-        {"encoder", info.encoder},
-        {"align", info.align ? "true" : "false"},
-        {"epochs", std::to_string(t.epochs)},
-        {"seed", std::to_string(t.seed)},
-        {"lr", floatText(t.lr)},
-        {"points", std::to_string(t.points)},
-        {"jitter", floatText(t.jitter)},
-        {"rotate", t.rotate ? "true" : "false"},
-        {"batch_viewpoints", std::to_string(t.batchViewpoints)},
-        {"max_viewpoints", std::to_string(t.maxViewpoints)},
-        {"data", t.data},
-        {"scans", joined(t.scans)},
-        {"epoch", std::to_string(info.epoch)},
-        {"step", std::to_string(info.step)},
-        {"world", info.world},
-        {"world_fingerprint", info.worldFingerprint},
-        {"encoder_fingerprint", info.encoderFingerprint},
-    };
+    const Metadata meta = fieldMetadata(info);
     std::vector<std::vector<uint16_t>> halves;
     if (storage == TensorDType::F16) toHalves(tensors, halves);
     writeSafeTensors(path, tensors, meta);
 }
 
-LoadedField loadField(const fs::path& path, int expectedDim, const std::string& expectedWhat) {
-    const SafeTensors file(path);
+namespace {
+
+/// The models and metadata of `file`; the tensors read go into `used`.
+LoadedField readField(const SafeTensors& file, int expectedDim, const std::string& expectedWhat,
+                      std::set<std::string>& used) {
     const MetaReader meta(file.metadata(), file.source());
     FieldFileInfo info;
     info.formatVersion = meta.number<int>("format_version", kFieldFormatVersion);
@@ -241,37 +255,54 @@ LoadedField loadField(const fs::path& path, int expectedDim, const std::string& 
     info.encoderFingerprint = meta.text("encoder_fingerprint");
 
     LoadedField out{FieldModel(info.embeddingDim), std::nullopt, info};
-    std::set<std::string> used;
     readModel(file, "field.", out.field.tensors(), out.field.parameters(), used);
     if (info.align) {
         out.align.emplace(info.embeddingDim);
         readModel(file, "align.", out.align->tensors(), out.align->parameters(), used);
     }
-    rejectUnused(file, used, info.align ? "the field and alignment network" : "the field");
     return out;
 }
 
-fs::path optimizerStatePath(const fs::path& model) {
-    return withSuffix(model, ".optim.safetensors");
+}  // namespace
+
+LoadedField loadField(const fs::path& path, int expectedDim, const std::string& expectedWhat) {
+    const SafeTensors file(path);
+    std::set<std::string> used;
+    LoadedField out = readField(file, expectedDim, expectedWhat, used);
+    rejectUnused(file, used, out.info.align ? "the field and alignment network" : "the field");
+    return out;
+}
+
+fs::path checkpointPath(const fs::path& model) {
+    return withSuffix(model, ".ckpt.safetensors");
 }
 
 fs::path trainingLogPath(const fs::path& model) {
     return withSuffix(model, ".log.jsonl");
 }
 
-void saveOptimizerState(const fs::path& path, const FieldModel& field, const AlignModel* align,
-                        Adam& fieldAdam, Adam* alignAdam, int epoch, long step) {
+void saveCheckpoint(const fs::path& path, const FieldModel& field, const AlignModel* align,
+                    FieldFileInfo info, Adam& fieldAdam, Adam* alignAdam,
+                    const TrainingPosition& position) {
     if ((align == nullptr) != (alignAdam == nullptr))
-        throw UsageError("saveOptimizerState: align and alignAdam must both be given or neither");
+        throw UsageError("saveCheckpoint: align and alignAdam must both be given or neither");
+    info.embeddingDim = field.embeddingDim();
+    info.align = align != nullptr;
     std::vector<NamedTensor> tensors;
+    addModel(tensors, "field.", field.tensors(), field.parameters());
     addModel(tensors, "field.", field.tensors(), fieldAdam.firstMoment(), ".exp_avg");
     addModel(tensors, "field.", field.tensors(), fieldAdam.secondMoment(), ".exp_avg_sq");
-    Metadata meta{{"format", "pt"},
-                  {"format_version", std::to_string(kFieldFormatVersion)},
-                  {"field_step", std::to_string(fieldAdam.stepCount())},
-                  {"epoch", std::to_string(epoch)},
-                  {"step", std::to_string(step)}};
+    Metadata meta = fieldMetadata(info);
+    meta["field_step"] = std::to_string(fieldAdam.stepCount());
+    meta["run_epoch"] = std::to_string(position.epoch);
+    meta["run_batch"] = std::to_string(position.batch);
+    meta["run_loss_sum"] = doubleText(position.lossSum);
+    meta["run_loss_count"] = doubleText(position.lossCount);
+    meta["run_train_seconds"] = doubleText(position.trainSeconds);
+    meta["run_window_sum"] = doubleText(position.windowSum);
+    meta["run_window_count"] = doubleText(position.windowCount);
     if (align) {
+        addModel(tensors, "align.", align->tensors(), align->parameters());
         addModel(tensors, "align.", align->tensors(), alignAdam->firstMoment(), ".exp_avg");
         addModel(tensors, "align.", align->tensors(), alignAdam->secondMoment(), ".exp_avg_sq");
         meta["align_step"] = std::to_string(alignAdam->stepCount());
@@ -279,30 +310,38 @@ void saveOptimizerState(const fs::path& path, const FieldModel& field, const Ali
     writeSafeTensors(path, tensors, meta);
 }
 
-int loadOptimizerState(const fs::path& path, const FieldModel& field, const AlignModel* align,
-                       Adam& fieldAdam, Adam* alignAdam) {
-    if (fieldAdam.size() != field.parameterCount() ||
-        (align && alignAdam && alignAdam->size() != align->parameterCount()))
-        throw UsageError("loadOptimizerState: optimiser sizes differ from the models'");
+LoadedCheckpoint loadCheckpoint(const fs::path& path) {
     const SafeTensors file(path);
     const MetaReader meta(file.metadata(), file.source());
-    const bool fileAlign = hasPrefix(file, "align.");
-    if (fileAlign != (alignAdam != nullptr)) {
-        throw DataError(file.source(),
-                        fileAlign ? "holds alignment-network state but the model has none"
-                                  : "holds no alignment-network state but the model has one");
-    }
+    if (!meta.has("run_epoch") || !meta.has("field_step"))
+        throw DataError(file.source(), "is not a training checkpoint (no run_epoch / field_step)");
     std::set<std::string> used;
-    readModel(file, "field.", field.tensors(), fieldAdam.firstMoment(), used, ".exp_avg");
-    readModel(file, "field.", field.tensors(), fieldAdam.secondMoment(), used, ".exp_avg_sq");
-    fieldAdam.setStepCount(meta.number<long>("field_step", 0));
-    if (alignAdam && align) {
-        readModel(file, "align.", align->tensors(), alignAdam->firstMoment(), used, ".exp_avg");
-        readModel(file, "align.", align->tensors(), alignAdam->secondMoment(), used, ".exp_avg_sq");
-        alignAdam->setStepCount(meta.number<long>("align_step", 0));
+    LoadedCheckpoint c{readField(file, 0, "the encoder", used), {}, Adam(0), Adam(0)};
+    const LoadedField& m = c.model;
+    c.fieldAdam = Adam(m.field.parameterCount());
+    readModel(file, "field.", m.field.tensors(), c.fieldAdam.firstMoment(), used, ".exp_avg");
+    readModel(file, "field.", m.field.tensors(), c.fieldAdam.secondMoment(), used, ".exp_avg_sq");
+    c.fieldAdam.setStepCount(meta.number<long>("field_step", 0));
+    if (m.align) {
+        c.alignAdam = Adam(m.align->parameterCount());
+        readModel(file, "align.", m.align->tensors(), c.alignAdam.firstMoment(), used, ".exp_avg");
+        readModel(file, "align.", m.align->tensors(), c.alignAdam.secondMoment(), used,
+                  ".exp_avg_sq");
+        c.alignAdam.setStepCount(meta.number<long>("align_step", 0));
     }
-    rejectUnused(file, used, "the optimiser state");
-    return meta.number<int>("epoch", 0);
+    rejectUnused(file, used, "a training checkpoint");
+    TrainingPosition& p = c.position;
+    p.epoch = meta.number<int>("run_epoch", 0);
+    p.batch = meta.number<long>("run_batch", 0);
+    p.step = m.info.step;
+    p.lossSum = meta.number<double>("run_loss_sum", 0.0);
+    p.lossCount = meta.number<double>("run_loss_count", 0.0);
+    p.trainSeconds = meta.number<double>("run_train_seconds", 0.0);
+    p.windowSum = meta.number<double>("run_window_sum", 0.0);
+    p.windowCount = meta.number<double>("run_window_count", 0.0);
+    if (p.epoch < 0 || p.batch < 0 || p.step < 0 || !(p.lossCount >= 0))
+        throw DataError(file.source(), "the checkpoint's run position is not valid");
+    return c;
 }
 
 }  // namespace proreff

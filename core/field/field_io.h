@@ -90,22 +90,41 @@ void saveField(const std::filesystem::path& path, const FieldModel& field, const
 LoadedField loadField(const std::filesystem::path& path, int expectedDim = 0,
                       const std::string& expectedWhat = "the encoder");
 
-/// "<dir>/M.optim.safetensors" for "<dir>/M.safetensors" (other names: the suffix is appended).
-std::filesystem::path optimizerStatePath(const std::filesystem::path& model);
+/// "<dir>/M.ckpt.safetensors" for "<dir>/M.safetensors" (other names: the suffix is appended).
+std::filesystem::path checkpointPath(const std::filesystem::path& model);
 /// "<dir>/M.log.jsonl" for "<dir>/M.safetensors".
 std::filesystem::path trainingLogPath(const std::filesystem::path& model);
 
-/// Adam's state beside a checkpoint: per parameter tensor "<name>.exp_avg" and
-/// "<name>.exp_avg_sq" (PyTorch's Adam state keys), metadata "field_step", "align_step", "epoch",
-/// "step". Written atomically. `alignAdam` null: no alignment network.
-void saveOptimizerState(const std::filesystem::path& path, const FieldModel& field,
-                        const AlignModel* align, Adam& fieldAdam, Adam* alignAdam, int epoch,
-                        long step);
+/// Where a training run stands; with the weights and Adam's state, all a resume needs.
+struct TrainingPosition {
+    int epoch = 0;            ///< the epoch in progress (0-based)
+    long batch = 0;           ///< batches of that epoch's order already done
+    long step = 0;            ///< optimiser steps in all (FieldFileInfo::step)
+    double lossSum = 0;       ///< the epoch's train loss so far, summed over triplets
+    double lossCount = 0;     ///< triplets in lossSum
+    double trainSeconds = 0;  ///< time spent in the epoch's steps so far
+    double windowSum = 0;    ///< train loss since the last "train" log record, summed over triplets
+    double windowCount = 0;  ///< triplets in windowSum
+};
 
-/// Restores Adam's m, v and step count. Returns the "epoch" it was written at. Throws DataError
-/// naming the file and the tensor when one is missing or has the wrong shape, or when it holds
-/// an alignment network's state and `alignAdam` is null (or the reverse).
-int loadOptimizerState(const std::filesystem::path& path, const FieldModel& field,
-                       const AlignModel* align, Adam& fieldAdam, Adam* alignAdam);
+/// A checkpoint read back: the models with their metadata, Adam's state, the position.
+struct LoadedCheckpoint {
+    LoadedField model;
+    TrainingPosition position;
+    Adam fieldAdam, alignAdam;  ///< alignAdam is empty without an alignment network
+};
+
+/// One file holds everything a resume needs (so no kill leaves a pair that cannot resume): the
+/// model's tensors and metadata as saveField writes them, Adam's "<name>.exp_avg" and
+/// "<name>.exp_avg_sq" (PyTorch's state keys), "field_step", "align_step" and the position
+/// ("run_epoch", "run_batch", "run_loss_sum", ... exact decimal round trips). Written atomically.
+/// Throws UsageError when exactly one of align / alignAdam is null.
+void saveCheckpoint(const std::filesystem::path& path, const FieldModel& field,
+                    const AlignModel* align, FieldFileInfo info, Adam& fieldAdam, Adam* alignAdam,
+                    const TrainingPosition& position);
+
+/// Reads a checkpoint. Throws DataError naming the file (and tensor) when it is not one, a tensor
+/// is missing, misshapen or not finite, or the position is invalid.
+LoadedCheckpoint loadCheckpoint(const std::filesystem::path& path);
 
 }  // namespace proreff

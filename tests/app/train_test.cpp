@@ -38,11 +38,26 @@ class TrainCli : public ::testing::Test {
                       dir_->path);
     }
 
-    static std::vector<nlohmann::json> readLog(const fs::path& model) {
+    /// The log's records of one kind ("epoch", "train" or "val"; empty: all).
+    static std::vector<nlohmann::json> readLog(const fs::path& model,
+                                               const std::string& kind = "epoch") {
         std::vector<nlohmann::json> lines;
         std::istringstream in(slurpFile(trainingLogPath(model)));
         std::string line;
-        while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
+        while (std::getline(in, line)) {
+            auto j = nlohmann::json::parse(line);
+            if (kind.empty() || j.at("kind") == kind) lines.push_back(std::move(j));
+        }
+        return lines;
+    }
+
+    /// The log without its timing fields.
+    static std::vector<nlohmann::json> untimedLog(const fs::path& model) {
+        auto lines = readLog(model, "");
+        for (auto& l : lines) {
+            l.erase("train_seconds");
+            l.erase("triplets_per_s");
+        }
         return lines;
     }
 
@@ -57,7 +72,7 @@ fs::path TrainCli::data_;
 
 TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
     const fs::path model = dir_->path / "two.safetensors";
-    const CliResult r = train(model, "--epochs 2");
+    const CliResult r = train(model, "--epochs 2 --log-every 2");
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     EXPECT_NE(r.out.find("epoch 2/2"), std::string::npos) << r.out;
     const auto log = readLog(model);
@@ -65,7 +80,7 @@ TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
     for (const auto& l : log) {
         EXPECT_TRUE(std::isfinite(l.at("val_loss").get<double>()));
         EXPECT_TRUE(std::isfinite(l.at("val_loss_world").get<double>()));
-        EXPECT_GT(l.at("seconds").get<double>(), 0.0);
+        EXPECT_GT(l.at("train_seconds").get<double>(), 0.0);
     }
     EXPECT_LT(log[1].at("train_loss").get<double>(), log[0].at("train_loss").get<double>());
     EXPECT_LT(log[1].at("val_loss").get<double>(), log[0].at("val_loss").get<double>());
@@ -77,7 +92,9 @@ TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
     EXPECT_EQ(f.info.training.points, 24);
     EXPECT_TRUE(f.info.training.rotate);
     EXPECT_FALSE(f.info.training.scans.empty());
-    EXPECT_TRUE(fs::exists(optimizerStatePath(model)));
+    EXPECT_TRUE(fs::exists(checkpointPath(model)));
+    EXPECT_EQ(readLog(model, "train").size(), 6u);  // 12 steps, a record every 2
+    EXPECT_EQ(readLog(model, "val").size(), 2u);
     for (const auto& e : fs::directory_iterator(dir_->path))
         EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
@@ -101,6 +118,7 @@ TEST_F(TrainCli, ResumeEqualsAnUninterruptedRun) {
     const auto la = readLog(whole), lb = readLog(parts);
     ASSERT_EQ(lb.size(), 2u);
     EXPECT_EQ(la[1].at("train_loss"), lb[1].at("train_loss"));
+    EXPECT_EQ(untimedLog(whole), untimedLog(parts));
 
     const CliResult again = runCli("train --data " + quoted(data_) + " --out " + quoted(parts) +
                                        " --epochs 2 --resume --seed 9",
@@ -114,13 +132,59 @@ TEST_F(TrainCli, ResumeEqualsAnUninterruptedRun) {
     EXPECT_NE(none.err.find("no checkpoint"), std::string::npos) << none.err;
 }
 
+TEST_F(TrainCli, MidEpochStopAndResumeEqualAnUninterruptedRun) {
+    // --max-steps stops inside an epoch (6 viewpoints, 2 a step: 3 steps an epoch); a resume
+    // continues at the checkpoint's batch, Adam state and running sums.
+    const fs::path whole = dir_->path / "mid_whole.safetensors",
+                   parts = dir_->path / "mid_parts.safetensors";
+    const std::string opts = "--epochs 2 --batch-viewpoints 2 --log-every 1 --val-every 2";
+    ASSERT_EQ(train(whole, opts).exitCode, 0);
+    const CliResult first = train(parts, opts + " --max-steps 4");
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_NE(first.out.find("stopped at step 4"), std::string::npos) << first.out;
+    const LoadedField stopped = loadField(parts);
+    EXPECT_EQ(stopped.info.step, 4);
+    EXPECT_EQ(stopped.info.epoch, 1);
+    const CliResult second =
+        train(parts,
+              "--epochs 2 --batch-viewpoints 2 --log-every 1 --val-every 2 --resume --max-steps 5");
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    EXPECT_NE(second.out.find("resuming"), std::string::npos) << second.out;
+    const CliResult third =
+        runCli("train --data " + quoted(data_) + " --out " + quoted(parts) +
+                   " --resume --epochs 2 --threads 2 --log-every 1 --val-every 2",
+               dir_->path);
+    ASSERT_EQ(third.exitCode, 0) << third.err;
+    const LoadedField a = loadField(whole), b = loadField(parts);
+    EXPECT_EQ(b.info.step, 6);
+    EXPECT_EQ(a.field.parameters(), b.field.parameters());
+    EXPECT_EQ(a.align->parameters(), b.align->parameters());
+    EXPECT_EQ(untimedLog(whole), untimedLog(parts));
+    EXPECT_EQ(readLog(whole, "train").size(), 6u);
+}
+
+TEST_F(TrainCli, ResumeNeedsTheCheckpointAndOutMustBeAFile) {
+    const fs::path model = dir_->path / "lonely.safetensors";
+    ASSERT_EQ(train(model, "--epochs 1 --no-align").exitCode, 0);
+    fs::remove(checkpointPath(model));
+    const CliResult r = train(model, "--epochs 2 --no-align --resume");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find(checkpointPath(model).string()), std::string::npos) << r.err;
+    const fs::path folder = dir_->path / "a_folder";
+    fs::create_directories(folder);
+    const CliResult f = train(folder, "--epochs 1");
+    EXPECT_EQ(f.exitCode, 1);
+    EXPECT_NE(f.err.find("is a folder"), std::string::npos) << f.err;
+    EXPECT_FALSE(fs::exists(checkpointPath(folder)));
+}
+
 TEST_F(TrainCli, DivergenceStopsWithoutWritingAModel) {
     const fs::path model = dir_->path / "nan.safetensors";
     const CliResult r = train(model, "--epochs 1", "1e30");
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(model));
-    EXPECT_FALSE(fs::exists(optimizerStatePath(model)));
+    EXPECT_FALSE(fs::exists(checkpointPath(model)));
 }
 
 TEST_F(TrainCli, BaseModelWithoutAlignment) {

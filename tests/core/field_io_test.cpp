@@ -219,7 +219,7 @@ TEST_F(FieldIoTest, NonFiniteWeightsAndBadMetadataAreRejected) {
     EXPECT_THROW(loadField(dir_ / "absent.safetensors"), DataError);
 }
 
-TEST_F(FieldIoTest, OptimizerStateRoundTrip) {
+TEST_F(FieldIoTest, CheckpointRoundTripHoldsModelAdamAndPosition) {
     FieldModel f(kDim, 1);
     AlignModel g(kDim, 2);
     FieldTrainer trainer(f, &g);
@@ -228,20 +228,46 @@ TEST_F(FieldIoTest, OptimizerStateRoundTrip) {
     trainer.step(batch);
     trainer.step(batch);
     const fs::path model = dir_ / "m.safetensors";
-    const fs::path path = optimizerStatePath(model);
-    EXPECT_EQ(path, dir_ / "m.optim.safetensors");
+    const fs::path path = checkpointPath(model);
+    EXPECT_EQ(path, dir_ / "m.ckpt.safetensors");
     EXPECT_EQ(trainingLogPath(model), dir_ / "m.log.jsonl");
-    saveOptimizerState(path, f, &g, trainer.fieldOptimizer(), &trainer.alignOptimizer(), 4, 9);
+    FieldFileInfo info = sampleInfo();
+    info.step = 9;
+    TrainingPosition pos;
+    pos.epoch = 3;
+    pos.batch = 7;
+    pos.step = 9;
+    pos.lossSum = 0.1 + 0.2;  // not a short decimal: the round trip must be exact
+    pos.lossCount = 1234;
+    pos.windowSum = -1.0 / 3.0;
+    pos.windowCount = 17;
+    saveCheckpoint(path, f, &g, info, trainer.fieldOptimizer(), &trainer.alignOptimizer(), pos);
 
-    Adam fa(f.parameterCount()), ga(g.parameterCount());
-    EXPECT_EQ(loadOptimizerState(path, f, &g, fa, &ga), 4);
-    EXPECT_EQ(fa.stepCount(), 2);
-    EXPECT_EQ(ga.stepCount(), 2);
-    EXPECT_EQ(fa.firstMoment(), trainer.fieldOptimizer().firstMoment());
-    EXPECT_EQ(fa.secondMoment(), trainer.fieldOptimizer().secondMoment());
-    EXPECT_EQ(ga.secondMoment(), trainer.alignOptimizer().secondMoment());
-    Adam base(f.parameterCount());
-    EXPECT_THROW(loadOptimizerState(path, f, nullptr, base, nullptr), DataError);
+    const LoadedCheckpoint c = loadCheckpoint(path);
+    ASSERT_TRUE(c.model.align.has_value());
+    EXPECT_EQ(c.model.field.parameters(), f.parameters());
+    EXPECT_EQ(c.model.align->parameters(), g.parameters());
+    EXPECT_EQ(c.fieldAdam.stepCount(), 2);
+    EXPECT_EQ(c.alignAdam.stepCount(), 2);
+    EXPECT_EQ(c.fieldAdam.firstMoment(), trainer.fieldOptimizer().firstMoment());
+    EXPECT_EQ(c.fieldAdam.secondMoment(), trainer.fieldOptimizer().secondMoment());
+    EXPECT_EQ(c.alignAdam.secondMoment(), trainer.alignOptimizer().secondMoment());
+    EXPECT_EQ(c.position.epoch, 3);
+    EXPECT_EQ(c.position.batch, 7);
+    EXPECT_EQ(c.position.step, 9);
+    EXPECT_EQ(c.position.lossSum, 0.1 + 0.2);
+    EXPECT_EQ(c.position.windowSum, -1.0 / 3.0);
+    EXPECT_EQ(c.position.windowCount, 17);
+    // A checkpoint holds more than a model (loadField refuses it), and a model file is not a
+    // checkpoint.
+    EXPECT_THROW(loadField(path), DataError);
+    saveField(model, f, &g, info);
+    try {
+        loadCheckpoint(model);
+        ADD_FAILURE() << "a model file loaded as a checkpoint";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("not a training checkpoint"), std::string::npos);
+    }
 }
 
 // --- a safetensors file assembled by hand, as PyTorch would write it, and a naive forward ---
