@@ -3,12 +3,15 @@
 // Wasserstein distance per configuration, written as JSON and Markdown.
 #include <fmt/core.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "app/commands.h"
 #include "core/errors.h"
 #include "core/eval/field_evaluation.h"
 #include "core/io/atomic_file.h"
+#include "core/synthhouse/catalogue.h"
+#include "core/synthhouse/synth_encoders.h"
 
 namespace proreff::app {
 namespace {
@@ -19,6 +22,7 @@ struct Options {
     FieldEvaluationOptions eval;
     fs::path out, markdown;
     size_t gtCap = 4000;
+    float queryRadius = 1.f;
 };
 
 void run(Options o) {
@@ -27,6 +31,16 @@ void run(Options o) {
     o.eval.cluster.gtCap = o.gtCap;
     o.eval.cluster.threads = o.eval.threads;
     o.eval.pointwise.seed = o.eval.cluster.seed;
+    if (o.queryRadius <= 0 || !std::isfinite(o.queryRadius))
+        throw UsageError("--query-radius must be a positive number of metres");
+    o.eval.queryDependence.radius = o.queryRadius;
+    o.eval.queryDependence.seed = o.eval.cluster.seed;
+    o.eval.queryDependence.k = o.eval.cluster.k;
+    if (fs::exists(o.eval.data / "synthhouse.json")) {
+        o.eval.categories = synthCatalogue().targetCategories();
+        const auto encoder = createDataEncoder(o.eval.data, o.eval.encoder);
+        for (const std::string& c : o.eval.categories) o.eval.texts[c] = encoder->encodeText(c);
+    }
     const EvalReport report = evaluateField(o.eval);
     writeEvalReport(o.out, report);
     const fs::path md = o.markdown.empty() ? fs::path(o.out).replace_extension(".md") : o.markdown;
@@ -78,6 +92,13 @@ void setup(CLI::App& root) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     cmd->add_option("--threads", e.threads, "Threads")->capture_default_str();
+    cmd->add_option("--query-radius", o->queryRadius,
+                    "Sphere and neighbourhood radius of the query-dependence probes, metres")
+        ->capture_default_str();
+    cmd->add_option("--query-offsets", e.queryDependence.offsets,
+                    "Sphere offsets per query for the query-dependence probes")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     cmd->callback([o] { run(*o); });
 }
 

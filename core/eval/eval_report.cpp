@@ -1,6 +1,7 @@
 #include "core/eval/eval_report.h"
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -92,6 +93,100 @@ std::vector<Comparison> claimComparisons(const std::vector<ConfigResult>& distan
     return out;
 }
 
+namespace {
+
+Json queryDependenceJson(const QueryDependenceResult& q, const QueryDependenceOptions& o) {
+    Json probes = Json::array();
+    for (const CategoryProbe& p : q.probes)
+        probes.push_back(Json{{"category", p.category},
+                              {"objects", p.objects},
+                              {"object_points", p.objectPoints},
+                              {"neighbourhood_points", p.neighbourhoodPoints}});
+    Json rows = Json::array();
+    for (const QueryDependenceRow& r : q.rows)
+        rows.push_back(Json{{"config", r.config},
+                            {"query", r.query},
+                            {"pairwise_cosine", r.pairwiseCosine},
+                            {"top1", r.retrieval.top1},
+                            {"top5", r.retrieval.top5},
+                            {"mean_rank", r.retrieval.meanRank},
+                            {"largest_cluster_share", r.largestClusterShare}});
+    return Json{{"radius", o.radius},
+                {"offsets", o.offsets},
+                {"k", o.k},
+                {"categories", probes},
+                {"left_out", q.leftOut},
+                {"chance_top1", q.chance()},
+                {"text_pairwise_cosine", q.textPairwiseCosine},
+                {"image_pairwise_cosine", q.imagePairwiseCosine},
+                {"neighbourhood_pairwise_cosine", q.neighbourhoodPairwiseCosine},
+                {"neighbourhood_largest_cluster_share", q.neighbourhoodLargestClusterShare},
+                {"rows", rows}};
+}
+
+QueryDependenceResult queryDependenceFrom(const Json& j, QueryDependenceOptions& o) {
+    QueryDependenceResult q;
+    o.radius = j.at("radius").get<float>();
+    o.offsets = j.at("offsets").get<int>();
+    o.k = j.at("k").get<int>();
+    for (const Json& p : j.at("categories")) {
+        CategoryProbe c;
+        c.category = p.at("category").get<std::string>();
+        c.objects = p.at("objects").get<size_t>();
+        c.objectPoints = p.at("object_points").get<size_t>();
+        c.neighbourhoodPoints = p.at("neighbourhood_points").get<size_t>();
+        q.probes.push_back(std::move(c));
+    }
+    q.leftOut = j.at("left_out").get<std::vector<std::string>>();
+    q.textPairwiseCosine = j.at("text_pairwise_cosine").get<double>();
+    q.imagePairwiseCosine = j.at("image_pairwise_cosine").get<double>();
+    q.neighbourhoodPairwiseCosine = j.at("neighbourhood_pairwise_cosine").get<double>();
+    q.neighbourhoodLargestClusterShare = j.at("neighbourhood_largest_cluster_share").get<double>();
+    for (const Json& r : j.at("rows")) {
+        QueryDependenceRow row;
+        row.config = r.at("config").get<std::string>();
+        row.query = r.at("query").get<std::string>();
+        row.pairwiseCosine = r.at("pairwise_cosine").get<double>();
+        row.retrieval.top1 = r.at("top1").get<double>();
+        row.retrieval.top5 = r.at("top5").get<double>();
+        row.retrieval.meanRank = r.at("mean_rank").get<double>();
+        row.largestClusterShare = r.at("largest_cluster_share").get<double>();
+        q.rows.push_back(row);
+    }
+    return q;
+}
+
+std::string queryDependenceMarkdown(const QueryDependenceResult& q,
+                                    const QueryDependenceOptions& o) {
+    std::string md = fmt::format(
+        "**Query dependence**: per target category, m(q) = the mean prediction on the {} m sphere "
+        "({} offsets) for its text or image query, matched against the {} categories' "
+        "ground-truth neighbourhoods (points within {} m of the category's objects, outside "
+        "them); chance top-1 {:.1f}%. `query` is the raw query itself (a field that echoes "
+        "it).\n\n",
+        o.radius, o.offsets, q.probes.size(), o.radius, 100 * q.chance());
+    md +=
+        "| configuration | query | mean pairwise cos of m(q) | retrieval top-1 | top-5 | mean "
+        "rank | largest of K = " +
+        std::to_string(o.k) + " clusters |\n|---|---|---:|---:|---:|---:|---:|\n";
+    for (const QueryDependenceRow& r : q.rows)
+        md += fmt::format("| {} | {} | {:.3f} | {:.1f}% | {:.1f}% | {:.1f} | {:.0f}% |\n", r.config,
+                          r.query, r.pairwiseCosine, 100 * r.retrieval.top1, 100 * r.retrieval.top5,
+                          r.retrieval.meanRank, 100 * r.largestClusterShare);
+    md += fmt::format(
+        "\nReferences: mean pairwise cos of the text queries {:.3f}, of the image queries {:.3f}, "
+        "of the GT neighbourhoods {:.3f}; the pooled GT neighbourhood points' largest cluster "
+        "{:.0f}%.{}\n\n",
+        q.textPairwiseCosine, q.imagePairwiseCosine, q.neighbourhoodPairwiseCosine,
+        100 * q.neighbourhoodLargestClusterShare,
+        q.leftOut.empty() ? std::string()
+                          : fmt::format(" Left out (no object or neighbourhood points): {}.",
+                                        fmt::join(q.leftOut, ", ")));
+    return md;
+}
+
+}  // namespace
+
 std::string evalReportJson(const EvalReport& r) {
     const EvalSettings& s = r.settings;
     Json j;
@@ -145,6 +240,8 @@ std::string evalReportJson(const EvalReport& r) {
     for (const SkippedConfig& k : r.skipped)
         skipped.push_back(Json{{"config", k.config}, {"why", k.why}});
     j["skipped"] = skipped;
+    if (r.queryDependence)
+        j["query_dependence"] = queryDependenceJson(*r.queryDependence, r.queryDependenceOptions);
     j["seconds"] = r.seconds;
     return j.dump(1) + "\n";
 }
@@ -213,6 +310,9 @@ EvalReport parseEvalReport(const std::string& text, const std::string& source) {
         for (const Json& k : j.at("skipped"))
             r.skipped.push_back(
                 {k.at("config").get<std::string>(), k.at("why").get<std::string>()});
+        if (j.contains("query_dependence"))
+            r.queryDependence =
+                queryDependenceFrom(j.at("query_dependence"), r.queryDependenceOptions);
         r.seconds = j.at("seconds").get<double>();
     } catch (const nlohmann::json::exception& e) {
         throw DataError(source, std::string("malformed eval-field report: ") + e.what());
@@ -274,6 +374,8 @@ std::string evalReportMarkdown(const EvalReport& r) {
                             c.meanDifference, c.standardError, 100 * c.aLowerFraction, verdict(c));
         md += "\n";
     }
+    if (r.queryDependence)
+        md += queryDependenceMarkdown(*r.queryDependence, r.queryDependenceOptions);
     for (const SkippedConfig& k : r.skipped)
         md += fmt::format("- skipped `{}`: {}\n", k.config, k.why);
     if (!r.skipped.empty()) md += "\n";

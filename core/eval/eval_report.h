@@ -6,10 +6,12 @@
 // for the figures) and as a Markdown table.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/eval/eval_stats.h"
+#include "core/eval/query_dependence.h"
 
 namespace proreff {
 
@@ -52,6 +54,9 @@ struct EvalReport {
     std::vector<SkippedConfig> skipped;
     size_t pointwiseViewpoints = 0, pointwiseTriplets = 0;
     size_t queriesDrawn = 0, queriesSkippedFewGt = 0;
+    /// Query dependence (query_dependence.h); read back without the probes' vectors.
+    std::optional<QueryDependenceResult> queryDependence;
+    QueryDependenceOptions queryDependenceOptions;
     double seconds = 0;
 
     /// The distance result of a configuration, or null.

@@ -8,6 +8,8 @@
 #include "core/errors.h"
 #include "core/eval/eval_scene.h"
 #include "core/field/field_io.h"
+#include "core/matterport/house_file.h"
+#include "core/matterport/images.h"
 #include "core/util/progress.h"
 #include "core/world/data_folder.h"
 
@@ -178,6 +180,40 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
         }
     }
     report.comparisons = claimComparisons(report.distance);
+    report.queryDependenceOptions = o.queryDependence;
+    if (o.categories.empty()) {
+        report.skipped.push_back({"query-dependence", "no target categories given"});
+    } else {
+        std::vector<House> houses;
+        for (const EvalScene& e : scenes) {
+            const fs::path house = houseFilePath(o.data, e.scan);
+            if (!fs::exists(house))
+                throw DataError(house.string(),
+                                "no .house file (the object "
+                                "boxes of the query-dependence "
+                                "probes)");
+            houses.push_back(readHouseFile(house));
+        }
+        QueryDependenceOptions qo = o.queryDependence;
+        qo.threads = o.threads;
+        std::vector<std::string> leftOut;
+        std::vector<CategoryProbe> probes =
+            categoryProbes(scenes, houses, o.categories, o.texts, qo, &leftOut);
+        if (probes.size() < 2) {
+            report.skipped.push_back(
+                {"query-dependence",
+                 fmt::format("only {} of {} categories have object and neighbourhood points",
+                             probes.size(), o.categories.size())});
+        } else {
+            std::vector<NamedPredictor> predictors;
+            if (base) predictors.push_back({"base-sphere", fieldSpherePredictor(base->field)});
+            if (aligned)
+                predictors.push_back({"aligned-sphere", fieldSpherePredictor(aligned->field)});
+            predictors.push_back({"query", echoPredictor()});
+            report.queryDependence = queryDependence(std::move(probes), predictors, qo);
+            report.queryDependence->leftOut = leftOut;
+        }
+    }
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;
 }

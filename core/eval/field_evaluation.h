@@ -6,12 +6,15 @@
 // aligned-sphere); without one it is taken as the base model. --base is the base model (its
 // alignment network, if any, is ignored). Configurations without their model are listed as
 // skipped, with the reason.
+#include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "core/eval/cluster_eval.h"
 #include "core/eval/eval_report.h"
 #include "core/eval/pointwise_eval.h"
+#include "core/eval/query_dependence.h"
 
 namespace proreff {
 
@@ -22,6 +25,11 @@ struct FieldEvaluationOptions {
     PointwiseOptions pointwise;
     ClusterEvalOptions cluster;
     int bins = 100;  ///< histogram bins over [-1, 1]. Default 100.
+    /// Query dependence (query_dependence.h) for these categories with these text queries (of
+    /// the evaluated encoder); left out (and listed as skipped) when empty.
+    std::vector<std::string> categories;
+    std::map<std::string, Eigen::VectorXf> texts;
+    QueryDependenceOptions queryDependence;
     int threads = 2;
     bool progress = true;  ///< progress bars on stderr
 };

@@ -140,7 +140,9 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
     o.cluster.threads = o.threads = 1;
     o.progress = false;
     const EvalReport r = evaluateField(o);
-    EXPECT_TRUE(r.skipped.empty());
+    ASSERT_EQ(r.skipped.size(), 1u);  // no target categories given: no query dependence
+    EXPECT_EQ(r.skipped[0].config, "query-dependence");
+    EXPECT_FALSE(r.queryDependence.has_value());
     ASSERT_EQ(r.pointwise.size(), 4u);  // base, aligned, aligned-original, mean
     EXPECT_EQ(r.pointwise[0].config, "base");
     EXPECT_EQ(r.pointwise[0].histogram.total(), r.pointwiseTriplets);
@@ -153,7 +155,7 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
     // Only the aligned model: base is skipped and said so.
     o.base.clear();
     const EvalReport alone = evaluateField(o);
-    ASSERT_EQ(alone.skipped.size(), 1u);
+    ASSERT_EQ(alone.skipped.size(), 2u);
     EXPECT_EQ(alone.skipped[0].config, "base");
     EXPECT_EQ(alone.distanceOf("base"), nullptr);
     EXPECT_NE(alone.distanceOf("aligned-sphere"), nullptr);
