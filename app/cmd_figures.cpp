@@ -2,7 +2,8 @@
 // feature cloud coloured by a PCA of its embeddings, and a text-query similarity heatmap; with
 // --eval and/or --qualitative instead the evaluation figures (app/figures_eval.h); with
 // --challenges the agent-path figure of one challenge (app/figures_search.h); with --sensitivity
-// the SPL-against-knob figure (app/figures_sensitivity.h).
+// the SPL-against-knob figure (app/figures_sensitivity.h); with --loss the loss curves of
+// training logs (app/figures_training.h).
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "app/figures_eval.h"
 #include "app/figures_search.h"
 #include "app/figures_sensitivity.h"
+#include "app/figures_training.h"
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/features/pca.h"
@@ -47,6 +49,7 @@ struct FiguresOptions {
     std::vector<std::string> agents{"qf-dino", "proreff"};
     int maxSteps = 100;
     std::vector<fs::path> sensitivity;
+    std::vector<fs::path> loss;
 };
 
 int objectLevel(const House& house, const HouseObject& o) {
@@ -204,6 +207,10 @@ void runSearchPaths(const FiguresOptions& o) {
 }
 
 void run(const FiguresOptions& o) {
+    if (!o.loss.empty()) {
+        fmt::print("wrote {}\n", writeLossCurveFigure(o.loss, o.out).string());
+        return;
+    }
     if (!o.sensitivity.empty()) {
         fmt::print("wrote {}\n", writeSensitivityFigure(o.sensitivity, o.out).string());
         return;
@@ -306,6 +313,10 @@ void setup(CLI::App& root) {
     cmd->add_option("--sensitivity", o->sensitivity,
                     "Run folders of `search` on worlds with other encoder knobs: SPL of every "
                     "agent against each knob (sensitivity.png)")
+        ->expected(1, -1);
+    cmd->add_option("--loss", o->loss,
+                    "Training logs (M.log.jsonl of `train`): train and validation loss against "
+                    "the triplets seen (loss_curves.png)")
         ->expected(1, -1);
     cmd->add_option("--challenge", o->challenge, "Challenge id (default: the file's first)");
     cmd->add_option("--agents", o->agents, "Agents of the path figure (comma-separated)")

@@ -5,13 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "core/field/field_trainer.h"
+#include "core/field/training_log.h"
 #include "core/field/triplet_sampler.h"
-#include "core/io/atomic_file.h"
 #include "core/util/progress.h"
 
 namespace proreff {
@@ -25,31 +24,6 @@ bool allFinite(const std::vector<float>& v) {
     for (float x : v)
         if (!std::isfinite(x)) return false;
     return true;
-}
-
-/// Keeps the log lines whose "step" is <= `step` (a resumed run rewrites what follows); a cut or
-/// unreadable line is dropped.
-void truncateLog(const fs::path& log, long step) {
-    if (!fs::exists(log)) return;
-    std::ifstream in(log);
-    std::string kept, line;
-    while (std::getline(in, line)) {
-        try {
-            const auto j = nlohmann::json::parse(line);
-            if (j.value("step", 0L) <= step) kept += line + "\n";
-        } catch (const nlohmann::json::exception&) {
-        }
-    }
-    AtomicFileWriter w(log, false);
-    w.write(kept.data(), kept.size());
-    w.commit();
-}
-
-void appendLog(const fs::path& log, const nlohmann::json& record) {
-    std::ofstream out(log, std::ios::app);
-    out << record.dump() << "\n";
-    out.flush();
-    if (!out) throw DataError(log.string(), "cannot append to the training log");
 }
 
 nlohmann::json orNull(const std::vector<size_t>& sel, double v) {
@@ -147,12 +121,12 @@ struct TrainingRun::Impl {
         if (!valSel.empty() && !std::isfinite(val)) diverged("validation loss is not finite");
         lastVal = val;
         lastValWorld = world;
-        appendLog(logPath(), {{"kind", "val"},
-                              {"step", position.step},
-                              {"epoch", epochFraction()},
-                              {"triplets", double(position.step) * tripletsPerStep()},
-                              {"val_loss", orNull(valSel, val)},
-                              {"val_loss_world", orNull(valSel, world)}});
+        appendTrainingLog(logPath(), {{"kind", "val"},
+                                      {"step", position.step},
+                                      {"epoch", epochFraction()},
+                                      {"triplets", double(position.step) * tripletsPerStep()},
+                                      {"val_loss", orNull(valSel, val)},
+                                      {"val_loss_world", orNull(valSel, world)}});
     }
 
     /// Index into the epoch order of batch b's first viewpoint.
@@ -210,12 +184,12 @@ struct TrainingRun::Impl {
                 position.windowCount += n;
                 position.trainSeconds += std::chrono::duration<double>(Clock::now() - s0).count();
                 if (position.step % options.logEvery == 0) {
-                    appendLog(logPath(),
-                              {{"kind", "train"},
-                               {"step", position.step},
-                               {"epoch", epochFraction()},
-                               {"triplets", double(position.step) * tripletsPerStep()},
-                               {"train_loss", position.windowSum / position.windowCount}});
+                    appendTrainingLog(logPath(),
+                                      {{"kind", "train"},
+                                       {"step", position.step},
+                                       {"epoch", epochFraction()},
+                                       {"triplets", double(position.step) * tripletsPerStep()},
+                                       {"train_loss", position.windowSum / position.windowCount}});
                     position.windowSum = position.windowCount = 0;
                 }
                 if (bar)
@@ -243,15 +217,15 @@ struct TrainingRun::Impl {
         validationRecord();
         const double trainLoss = position.lossSum / position.lossCount;
         const double trainSeconds = position.trainSeconds;
-        appendLog(logPath(), {{"kind", "epoch"},
-                              {"epoch", position.epoch + 1},
-                              {"step", position.step},
-                              {"triplets", double(position.step) * tripletsPerStep()},
-                              {"train_loss", trainLoss},
-                              {"train_seconds", trainSeconds},
-                              {"triplets_per_s", double(epochTriplets) / trainSeconds},
-                              {"val_loss", orNull(valSel, lastVal)},
-                              {"val_loss_world", orNull(valSel, lastValWorld)}});
+        appendTrainingLog(logPath(), {{"kind", "epoch"},
+                                      {"epoch", position.epoch + 1},
+                                      {"step", position.step},
+                                      {"triplets", double(position.step) * tripletsPerStep()},
+                                      {"train_loss", trainLoss},
+                                      {"train_seconds", trainSeconds},
+                                      {"triplets_per_s", double(epochTriplets) / trainSeconds},
+                                      {"val_loss", orNull(valSel, lastVal)},
+                                      {"val_loss_world", orNull(valSel, lastValWorld)}});
         ++position.epoch;
         position.batch = 0;
         position.lossSum = position.lossCount = position.trainSeconds = 0;
@@ -307,7 +281,7 @@ void TrainingRun::resume(const LoadedCheckpoint& c) {
     }
     m.position = c.position;
     m.lastGoodStep = c.position.step;
-    truncateLog(m.logPath(), c.position.step);
+    truncateTrainingLog(m.logPath(), c.position.step);
 }
 
 TrainingOutcome TrainingRun::run() {

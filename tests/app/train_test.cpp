@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
 #include "core/field/field_io.h"
 #include "core/io/npy.h"
 #include "run_cli.h"
@@ -95,6 +96,18 @@ TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
     EXPECT_TRUE(fs::exists(checkpointPath(model)));
     EXPECT_EQ(readLog(model, "train").size(), 6u);  // 12 steps, a record every 2
     EXPECT_EQ(readLog(model, "val").size(), 2u);
+    // The loss curves of this log (and a log that is not one is named).
+    const fs::path figs = dir_->path / "loss_figs";
+    const CliResult fig = runCli(
+        "figures --loss " + quoted(trainingLogPath(model)) + " --out " + quoted(figs), dir_->path);
+    ASSERT_EQ(fig.exitCode, 0) << fig.err;
+    const cv::Mat png = cv::imread((figs / "loss_curves.png").string());
+    EXPECT_EQ(png.cols, 720 * 2 + 300);
+    EXPECT_EQ(png.rows, 520);
+    const CliResult bad =
+        runCli("figures --loss " + quoted(model) + " --out " + quoted(figs), dir_->path);
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find(model.string()), std::string::npos) << bad.err;
     for (const auto& e : fs::directory_iterator(dir_->path))
         EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
