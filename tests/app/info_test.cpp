@@ -1,6 +1,8 @@
 // Runs the built `proreff info` on real and broken connectivity data.
 #include <gtest/gtest.h>
 
+#include "tests/real_data.h"
+
 #include "tests/common/scratch_dir.h"
 
 #include <sys/wait.h>
@@ -23,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kRealDir = fs::path(PROREFF_SHARED_DATA) / "matterport_connectivity";
+const fs::path kRealDir = proreff::test::realDataDir() / "matterport_connectivity";
 
 class InfoTest : public test::ScratchDirTest {
   protected:
@@ -35,6 +37,7 @@ class InfoTest : public test::ScratchDirTest {
 }  // namespace
 
 TEST_F(InfoTest, JsonForOneRealFileMatchesTheLibrary) {
+    PROREFF_REQUIRE_REAL_DATA();
     const fs::path file = kRealDir / "1pXnuDYAj8r_connectivity.json";
     const Result r = runInfo(quoted(file) + " --json");
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -60,6 +63,7 @@ TEST_F(InfoTest, JsonForOneRealFileMatchesTheLibrary) {
 }
 
 TEST_F(InfoTest, FolderOfRealFilesGivesOneRowPerScanAndASummary) {
+    PROREFF_REQUIRE_REAL_DATA();
     const Result json = runInfo(quoted(kRealDir) + " --json");
     ASSERT_EQ(json.exitCode, 0) << json.err;
     const auto j = nlohmann::json::parse(json.out);
@@ -80,6 +84,7 @@ TEST_F(InfoTest, FolderOfRealFilesGivesOneRowPerScanAndASummary) {
 }
 
 TEST_F(InfoTest, DataFolderListsItsScans) {
+    PROREFF_REQUIRE_REAL_DATA();
     const fs::path data = dir_ / "DATA";
     writeConnectivity(connectivityPath(data, "first"),
                       readConnectivity(kRealDir / "17DRP5sb8fy_connectivity.json"));
@@ -102,6 +107,7 @@ TEST_F(InfoTest, DataFolderListsItsScans) {
 }
 
 TEST_F(InfoTest, BrokenFileFailsNamingTheFile) {
+    PROREFF_REQUIRE_REAL_DATA();
     const fs::path bad = dir_ / "broken_connectivity.json";
     {
         std::ifstream in(kRealDir / "17DRP5sb8fy_connectivity.json");

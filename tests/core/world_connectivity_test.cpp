@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/real_data.h"
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -19,8 +21,18 @@ namespace {
 
 const std::string kSmallScan = "17DRP5sb8fy";  // 48 viewpoints, 4 excluded
 
-json smallRealJson() {
-    return json::parse(readFileBytes(realConnectivityFile(kSmallScan)));
+/// A valid 10-viewpoint file written by writeConnectivity (a chain, every other viewpoint linked
+/// to the one after next too): the template the error tests break, independent of the real data.
+json templateJson() {
+    std::vector<Eigen::Vector3d> positions;
+    for (int i = 0; i < 10; ++i) positions.emplace_back(2.0 * i, 0.5 * (i % 3), 1.5);
+    std::vector<Viewpoint> v = makeViewpoints(positions);
+    for (int i = 0; i + 1 < 10; ++i) link(v, i, i + 1);
+    for (int i = 0; i + 2 < 10; i += 2) link(v, i, i + 2);
+    TempDir dir;
+    const auto file = dir.path() / "template_connectivity.json";
+    writeConnectivity(file, v);
+    return json::parse(readFileBytes(file));
 }
 
 /// Writes `text` to a temp file, reads it, and returns the DataError's message ("" if none).
@@ -59,7 +71,8 @@ void expectSame(const std::vector<Viewpoint>& a, const std::vector<Viewpoint>& b
 }  // namespace
 
 TEST(WorldConnectivity, ReadsRealFileFields) {
-    const json raw = smallRealJson();
+    PROREFF_REQUIRE_REAL_DATA();
+    const json raw = json::parse(readFileBytes(realConnectivityFile(kSmallScan)));
     const auto viewpoints = readConnectivity(realConnectivityFile(kSmallScan));
     ASSERT_EQ(viewpoints.size(), raw.size());
     int excluded = 0;
@@ -78,6 +91,7 @@ TEST(WorldConnectivity, ReadsRealFileFields) {
 }
 
 TEST(WorldConnectivity, AllRealFilesLoadWithSymmetricLinks) {
+    PROREFF_REQUIRE_REAL_DATA();
     const auto files = realConnectivityFiles();
     ASSERT_EQ(files.size(), 72u);
     for (const auto& file : files) {
@@ -91,6 +105,7 @@ TEST(WorldConnectivity, AllRealFilesLoadWithSymmetricLinks) {
 }
 
 TEST(WorldConnectivity, RoundTripIsExact) {
+    PROREFF_REQUIRE_REAL_DATA();
     TempDir dir;
     const auto original = readConnectivity(realConnectivityFile(kSmallScan));
     const auto file = dir / "sub" / "copy_connectivity.json";
@@ -150,6 +165,7 @@ TEST(WorldConnectivity, WriteRejectsWhatWouldNotReadBack) {
 }
 
 TEST(WorldConnectivity, SyntaxErrorsNameTheFile) {
+    PROREFF_REQUIRE_REAL_DATA();
     TempDir dir;
     const std::string text = readFileBytes(realConnectivityFile(kSmallScan));
     EXPECT_NE(errorOf(text.substr(0, text.size() / 2), dir).find("invalid JSON"),
@@ -171,7 +187,7 @@ TEST(WorldConnectivity, StructureErrorsNameFileViewpointAndProblem) {
     TempDir dir;
     EXPECT_NE(errorOfJson(json::object(), dir).find("not a JSON array"), std::string::npos);
     EXPECT_NE(errorOfJson(json::array(), dir).find("no viewpoints"), std::string::npos);
-    json withNumber = smallRealJson();
+    json withNumber = templateJson();
     withNumber[5] = 42;
     EXPECT_NE(errorOfJson(withNumber, dir).find("viewpoint 5: not a JSON object"),
               std::string::npos);
@@ -179,7 +195,7 @@ TEST(WorldConnectivity, StructureErrorsNameFileViewpointAndProblem) {
 
 TEST(WorldConnectivity, FieldErrorsNameFileViewpointAndProblem) {
     TempDir dir;
-    const json good = smallRealJson();
+    const json good = templateJson();
     const std::string id7 = good[7]["image_id"];
     struct Case {
         std::function<void(json&)> mutate;
@@ -203,9 +219,9 @@ TEST(WorldConnectivity, FieldErrorsNameFileViewpointAndProblem) {
         {[](json& j) { j[7].erase("included"); }, "missing \"included\""},
         {[](json& j) { j[7]["included"] = 1; }, "\"included\" is not a boolean"},
         {[](json& j) { j[7].erase("visible"); }, "missing \"visible\""},
-        {[](json& j) { j[7]["visible"].erase(0); }, "\"visible\" has 47 entries, expected 48"},
+        {[](json& j) { j[7]["visible"].erase(0); }, "\"visible\" has 9 entries, expected 10"},
         {[](json& j) { j[7]["unobstructed"].push_back(false); },
-         "\"unobstructed\" has 49 entries, expected 48"},
+         "\"unobstructed\" has 11 entries, expected 10"},
         {[](json& j) { j[7]["unobstructed"] = true; }, "\"unobstructed\" is not an array"},
         {[](json& j) { j[7]["unobstructed"][9] = 0; }, "\"unobstructed\"[9] is not a boolean"},
         {[](json& j) { j[7].erase("height"); }, "missing \"height\""},
@@ -227,7 +243,7 @@ TEST(WorldConnectivity, FieldErrorsNameFileViewpointAndProblem) {
 TEST(WorldConnectivity, OverflowingNumbersAreRefused) {
     TempDir dir;
     auto withToken = [](const char* key, int index, const std::string& token) {
-        json j = smallRealJson();
+        json j = templateJson();
         if (index < 0)
             j[7][key] = 98765.25;
         else

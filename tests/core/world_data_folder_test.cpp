@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/real_data.h"
+
 #include <fstream>
 
 #include "core/errors.h"
@@ -50,7 +52,8 @@ TEST(WorldDataFolder, Layout) {
 }
 
 TEST(WorldDataFolder, ReadsRealSplitLists) {
-    const fs::path splits = fs::path(PROREFF_SHARED_DATA) / "matterport_splits";
+    PROREFF_REQUIRE_REAL_DATA();
+    const fs::path splits = realDataDir() / "matterport_splits";
     EXPECT_EQ(readScanList(splits / "scenes_train.txt").size(), 61u);
     EXPECT_EQ(readScanList(splits / "scenes_val.txt").size(), 11u);
     EXPECT_EQ(readScanList(splits / "scenes_test.txt").size(), 18u);

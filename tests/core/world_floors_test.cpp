@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/real_data.h"
+
 #include <map>
 
 #include "core/world/connectivity.h"
@@ -83,6 +85,7 @@ TEST(WorldFloors, DegenerateInputs) {
 }
 
 TEST(WorldFloors, RealBuildingsHavePlausibleFloorCounts) {
+    PROREFF_REQUIRE_REAL_DATA();
     std::map<int, int> histogram;
     for (const auto& file : realConnectivityFiles()) {
         const auto viewpoints = readConnectivity(file);
@@ -114,6 +117,7 @@ TEST(WorldFloors, RealBuildingsHavePlausibleFloorCounts) {
 }
 
 TEST(WorldFloors, KnownRealBuildings) {
+    PROREFF_REQUIRE_REAL_DATA();
     // 17DRP5sb8fy is a one-floor apartment; 1pXnuDYAj8r has two floors 3.5 m apart.
     EXPECT_EQ(floorCount(inferFloors(readConnectivity(realConnectivityFile("17DRP5sb8fy")))), 1);
     EXPECT_EQ(floorCount(inferFloors(readConnectivity(realConnectivityFile("1pXnuDYAj8r")))), 2);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/real_data.h"
+
 #include "core/world/connectivity.h"
 #include "core/world/floors.h"
 #include "core/world/graph_stats.h"
@@ -65,6 +67,7 @@ TEST(WorldGraphStats, SummaryPoolsOverBuildings) {
 }
 
 TEST(WorldGraphStats, RealDataSummaryMatchesPublishedFigures) {
+    PROREFF_REQUIRE_REAL_DATA();
     std::vector<GraphStats> stats;
     for (const auto& file : realConnectivityFiles()) {
         const auto v = readConnectivity(file);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/real_data.h"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -123,6 +125,7 @@ TEST(WorldNavGraph, ShortestPathsOnHandMadeGraph) {
 }
 
 TEST(WorldNavGraph, ShortestPathsMatchFloydWarshallOnRealGraph) {
+    PROREFF_REQUIRE_REAL_DATA();
     // The largest real graph (348 nodes, 4 components).
     const NavGraph g(readConnectivity(realConnectivityFile("B6ByNegPMKs")));
     ASSERT_EQ(g.nodeCount(), 348);
@@ -156,6 +159,7 @@ TEST(WorldNavGraph, ShortestPathsMatchFloydWarshallOnRealGraph) {
 }
 
 TEST(WorldNavGraph, CachedRowsAreThreadSafeAndFast) {
+    PROREFF_REQUIRE_REAL_DATA();
     const NavGraph g(readConnectivity(realConnectivityFile("B6ByNegPMKs")));
     const auto start = std::chrono::steady_clock::now();
     std::vector<std::thread> threads;
@@ -193,6 +197,7 @@ TEST(WorldNavGraph, CopiesShareTheGraph) {
 }
 
 TEST(WorldNavGraph, RealGraphsHaveRealEdgeAndDegreeFigures) {
+    PROREFF_REQUIRE_REAL_DATA();
     double lengthSum = 0;
     long edges = 0, nodes = 0;
     for (const auto& file : realConnectivityFiles()) {

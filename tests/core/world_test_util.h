@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "core/world/viewpoint.h"
+#include "tests/real_data.h"
 
 namespace proreff::test {
 
 inline std::filesystem::path realConnectivityDir() {
-    return std::filesystem::path(PROREFF_SHARED_DATA) / "matterport_connectivity";
+    return realDataDir() / "matterport_connectivity";
 }
 
 inline std::filesystem::path realConnectivityFile(const std::string& scan) {
