@@ -23,6 +23,8 @@ struct Options {
     fs::path out, markdown;
     size_t gtCap = 4000;
     float queryRadius = 1.f;
+    std::string protocol = "viewpoint";
+    int queries = -1;
 };
 
 void run(Options o) {
@@ -33,6 +35,9 @@ void run(Options o) {
     o.eval.pointwise.seed = o.eval.cluster.seed;
     if (o.queryRadius <= 0 || !std::isfinite(o.queryRadius))
         throw UsageError("--query-radius must be a positive number of metres");
+    o.eval.cluster.protocol = *evalProtocolFromName(o.protocol);
+    o.eval.cluster.queries =
+        o.queries >= 0 ? o.queries : (o.eval.cluster.protocol == EvalProtocol::Viewpoint ? 1 : 50);
     o.eval.queryDependence.radius = o.queryRadius;
     o.eval.queryDependence.seed = o.eval.cluster.seed;
     o.eval.queryDependence.k = o.eval.cluster.k;
@@ -57,8 +62,9 @@ void setup(CLI::App& root) {
     auto* cmd = root.add_subcommand(
         "eval-field",
         "Predictive evaluation of trained fields on the val buildings: pointwise cosine "
-        "similarity and cluster-based angular Wasserstein distance per configuration (base, "
-        "aligned, aligned-original, aligned-sphere, random, mean)");
+        "similarity, cluster-based angular Wasserstein distance per configuration (base, "
+        "base-sphere, aligned, aligned-original, aligned-sphere, aligned-shuffled, random, mean, "
+        "train-mean, scene-sample) and the fields' query dependence");
     FieldEvaluationOptions& e = o->eval;
     cmd->add_option("--data", e.data, "Data folder with extracted feature clouds")->required();
     cmd->add_option("--model", e.model,
@@ -70,8 +76,18 @@ void setup(CLI::App& root) {
     cmd->add_option("--markdown", o->markdown, "Markdown table (default: beside --out, .md)");
     cmd->add_option("--split", e.split, "Split to evaluate on")->capture_default_str();
     cmd->add_option("--encoder", e.encoder, "Feature clouds")->capture_default_str();
-    cmd->add_option("--queries", e.cluster.queries, "Queries per scene for the distance")
+    cmd->add_option("--protocol", o->protocol,
+                    "Scenes of the distance evaluation: viewpoint (the paper's: one val "
+                    "viewpoint's points) or building (a whole val building)")
         ->capture_default_str()
+        ->check(CLI::IsMember({"viewpoint", "building"}));
+    cmd->add_option("--scenes", e.cluster.scenes,
+                    "viewpoint protocol: a seeded sample of this many scenes (0: all)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--queries", o->queries,
+                    "Queries per scene for the distance (default: 1 for viewpoint scenes, as the "
+                    "paper; 50 for building scenes)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--k", e.cluster.k, "Clusters K")->capture_default_str();
     cmd->add_option("--radius", e.cluster.radius, "GT radius (and sphere radius), metres")

@@ -48,16 +48,19 @@ WassersteinMatch angularWassersteinMatch(const ClusterSummary& a, const ClusterS
 
     WassersteinMatch out;
     out.aToB = match.rowToCol;
-    double total = 0;
+    double centroids = 0, spreads = 0;
     int pairs = 0;
     for (size_t i = 0; i < match.rowToCol.size(); ++i) {
         const int j = match.rowToCol[i];
         if (j < 0) continue;
         const auto ii = static_cast<Eigen::Index>(i);
-        total += angle(ii, j) + std::abs(static_cast<double>(a.sigma(ii)) - b.sigma(j));
+        centroids += angle(ii, j);
+        spreads += std::abs(static_cast<double>(a.sigma(ii)) - b.sigma(j));
         ++pairs;
     }
-    out.distance = total / pairs;
+    out.centroidTerm = centroids / pairs;
+    out.spreadTerm = spreads / pairs;
+    out.distance = (centroids + spreads) / pairs;
     return out;
 }
 

@@ -19,8 +19,10 @@
 namespace proreff {
 
 struct WassersteinMatch {
-    /// D as defined above.
+    /// D as defined above, = centroidTerm + spreadTerm.
     double distance = 0.0;
+    /// (1 / K) sum of the matched centroid angles, and (1 / K) sum of |s_a - s_b|.
+    double centroidTerm = 0.0, spreadTerm = 0.0;
     /// For each cluster of a, the matched cluster of b, or -1 (only when Ka > Kb).
     std::vector<int> aToB;
 };

@@ -1,5 +1,7 @@
 #include "core/eval/cluster_eval.h"
 
+#include <algorithm>
+#include <numeric>
 #include <string>
 
 #include "core/cluster/angular_wasserstein.h"
@@ -10,7 +12,7 @@
 namespace proreff {
 namespace {
 
-constexpr uint64_t kStreamQueries = 1, kStreamGt = 2, kStreamDraws = 3;
+constexpr uint64_t kStreamQueries = 1, kStreamGt = 2, kStreamDraws = 3, kStreamScenes = 4;
 
 KMeansOptions kmeansOptions(int k, uint64_t seed, int threads) {
     KMeansOptions o;
@@ -28,6 +30,58 @@ ClusterSummary summarizeColumns(const Eigen::MatrixXf& columns, int k, uint64_t 
 
 }  // namespace
 
+const char* evalProtocolName(EvalProtocol p) {
+    return p == EvalProtocol::Viewpoint ? "viewpoint" : "building";
+}
+
+std::optional<EvalProtocol> evalProtocolFromName(const std::string& name) {
+    if (name == "viewpoint") return EvalProtocol::Viewpoint;
+    if (name == "building") return EvalProtocol::Building;
+    return std::nullopt;
+}
+
+std::vector<size_t> queryCandidates(const StoredFeatureCloud& cloud,
+                                    const std::vector<size_t>& points, double fraction) {
+    const Eigen::MatrixXf emb = embeddingsOf(cloud, points);
+    const Eigen::VectorXf mean = emb.rowwise().sum().normalized();
+    std::vector<float> cos(points.size());
+    for (size_t k = 0; k < points.size(); ++k) {
+        const float n = emb.col(long(k)).norm();
+        cos[k] = n > 0 ? emb.col(long(k)).dot(mean) / n : 0.f;
+    }
+    std::vector<size_t> out;
+    for (size_t k : lowestFraction(cos, fraction)) out.push_back(points[k]);
+    return out;
+}
+
+std::vector<std::pair<size_t, int>> protocolScenes(const std::vector<EvalScene>& scenes,
+                                                   const ClusterEvalOptions& options,
+                                                   size_t* available) {
+    std::vector<std::pair<size_t, int>> all;
+    for (size_t s = 0; s < scenes.size(); ++s) {
+        if (options.protocol == EvalProtocol::Building) {
+            all.emplace_back(s, -1);
+            continue;
+        }
+        std::vector<char> has(scenes[s].cloud->meta().viewpoints.size(), 0);
+        for (int32_t v : scenes[s].cloud->viewpoints())
+            if (v >= 0 && size_t(v) < has.size()) has[size_t(v)] = 1;
+        for (size_t v = 0; v < has.size(); ++v)
+            if (has[v]) all.emplace_back(s, int(v));
+    }
+    if (available) *available = all.size();
+    if (options.protocol == EvalProtocol::Building || options.scenes <= 0 ||
+        size_t(options.scenes) >= all.size())
+        return all;
+    std::vector<size_t> idx(all.size());
+    std::iota(idx.begin(), idx.end(), size_t(0));
+    auto rng = evalRng(options.seed, kStreamScenes, 0);
+    std::vector<std::pair<size_t, int>> out;
+    for (size_t k : sampleWithoutReplacement(idx, size_t(options.scenes), rng))
+        out.push_back(all[k]);
+    return out;
+}
+
 std::vector<size_t> queryCandidates(const StoredFeatureCloud& cloud, double fraction, int threads) {
     const Eigen::VectorXf mean = meanEmbedding({&cloud}, threads);
     return lowestFraction(cosinesTo(cloud, mean, threads), fraction);
@@ -39,9 +93,14 @@ std::vector<size_t> drawQueries(const std::vector<size_t>& candidates, int queri
     return sampleWithoutReplacement(candidates, size_t(std::max(queries, 0)), rng);
 }
 
+WassersteinMatch clusterDistanceTerms(const Eigen::MatrixXf& predictions, const ClusterSummary& gt,
+                                      int k, uint64_t seed, int threads) {
+    return angularWassersteinMatch(summarizeColumns(predictions, k, seed, threads), gt);
+}
+
 double clusterDistance(const Eigen::MatrixXf& predictions, const ClusterSummary& gt, int k,
                        uint64_t seed, int threads) {
-    return angularWasserstein(summarizeColumns(predictions, k, seed, threads), gt);
+    return clusterDistanceTerms(predictions, gt, k, seed, threads).distance;
 }
 
 ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredictor& predictor,
@@ -54,52 +113,107 @@ ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredict
         if (!predictor.available(c))
             throw UsageError(std::string("configuration ") + evalConfigName(c) +
                              " needs a model that was not given");
-        if (c == EvalConfig::Mean && trainMean.size() != predictor.dim())
-            throw UsageError("the mean baseline needs the train scenes' mean embedding");
+        if (c == EvalConfig::TrainMean && trainMean.size() != predictor.dim())
+            throw UsageError("the train-mean baseline needs the train scenes' mean embedding");
     }
+    for (const EvalScene& e : scenes)
+        if (e.cloud->dim() != predictor.dim())
+            throw DataError(e.scan, "the feature cloud has E=" + std::to_string(e.cloud->dim()) +
+                                        " but the model E=" + std::to_string(predictor.dim()));
     ClusterEvalResult result;
-    for (size_t s = 0; s < scenes.size(); ++s) {
+    const std::vector<std::pair<size_t, int>> units =
+        protocolScenes(scenes, options, &result.availableScenes);
+    result.scenes = units.size();
+    // Point indices per viewpoint of the building last grouped (units come building by building).
+    size_t groupedBuilding = size_t(-1);
+    std::vector<std::vector<size_t>> members;
+    for (size_t u = 0; u < units.size(); ++u) {
+        const auto [s, viewpoint] = units[u];
         const StoredFeatureCloud& cloud = *scenes[s].cloud;
-        if (cloud.dim() != predictor.dim())
-            throw DataError(scenes[s].scan,
-                            "the feature cloud has E=" + std::to_string(cloud.dim()) +
-                                " but the model E=" + std::to_string(predictor.dim()));
+        std::vector<size_t> scenePoints;
+        if (viewpoint < 0) {
+            scenePoints.resize(cloud.size());
+            std::iota(scenePoints.begin(), scenePoints.end(), size_t(0));
+        } else {
+            if (groupedBuilding != s) {
+                members.assign(cloud.meta().viewpoints.size(), {});
+                const auto vp = cloud.viewpoints();
+                for (size_t i = 0; i < vp.size(); ++i)
+                    if (vp[i] >= 0 && size_t(vp[i]) < members.size())
+                        members[size_t(vp[i])].push_back(i);
+                groupedBuilding = s;
+            }
+            scenePoints = std::move(members[size_t(viewpoint)]);
+        }
+        // Streams are keyed by the unit's place in the full list, so a sample draws the same
+        // queries for a scene as the full evaluation does.
+        const uint64_t key = (uint64_t(s) << 24) | uint64_t(viewpoint + 1);
         const std::vector<size_t> candidates =
-            queryCandidates(cloud, options.candidateFraction, options.threads);
+            viewpoint < 0 ? queryCandidates(cloud, options.candidateFraction, options.threads)
+                          : queryCandidates(cloud, scenePoints, options.candidateFraction);
         const std::vector<size_t> queries =
-            drawQueries(candidates, options.queries, options.seed, s);
+            drawQueries(candidates, options.queries, options.seed, viewpoint < 0 ? s : key);
+        Eigen::VectorXf sceneMean;
+        if (!queries.empty())
+            sceneMean = viewpoint < 0
+                            ? meanEmbedding({&cloud}, options.threads)
+                            : Eigen::VectorXf(
+                                  embeddingsOf(cloud, scenePoints).rowwise().sum().normalized());
         for (size_t qi = 0; qi < queries.size(); ++qi) {
             ++result.drawn;
             const size_t point = queries[qi];
             const Eigen::Vector3f p = pointPosition(cloud, point);
-            auto gtRng = evalRng(options.seed, kStreamGt, (s << 32) | qi);
-            const std::vector<size_t> gt = sampleWithoutReplacement(
-                pointsWithin(cloud, p, options.radius), options.gtCap, gtRng);
+            const uint64_t stream = viewpoint < 0 ? (s << 32) | qi : (key << 8) | qi;
+            auto gtRng = evalRng(options.seed, kStreamGt, stream);
+            std::vector<size_t> within;
+            if (viewpoint < 0) {
+                within = pointsWithin(cloud, p, options.radius);
+            } else {
+                for (size_t i : scenePoints)
+                    if ((pointPosition(cloud, i) - p).squaredNorm() <=
+                        options.radius * options.radius)
+                        within.push_back(i);
+            }
+            const std::vector<size_t> gt = sampleWithoutReplacement(within, options.gtCap, gtRng);
             if (gt.size() < size_t(options.k)) {
                 ++result.skippedFewGt;
                 if (progress) progress();
                 continue;
             }
-            ClusterQuery query{scenes[s].scan, point, gt.size(), {}};
+            ClusterQuery query;
+            query.scan = scenes[s].scan;
+            query.viewpoint = viewpoint;
+            query.point = point;
+            query.gtCount = gt.size();
             const Eigen::MatrixXf gtEmb = embeddingsOf(cloud, gt);
             Eigen::VectorXf q(cloud.dim());
             cloud.embedding(point, q.data());
             Eigen::Matrix3Xf offsets(3, long(gt.size()));
             for (size_t j = 0; j < gt.size(); ++j)
                 offsets.col(long(j)) = pointPosition(cloud, gt[j]) - p;
-            const uint64_t kmSeed = options.seed ^ ((uint64_t(s) << 40) | (uint64_t(qi) << 8));
+            const uint64_t kmSeed = options.seed ^ (stream << 8);
             const ClusterSummary gtSummary =
                 summarizeColumns(gtEmb, options.k, kmSeed, options.threads);
             for (EvalConfig c : configs) {
-                auto draws = evalRng(options.seed, kStreamDraws + uint64_t(c), (s << 32) | qi);
+                auto draws = evalRng(options.seed, kStreamDraws + uint64_t(c), stream);
                 Eigen::MatrixXf pred;
                 if (isPointwiseConfig(c)) {
                     pred = predictor.predict(c, queryBatch(q, gtEmb, offsets));
-                } else if (c == EvalConfig::AlignedSphere) {
+                } else if (c == EvalConfig::AlignedSphere || c == EvalConfig::BaseSphere) {
                     const Eigen::Matrix3Xf sphere = sphereOffsets(gt.size(), options.radius, draws);
                     const Eigen::MatrixXf self = q.replicate(1, long(gt.size()));
                     pred =
-                        predictor.predict(EvalConfig::AlignedOriginal, queryBatch(q, self, sphere));
+                        predictor.predict(c == EvalConfig::BaseSphere ? EvalConfig::Base
+                                                                      : EvalConfig::AlignedOriginal,
+                                          queryBatch(q, self, sphere));
+                } else if (c == EvalConfig::AlignedShuffled) {
+                    std::vector<long> perm(gt.size());
+                    std::iota(perm.begin(), perm.end(), 0L);
+                    std::shuffle(perm.begin(), perm.end(), draws);
+                    Eigen::MatrixXf shuffled(gtEmb.rows(), gtEmb.cols());
+                    for (long j = 0; j < gtEmb.cols(); ++j)
+                        shuffled.col(j) = gtEmb.col(perm[size_t(j)]);
+                    pred = predictor.predict(EvalConfig::Aligned, queryBatch(q, shuffled, offsets));
                 } else if (c == EvalConfig::Random) {
                     std::normal_distribution<float> gauss(0.f, 1.f);
                     pred.resize(cloud.dim(), long(gt.size()));
@@ -108,15 +222,20 @@ ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredict
                         pred.col(j).normalize();
                     }
                 } else if (c == EvalConfig::SceneSample) {
-                    std::uniform_int_distribution<size_t> pick(0, cloud.size() - 1);
+                    std::uniform_int_distribution<size_t> pick(0, scenePoints.size() - 1);
                     std::vector<size_t> drawn(gt.size());
-                    for (size_t& d : drawn) d = pick(draws);
+                    for (size_t& d : drawn) d = scenePoints[pick(draws)];
                     pred = embeddingsOf(cloud, drawn);
+                } else if (c == EvalConfig::Mean) {
+                    pred = sceneMean.replicate(1, long(gt.size()));
                 } else {
                     pred = trainMean.replicate(1, long(gt.size()));
                 }
-                query.distance[c] =
-                    clusterDistance(pred, gtSummary, options.k, kmSeed, options.threads);
+                const WassersteinMatch m =
+                    clusterDistanceTerms(pred, gtSummary, options.k, kmSeed, options.threads);
+                query.distance[c] = m.distance;
+                query.centroidTerm[c] = m.centroidTerm;
+                query.spreadTerm[c] = m.spreadTerm;
             }
             result.queries.push_back(std::move(query));
             if (progress) progress();

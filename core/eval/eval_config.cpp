@@ -6,13 +6,16 @@
 namespace proreff {
 namespace {
 
-constexpr std::array<std::pair<EvalConfig, const char*>, 7> kNames{{
+constexpr std::array<std::pair<EvalConfig, const char*>, 10> kNames{{
     {EvalConfig::Base, "base"},
+    {EvalConfig::BaseSphere, "base-sphere"},
     {EvalConfig::Aligned, "aligned"},
     {EvalConfig::AlignedOriginal, "aligned-original"},
     {EvalConfig::AlignedSphere, "aligned-sphere"},
+    {EvalConfig::AlignedShuffled, "aligned-shuffled"},
     {EvalConfig::Random, "random"},
     {EvalConfig::Mean, "mean"},
+    {EvalConfig::TrainMean, "train-mean"},
     {EvalConfig::SceneSample, "scene-sample"},
 }};
 
@@ -31,10 +34,11 @@ std::optional<EvalConfig> evalConfigFromName(const std::string& name) {
 }
 
 const std::vector<EvalConfig>& allEvalConfigs() {
-    static const std::vector<EvalConfig> all{
-        EvalConfig::Base,          EvalConfig::Aligned, EvalConfig::AlignedOriginal,
-        EvalConfig::AlignedSphere, EvalConfig::Random,  EvalConfig::Mean,
-        EvalConfig::SceneSample};
+    static const std::vector<EvalConfig> all = [] {
+        std::vector<EvalConfig> v;
+        for (const auto& [c, name] : kNames) v.push_back(c);
+        return v;
+    }();
     return all;
 }
 
@@ -44,12 +48,12 @@ bool isPointwiseConfig(EvalConfig config) {
 }
 
 bool needsBaseModel(EvalConfig config) {
-    return config == EvalConfig::Base;
+    return config == EvalConfig::Base || config == EvalConfig::BaseSphere;
 }
 
 bool needsAlignedModel(EvalConfig config) {
     return config == EvalConfig::Aligned || config == EvalConfig::AlignedOriginal ||
-           config == EvalConfig::AlignedSphere;
+           config == EvalConfig::AlignedSphere || config == EvalConfig::AlignedShuffled;
 }
 
 }  // namespace proreff

@@ -83,6 +83,8 @@ std::vector<Comparison> claimComparisons(const std::vector<ConfigResult>& distan
         {"aligned-sphere", "random"},
         {"aligned-sphere", "mean"},
         {"aligned", "aligned-original"},
+        {"aligned-sphere", "base-sphere"},
+        {"aligned", "aligned-shuffled"},
         {"aligned-sphere", "scene-sample"},
         {"base", "scene-sample"}};
     std::vector<Comparison> out;
@@ -205,6 +207,8 @@ std::string evalReportJson(const EvalReport& r) {
                          {"radius", s.radius},
                          {"gt_cap", s.gtCap},
                          {"candidate_fraction", s.candidateFraction},
+                         {"protocol", s.protocol},
+                         {"scene_sample", s.sceneSample},
                          {"points", s.points},
                          {"viewpoints", s.viewpoints}};
     Json pointwise = Json::object();
@@ -221,9 +225,13 @@ std::string evalReportJson(const EvalReport& r) {
     for (const ConfigResult& c : r.distance) {
         Json e = statsJson(c.stats);
         e["values"] = c.values;
+        e["centroid_terms"] = c.centroidTerms;
+        e["spread_terms"] = c.spreadTerms;
         distance[c.config] = e;
     }
-    j["distance"] = Json{{"queries_drawn", r.queriesDrawn},
+    j["distance"] = Json{{"scenes", r.scenes},
+                         {"available_scenes", r.availableScenes},
+                         {"queries_drawn", r.queriesDrawn},
                          {"queries_skipped_few_gt", r.queriesSkippedFewGt},
                          {"configs", distance}};
     Json comparisons = Json::array();
@@ -270,6 +278,8 @@ EvalReport parseEvalReport(const std::string& text, const std::string& source) {
         e.radius = s.at("radius").get<float>();
         e.gtCap = s.at("gt_cap").get<size_t>();
         e.candidateFraction = s.at("candidate_fraction").get<double>();
+        e.protocol = s.value("protocol", std::string("building"));
+        e.sceneSample = s.value("scene_sample", 0);
         e.points = s.at("points").get<int>();
         e.viewpoints = s.at("viewpoints").get<int>();
         const Json& p = j.at("pointwise");
@@ -290,11 +300,15 @@ EvalReport parseEvalReport(const std::string& text, const std::string& source) {
         const Json& d = j.at("distance");
         r.queriesDrawn = d.at("queries_drawn").get<size_t>();
         r.queriesSkippedFewGt = d.at("queries_skipped_few_gt").get<size_t>();
+        r.scenes = d.value("scenes", size_t(0));
+        r.availableScenes = d.value("available_scenes", size_t(0));
         for (const auto& [name, c] : d.at("configs").items()) {
             ConfigResult cr;
             cr.config = name;
             cr.stats = statsFrom(c);
             cr.values = c.at("values").get<std::vector<double>>();
+            cr.centroidTerms = c.value("centroid_terms", std::vector<double>{});
+            cr.spreadTerms = c.value("spread_terms", std::vector<double>{});
             r.distance.push_back(std::move(cr));
         }
         for (const Json& c : j.at("comparisons")) {
@@ -352,15 +366,29 @@ std::string evalReportMarkdown(const EvalReport& r) {
     }
     if (!r.distance.empty()) {
         md += fmt::format(
-            "**Cluster-based angular Wasserstein distance** D (radians; lower is better): K = {}, "
-            "GT = points within {} m (at most {}), {} of {} drawn queries used ({} had fewer "
-            "than K GT points)\n\n",
+            "**Cluster-based angular Wasserstein distance** D (radians; lower is better), {} "
+            "protocol: {} scenes{}; K = {}, GT = the scene's points within {} m (at most {}), {} "
+            "of {} drawn queries used ({} had fewer than K GT points). D = centroid term (mean "
+            "matched centroid angle) + spread term (mean |sigma difference|).\n\n",
+            s.protocol, r.scenes,
+            r.availableScenes > r.scenes
+                ? fmt::format(" (a seeded sample of the {} the val split offers)",
+                              r.availableScenes)
+                : std::string(),
             s.k, s.radius, s.gtCap, r.queriesDrawn - r.queriesSkippedFewGt, r.queriesDrawn,
             r.queriesSkippedFewGt);
-        md += "| configuration | mean | std | median | n |\n|---|---:|---:|---:|---:|\n";
+        md +=
+            "| configuration | mean | std | median | n | centroid term | spread term |\n"
+            "|---|---:|---:|---:|---:|---:|---:|\n";
+        const auto average = [](const std::vector<double>& v) {
+            double sum = 0;
+            for (double x : v) sum += x;
+            return v.empty() ? std::nan("") : sum / double(v.size());
+        };
         for (const ConfigResult& c : r.distance)
-            md += fmt::format("| {} | {:.4f} | {:.4f} | {:.4f} | {} |\n", c.config, c.stats.mean,
-                              c.stats.std, c.stats.median, c.stats.n);
+            md += fmt::format("| {} | {:.4f} | {:.4f} | {:.4f} | {} | {:.4f} | {:.4f} |\n",
+                              c.config, c.stats.mean, c.stats.std, c.stats.median, c.stats.n,
+                              average(c.centroidTerms), average(c.spreadTerms));
         md += "\n";
     }
     if (!r.comparisons.empty()) {

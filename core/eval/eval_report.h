@@ -24,6 +24,8 @@ struct EvalSettings {
     float radius = 0.f;
     size_t gtCap = 0;
     double candidateFraction = 0.2;
+    std::string protocol = "viewpoint";  ///< cluster_eval.h's EvalProtocol name
+    int sceneSample = 0;                 ///< the seeded scene sample asked for (0: all)
 };
 
 struct ConfigResult {
@@ -31,6 +33,8 @@ struct ConfigResult {
     SummaryStats stats;
     Histogram histogram;         ///< pointwise only
     std::vector<double> values;  ///< distance only: D per evaluated query
+    /// distance only: D's centroid and spread terms per query (values = their sums)
+    std::vector<double> centroidTerms, spreadTerms;
 };
 
 /// "a beats b": paired over the queries both were evaluated on (lower D is better).
@@ -54,6 +58,7 @@ struct EvalReport {
     std::vector<SkippedConfig> skipped;
     size_t pointwiseViewpoints = 0, pointwiseTriplets = 0;
     size_t queriesDrawn = 0, queriesSkippedFewGt = 0;
+    size_t scenes = 0, availableScenes = 0;  ///< scenes evaluated, of those the protocol offers
     /// Query dependence (query_dependence.h); read back without the probes' vectors.
     std::optional<QueryDependenceResult> queryDependence;
     QueryDependenceOptions queryDependenceOptions;

@@ -105,6 +105,8 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
     s.radius = o.cluster.radius;
     s.gtCap = o.cluster.gtCap;
     s.candidateFraction = o.cluster.candidateFraction;
+    s.protocol = evalProtocolName(o.cluster.protocol);
+    s.sceneSample = o.cluster.scenes;
     s.points = o.pointwise.points;
     s.viewpoints = o.pointwise.viewpoints;
 
@@ -120,10 +122,10 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
                                         : "no aligned model (--model has no alignment network)"});
             continue;
         }
-        if (c == EvalConfig::Mean) {
+        if (c == EvalConfig::TrainMean) {
             const auto it = folder.splits.find("train");
             if (it == folder.splits.end() || it->second.empty()) {
-                report.skipped.push_back({"mean", "the data folder lists no train scans"});
+                report.skipped.push_back({"train-mean", "the data folder lists no train scans"});
                 continue;
             }
             const std::vector<EvalScene> train = openEvalScenes(o.data, it->second, o.encoder);
@@ -135,7 +137,7 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
                                 fmt::format("train clouds have E={} but the {} split E={}",
                                             trainMean.size(), o.split, dim));
         }
-        if (isPointwiseConfig(c) || c == EvalConfig::Mean) pointwiseConfigs.push_back(c);
+        if (isPointwiseConfig(c) || c == EvalConfig::TrainMean) pointwiseConfigs.push_back(c);
         distanceConfigs.push_back(c);
     }
 
@@ -165,18 +167,30 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
     {
         std::optional<ProgressBar> bar;
         if (o.progress)
-            bar.emplace("distance", scenes.size() * size_t(std::max(0, o.cluster.queries)),
-                        "queries");
+            bar.emplace(
+                "distance",
+                protocolScenes(scenes, o.cluster).size() * size_t(std::max(0, o.cluster.queries)),
+                "queries");
         const ClusterEvalResult ce =
             clusterEval(scenes, predictor, trainMean, distanceConfigs, o.cluster, [&] {
                 if (bar) bar->advance();
             });
         report.queriesDrawn = ce.drawn;
         report.queriesSkippedFewGt = ce.skippedFewGt;
+        report.scenes = ce.scenes;
+        report.availableScenes = ce.availableScenes;
         for (EvalConfig c : distanceConfigs) {
             std::vector<double> values;
-            for (const ClusterQuery& q : ce.queries) values.push_back(q.distance.at(c));
-            report.distance.push_back(resultOf(c, std::move(values)));
+            ConfigResult r;
+            for (const ClusterQuery& q : ce.queries) {
+                values.push_back(q.distance.at(c));
+                r.centroidTerms.push_back(q.centroidTerm.at(c));
+                r.spreadTerms.push_back(q.spreadTerm.at(c));
+            }
+            ConfigResult full = resultOf(c, std::move(values));
+            full.centroidTerms = std::move(r.centroidTerms);
+            full.spreadTerms = std::move(r.spreadTerms);
+            report.distance.push_back(std::move(full));
         }
     }
     report.comparisons = claimComparisons(report.distance);

@@ -32,7 +32,7 @@ PointwiseResult pointwiseEval(const std::vector<std::shared_ptr<const StoredFeat
                               const PointwiseOptions& options, const Eigen::VectorXf& trainMean,
                               const std::function<void()>& progress) {
     for (EvalConfig c : configs) {
-        if (c == EvalConfig::Mean && trainMean.size() == predictor.dim()) continue;
+        if (c == EvalConfig::TrainMean && trainMean.size() == predictor.dim()) continue;
         if (!isPointwiseConfig(c) || !predictor.available(c))
             throw UsageError(std::string("pointwise evaluation: configuration ") +
                              evalConfigName(c) + " is not available");
@@ -50,7 +50,7 @@ PointwiseResult pointwiseEval(const std::vector<std::shared_ptr<const StoredFeat
         s.addViewpoint(batch, k, -1, false);
         for (EvalConfig c : configs) {
             const std::vector<float> cos =
-                c == EvalConfig::Mean
+                c == EvalConfig::TrainMean
                     ? targetCosines(trainMean.replicate(1, batch.numTriplets()), batch)
                     : targetCosines(predictor.predict(c, batch), batch);
             auto& all = result.cosines[c];

@@ -3,8 +3,8 @@
 // (core/field/triplet_sampler.h: N points sampled from each viewpoint's own observation, all N^2
 // triplets (q_i, p_j - p_i, q_j), i = j included) drawn as training's validation draws them
 // (epoch -1) but WITHOUT augmentation (no rotation, no perturbation); per configuration the
-// cosine similarity cos(mu, q_j) of every triplet. As a reference, `mean` (the train scenes' mean
-// embedding as every prediction) can be evaluated on the same triplets.
+// cosine similarity cos(mu, q_j) of every triplet. As a reference, `train-mean` (the train scenes'
+// mean embedding as every prediction) can be evaluated on the same triplets.
 #include <cstdint>
 #include <functional>
 #include <map>

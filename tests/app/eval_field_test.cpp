@@ -2,6 +2,8 @@
 // aligned and base model, the report and the Markdown table, the three figures, and bad input.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -55,9 +57,25 @@ TEST_F(EvalFieldCli, WritesTheReportTheTableAndTheFigures) {
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     EXPECT_NE(r.out.find("| aligned-sphere |"), std::string::npos) << r.out;
     const auto j = nlohmann::json::parse(slurpFile(report));
-    for (const char* c : {"base", "aligned", "aligned-original", "aligned-sphere", "random", "mean",
-                          "scene-sample"})
+    for (const char* c : {"base", "base-sphere", "aligned", "aligned-original", "aligned-sphere",
+                          "aligned-shuffled", "random", "mean", "train-mean", "scene-sample"})
         EXPECT_TRUE(j.at("distance").at("configs").contains(c)) << c;
+    EXPECT_EQ(j.at("settings").at("protocol"), "viewpoint");
+    EXPECT_GT(j.at("distance").at("scenes").get<size_t>(), 1u);  // every val viewpoint
+    const auto& base = j.at("distance").at("configs").at("base");
+    ASSERT_EQ(base.at("centroid_terms").size(), base.at("values").size());
+    for (size_t i = 0; i < base.at("values").size(); ++i)
+        EXPECT_NEAR(
+            base.at("centroid_terms")[i].get<double>() + base.at("spread_terms")[i].get<double>(),
+            base.at("values")[i].get<double>(), 1e-9);
+    // The tiny world is SynthHouse: its target categories probe the fields' query dependence.
+    const auto& qd = j.at("query_dependence");
+    EXPECT_GE(qd.at("categories").size(), 2u);
+    std::set<std::string> rows;
+    for (const auto& row : qd.at("rows"))
+        rows.insert(row.at("config").get<std::string>() + "/" + row.at("query").get<std::string>());
+    for (const char* row : {"base-sphere/text", "aligned-sphere/image", "query/text"})
+        EXPECT_TRUE(rows.count(row)) << row;
     for (const char* c : {"base", "aligned", "aligned-original"}) {
         const auto& p = j.at("pointwise").at("configs").at(c);
         EXPECT_GT(p.at("n").get<size_t>(), 0u) << c;
@@ -66,6 +84,8 @@ TEST_F(EvalFieldCli, WritesTheReportTheTableAndTheFigures) {
     EXPECT_TRUE(j.at("skipped").empty());
     const std::string md = slurpFile(dir_->path / "out" / "report.md");
     EXPECT_NE(md.find("| configuration | mean | std | median | n |"), std::string::npos) << md;
+    EXPECT_NE(md.find("centroid term"), std::string::npos) << md;
+    EXPECT_NE(md.find("**Query dependence**"), std::string::npos) << md;
 
     const fs::path figs = dir_->path / "figs";
     const CliResult f =
@@ -98,7 +118,7 @@ TEST_F(EvalFieldCli, OnlyABaseModelSkipsTheAlignedConfigurations) {
     const auto j = nlohmann::json::parse(slurpFile(report));
     EXPECT_TRUE(j.at("distance").at("configs").contains("base"));
     EXPECT_FALSE(j.at("distance").at("configs").contains("aligned"));
-    EXPECT_EQ(j.at("skipped").size(), 3u);
+    EXPECT_EQ(j.at("skipped").size(), 4u);  // aligned, -original, -sphere, -shuffled
     EXPECT_NE(r.out.find("skipped `aligned`"), std::string::npos) << r.out;
     EXPECT_TRUE(fs::exists(dir_->path / "b.md"));
 }

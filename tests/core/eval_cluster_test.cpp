@@ -73,6 +73,7 @@ TEST_F(ClusterEvalTest, AFieldThatKnowsTheLocalEmbeddingBeatsRandomAndMean) {
     AlignModel align = constantAlign(kDim, Eigen::Vector3f(0.f, 0.f, 0.5f));
     FieldPredictor predictor(&base, &aligned, &align, 1);
     ClusterEvalOptions o;
+    o.protocol = EvalProtocol::Building;
     o.queries = 6;
     o.k = 4;
     o.radius = 1.5f;
@@ -90,11 +91,20 @@ TEST_F(ClusterEvalTest, AFieldThatKnowsTheLocalEmbeddingBeatsRandomAndMean) {
         EXPECT_LT(q.distance.at(EvalConfig::Base), q.distance.at(EvalConfig::SceneSample));
         // Random directions in R^E are nearly orthogonal to everything.
         EXPECT_GT(q.distance.at(EvalConfig::Random), q.distance.at(EvalConfig::SceneSample));
+        EXPECT_LT(q.distance.at(EvalConfig::Base), q.distance.at(EvalConfig::TrainMean));
         EXPECT_LT(q.distance.at(EvalConfig::Base), q.distance.at(EvalConfig::Mean));
-        // The aligned field predicts B's direction: as bad as the mean baseline.
-        EXPECT_NEAR(q.distance.at(EvalConfig::Aligned), q.distance.at(EvalConfig::Mean), 1e-3);
-        EXPECT_NEAR(q.distance.at(EvalConfig::AlignedSphere), q.distance.at(EvalConfig::Mean),
+        // The aligned field predicts B's direction everywhere: as bad as the train-mean baseline
+        // (B's) with or without the oracle's q', on the sphere or not; base predicts A
+        // everywhere, so base-sphere equals base.
+        EXPECT_NEAR(q.distance.at(EvalConfig::Aligned), q.distance.at(EvalConfig::TrainMean), 1e-3);
+        EXPECT_NEAR(q.distance.at(EvalConfig::AlignedSphere), q.distance.at(EvalConfig::TrainMean),
                     1e-3);
+        EXPECT_NEAR(q.distance.at(EvalConfig::AlignedShuffled),
+                    q.distance.at(EvalConfig::TrainMean), 1e-3);
+        EXPECT_NEAR(q.distance.at(EvalConfig::BaseSphere), q.distance.at(EvalConfig::Base), 1e-3);
+        for (EvalConfig c : configs)
+            EXPECT_NEAR(q.centroidTerm.at(c) + q.spreadTerm.at(c), q.distance.at(c), 1e-9);
+        EXPECT_EQ(q.viewpoint, -1);
     }
     // Seeded: the same seed gives the same queries and distances, another seed other queries.
     const ClusterEvalResult again = clusterEval({scene_}, predictor, axis(kDim, 1), configs, o);
@@ -115,6 +125,7 @@ TEST_F(ClusterEvalTest, SkipsQueriesWithTooFewGtPointsAndRejectsMissingModels) {
     FieldModel base = constantField(axis(kDim, 0));
     FieldPredictor predictor(&base, nullptr, nullptr, 1);
     ClusterEvalOptions o;
+    o.protocol = EvalProtocol::Building;
     o.queries = 5;
     o.k = 10;
     o.radius = 0.01f;  // almost nobody has 10 neighbours this close
@@ -125,8 +136,66 @@ TEST_F(ClusterEvalTest, SkipsQueriesWithTooFewGtPointsAndRejectsMissingModels) {
     EXPECT_EQ(r.skippedFewGt, 5u);
     EXPECT_TRUE(r.queries.empty());
     EXPECT_THROW(clusterEval({scene_}, predictor, {}, {EvalConfig::Aligned}, o), UsageError);
-    EXPECT_THROW(clusterEval({scene_}, predictor, {}, {EvalConfig::Mean}, o), UsageError);
+    EXPECT_THROW(clusterEval({scene_}, predictor, {}, {EvalConfig::TrainMean}, o), UsageError);
+    EXPECT_THROW(clusterEval({scene_}, predictor, {},
+                             {EvalConfig::BaseSphere, EvalConfig::AlignedShuffled}, o),
+                 UsageError);
     FieldModel wide = constantField(axis(kDim + 2, 0));
     FieldPredictor other(&wide, nullptr, nullptr, 1);
     EXPECT_THROW(clusterEval({scene_}, other, {}, {EvalConfig::Base}, o), DataError);
+}
+
+TEST_F(ClusterEvalTest, ViewpointProtocolKeepsQueriesGtAndMeanInsideOneViewpoint) {
+    // Viewpoint 0 at the origin: 30 points of direction 0 among 120 of direction 2; viewpoint 1
+    // at x = 10: 30 of direction 3 among 120 of direction 1. The scene mean is per viewpoint, so
+    // the candidates are exactly each viewpoint's 30 odd points.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    std::vector<SyntheticPoint> pts;
+    for (int vp = 0; vp < 2; ++vp)
+        for (int i = 0; i < 150; ++i) {
+            const bool odd = i < 30;
+            const int dir = vp == 0 ? (odd ? 0 : 2) : (odd ? 3 : 1);
+            pts.push_back({Eigen::Vector3f(10.f * vp + u(rng), u(rng), 0.3f * u(rng)),
+                           noisy(axis(kDim, dir), 0.05f, rng), vp});
+        }
+    writeCloud(dir_ / "vp", kDim, 2, pts);
+    const EvalScene scene{"vp", std::make_shared<const StoredFeatureCloud>(dir_ / "vp")};
+    FieldModel base = constantField(axis(kDim, 2));
+    FieldPredictor predictor(&base, nullptr, nullptr, 1);
+    ClusterEvalOptions o;
+    o.k = 3;
+    o.radius = 4.f;
+    o.queries = 2;
+    o.threads = 1;
+    const std::vector<EvalConfig> configs{EvalConfig::Base, EvalConfig::Mean,
+                                          EvalConfig::SceneSample};
+    const ClusterEvalResult r = clusterEval({scene}, predictor, {}, configs, o);
+    EXPECT_EQ(r.scenes, 2u);
+    EXPECT_EQ(r.availableScenes, 2u);
+    ASSERT_EQ(r.queries.size(), 4u);
+    for (const ClusterQuery& q : r.queries) {
+        ASSERT_TRUE(q.viewpoint == 0 || q.viewpoint == 1);
+        EXPECT_EQ(pts[q.point].viewpoint, q.viewpoint);
+        EXPECT_LT(q.point % 150, 30u) << "query not among its viewpoint's dissimilar points";
+        EXPECT_EQ(q.gtCount, 150u);  // the viewpoint's points only (all within 4 m)
+    }
+    // Viewpoint 0's mean is mostly direction 2, what the constant field predicts: base is as
+    // good as the GT-scene mean there, and far worse on viewpoint 1.
+    EXPECT_NEAR(r.queries[0].distance.at(EvalConfig::Base),
+                r.queries[0].distance.at(EvalConfig::Mean), 0.15);
+    EXPECT_GT(r.queries[2].distance.at(EvalConfig::Base),
+              r.queries[2].distance.at(EvalConfig::Mean) + 0.5);
+
+    // A sample of one scene evaluates that scene exactly as the full run does.
+    o.scenes = 1;
+    const ClusterEvalResult one = clusterEval({scene}, predictor, {}, configs, o);
+    EXPECT_EQ(one.scenes, 1u);
+    EXPECT_EQ(one.availableScenes, 2u);
+    ASSERT_EQ(one.queries.size(), 2u);
+    const size_t offset = one.queries[0].viewpoint == 0 ? 0 : 2;
+    for (size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(one.queries[i].point, r.queries[offset + i].point);
+        EXPECT_EQ(one.queries[i].distance, r.queries[offset + i].distance);
+    }
 }

@@ -39,7 +39,7 @@ TEST_F(PointwiseTest, ConstantFieldGivesTheTargetsCosinesOverAllTriplets) {
     o.points = 7;
     o.seed = 1;
     const std::vector<EvalConfig> configs{EvalConfig::Base, EvalConfig::Aligned,
-                                          EvalConfig::AlignedOriginal, EvalConfig::Mean};
+                                          EvalConfig::AlignedOriginal, EvalConfig::TrainMean};
     const PointwiseResult r = pointwiseEval(clouds_, predictor, configs, o, axis(kDim, 4));
     EXPECT_EQ(r.viewpoints, 3u);
     EXPECT_EQ(r.triplets, 3u * 49u);
@@ -60,7 +60,7 @@ TEST_F(PointwiseTest, ConstantFieldGivesTheTargetsCosinesOverAllTriplets) {
         for (int i = 0; i < batch.numTriplets(); ++i, ++t) {
             const Eigen::VectorXf target = batch.points.col(batch.tIndex[size_t(i)]).normalized();
             EXPECT_NEAR(r.cosines.at(EvalConfig::Base)[t], target(0), 1e-5f);
-            EXPECT_NEAR(r.cosines.at(EvalConfig::Mean)[t], target(4), 1e-5f);
+            EXPECT_NEAR(r.cosines.at(EvalConfig::TrainMean)[t], target(4), 1e-5f);
         }
     }
     EXPECT_NE(r.cosines.at(EvalConfig::Aligned), r.cosines.at(EvalConfig::AlignedOriginal));
@@ -75,7 +75,7 @@ TEST_F(PointwiseTest, RejectsConfigurationsWithoutTheirModelAndOtherEmbeddingSiz
     FieldPredictor predictor(&base, nullptr, nullptr, 1);
     EXPECT_THROW(pointwiseEval(clouds_, predictor, {EvalConfig::Aligned}, {}), UsageError);
     EXPECT_THROW(pointwiseEval(clouds_, predictor, {EvalConfig::Random}, {}), UsageError);
-    EXPECT_THROW(pointwiseEval(clouds_, predictor, {EvalConfig::Mean}, {}), UsageError);
+    EXPECT_THROW(pointwiseEval(clouds_, predictor, {EvalConfig::TrainMean}, {}), UsageError);
     FieldModel wide = constantField(axis(kDim + 1, 0));
     FieldPredictor other(&wide, nullptr, nullptr, 1);
     EXPECT_THROW(pointwiseEval(clouds_, other, {EvalConfig::Base}, {}), DataError);

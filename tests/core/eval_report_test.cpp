@@ -143,10 +143,10 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
     ASSERT_EQ(r.skipped.size(), 1u);  // no target categories given: no query dependence
     EXPECT_EQ(r.skipped[0].config, "query-dependence");
     EXPECT_FALSE(r.queryDependence.has_value());
-    ASSERT_EQ(r.pointwise.size(), 4u);  // base, aligned, aligned-original, mean
+    ASSERT_EQ(r.pointwise.size(), 4u);  // base, aligned, aligned-original, train-mean
     EXPECT_EQ(r.pointwise[0].config, "base");
     EXPECT_EQ(r.pointwise[0].histogram.total(), r.pointwiseTriplets);
-    ASSERT_EQ(r.distance.size(), 7u);
+    ASSERT_EQ(r.distance.size(), 10u);
     for (const ConfigResult& d : r.distance)
         EXPECT_EQ(d.stats.n, r.queriesDrawn - r.queriesSkippedFewGt);
     EXPECT_EQ(r.settings.scans, (std::vector<std::string>{"val0"}));
@@ -155,8 +155,9 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
     // Only the aligned model: base is skipped and said so.
     o.base.clear();
     const EvalReport alone = evaluateField(o);
-    ASSERT_EQ(alone.skipped.size(), 2u);
+    ASSERT_EQ(alone.skipped.size(), 3u);  // base, base-sphere, query-dependence
     EXPECT_EQ(alone.skipped[0].config, "base");
+    EXPECT_EQ(alone.skipped[1].config, "base-sphere");
     EXPECT_EQ(alone.distanceOf("base"), nullptr);
     EXPECT_NE(alone.distanceOf("aligned-sphere"), nullptr);
 
