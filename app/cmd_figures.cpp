@@ -14,6 +14,7 @@
 #include "app/figures_search.h"
 #include "app/figures_sensitivity.h"
 #include "app/figures_training.h"
+#include "app/figures_umap.h"
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/features/pca.h"
@@ -50,6 +51,7 @@ struct FiguresOptions {
     int maxSteps = 100;
     std::vector<fs::path> sensitivity;
     std::vector<fs::path> loss;
+    bool umap = false;
 };
 
 int objectLevel(const House& house, const HouseObject& o) {
@@ -211,6 +213,21 @@ void run(const FiguresOptions& o) {
         fmt::print("wrote {}\n", writeLossCurveFigure(o.loss, o.out).string());
         return;
     }
+    if (o.umap) {
+        if (o.data.empty()) throw UsageError("--umap needs --data");
+        UmapFigureOptions u;
+        u.data = o.data;
+        u.model = o.model;
+        u.base = o.base;
+        u.outDir = o.out;
+        u.split = o.split;
+        u.scan = o.scan;
+        u.encoder = o.encoder;
+        u.radius = o.radius;
+        u.seed = o.seed;
+        fmt::print("wrote {}\n", writeUmapFigure(u).string());
+        return;
+    }
     if (!o.sensitivity.empty()) {
         fmt::print("wrote {}\n", writeSensitivityFigure(o.sensitivity, o.out).string());
         return;
@@ -314,6 +331,10 @@ void setup(CLI::App& root) {
                     "Run folders of `search` on worlds with other encoder knobs: SPL of every "
                     "agent against each knob (sensitivity.png)")
         ->expected(1, -1);
+    cmd->add_flag("--umap", o->umap,
+                  "Draw umap.png: ground truth vs base vs aligned predictions around one val "
+                  "query on one UMAP (--model aligned and/or --base); without a model, "
+                  "umap_<scan>.png, the map of the scan's feature cloud");
     cmd->add_option("--loss", o->loss,
                     "Training logs (M.log.jsonl of `train`): train and validation loss against "
                     "the triplets seen (loss_curves.png)")

@@ -100,6 +100,23 @@ TEST_F(EvalFieldCli, WritesTheReportTheTableAndTheFigures) {
     }
     EXPECT_FALSE(fs::exists(figs / "building_overview.png"));  // --eval draws only its figures
 
+    // The UMAP figure: ground truth, base and aligned side by side; the map of a cloud alone.
+    const CliResult u = runCli("figures --umap --data " + quoted(data_) + " --model " +
+                                   quoted(model("aligned.safetensors")) + " --base " +
+                                   quoted(model("base.safetensors")) + " --out " + quoted(figs),
+                               dir_->path);
+    ASSERT_EQ(u.exitCode, 0) << u.err;
+    const cv::Mat umap = cv::imread((figs / "umap.png").string());
+    ASSERT_FALSE(umap.empty());
+    EXPECT_GE(umap.cols, 3 * 560);
+    const CliResult cloudMap =
+        runCli("figures --umap --data " + quoted(data_) + " --out " + quoted(figs), dir_->path);
+    ASSERT_EQ(cloudMap.exitCode, 0) << cloudMap.err;
+    bool found = false;
+    for (const auto& e : fs::directory_iterator(figs))
+        found |= e.path().filename().string().starts_with("umap_");
+    EXPECT_TRUE(found);
+
     const CliResult q = runCli("figures --data " + quoted(data_) + " --qualitative --model " +
                                    quoted(model("aligned.safetensors")) + " --base " +
                                    quoted(model("base.safetensors")) + " --out " + quoted(figs),
