@@ -31,7 +31,7 @@ struct TrainOptions {
     std::string encoder = "synth-dino";
     int epochs = 10;
     int points = 200;
-    float lr = 1e-4f;
+    float lr = 1e-3f;  // the README's training study (lowest val loss per triplet)
     bool noAlign = false;
     bool rotate = false, noRotate = false;
     float jitter = 0.02f;
@@ -214,7 +214,7 @@ void setup(CLI::App& root) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--points", o->points, "Points sampled per viewpoint, N (default 200)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--lr", o->lr, "Adam learning rate (default 1e-4)")->check(CLI::PositiveNumber);
+    cmd->add_option("--lr", o->lr, "Adam learning rate (default 1e-3, the README's training study)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-align", o->noAlign, "Train the base model (no alignment network)");
     auto* rot = cmd->add_flag("--rotate", o->rotate,
                               "Random rotation per viewpoint (the default, for base and aligned)");

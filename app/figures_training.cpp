@@ -3,8 +3,12 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
 
 #include "core/errors.h"
+#include "core/io/atomic_file.h"
 #include "core/viz/charts.h"
 #include "core/viz/image_ops.h"
 
@@ -66,6 +70,37 @@ cv::Mat lossCurveFigure(const std::vector<NamedTrainingLog>& logs) {
     return out;
 }
 
+std::string lossTable(const std::vector<NamedTrainingLog>& logs) {
+    double most = 0;
+    for (const NamedTrainingLog& l : logs)
+        for (const TrainingLogRecord& r : l.records) most = std::max(most, r.triplets);
+    const double bucket = niceTickStep(most, 5);  // columns at multiples of a round step
+    std::map<long, std::map<size_t, double>> val;  // bucket -> log -> loss
+    std::vector<std::optional<double>> lastTrain(logs.size());
+    for (size_t i = 0; i < logs.size(); ++i)
+        for (const TrainingLogRecord& r : logs[i].records) {
+            if ((r.kind == "val" || r.kind == "epoch") && r.valLoss)
+                val[std::lround(r.triplets / bucket)][i] = *r.valLoss;
+            if (r.kind == "train" && r.trainLoss) lastTrain[i] = r.trainLoss;
+        }
+    std::string md = "| run |";
+    std::string rule = "|---|";
+    for (const auto& [b, _] : val) {
+        md += fmt::format(" val loss at {:g} M |", double(b) * bucket / 1e6);
+        rule += "---:|";
+    }
+    md += " last train loss |\n" + rule + "---:|\n";
+    for (size_t i = 0; i < logs.size(); ++i) {
+        md += "| " + logs[i].name + " |";
+        for (const auto& [b, byLog] : val) {
+            const auto it = byLog.find(i);
+            md += it == byLog.end() ? " |" : fmt::format(" {:.3f} |", it->second);
+        }
+        md += lastTrain[i] ? fmt::format(" {:.3f} |\n", *lastTrain[i]) : std::string(" |\n");
+    }
+    return md;
+}
+
 fs::path writeLossCurveFigure(const std::vector<fs::path>& logs, const fs::path& outDir) {
     std::vector<NamedTrainingLog> read;
     for (const fs::path& log : logs) {
@@ -76,6 +111,11 @@ fs::path writeLossCurveFigure(const std::vector<fs::path>& logs, const fs::path&
     fs::create_directories(outDir);
     const fs::path out = outDir / "loss_curves.png";
     writePng(out.string(), lossCurveFigure(read));
+    const std::string table = lossTable(read);
+    AtomicFileWriter w(outDir / "loss_curves.md", false);
+    w.write(table.data(), table.size());
+    w.commit();
+    fmt::print("{}", table);
     return out;
 }
 

@@ -19,8 +19,13 @@ struct NamedTrainingLog {
 /// Two panels side by side and a legend. Throws UsageError when no log has a train record.
 cv::Mat lossCurveFigure(const std::vector<NamedTrainingLog>& logs);
 
+/// Markdown: one row per log, its validation loss at every triplet count where any log has one
+/// (rounded to a round step, about a fifth of the longest run; blank where that log has none),
+/// then its last train-window loss.
+std::string lossTable(const std::vector<NamedTrainingLog>& logs);
+
 /// Reads the logs (DataError naming a bad one; a cut last line is skipped with a warning),
-/// writes loss_curves.png into outDir and returns its path.
+/// writes loss_curves.png and loss_curves.md (lossTable) into outDir and returns the PNG's path.
 std::filesystem::path writeLossCurveFigure(const std::vector<std::filesystem::path>& logs,
                                            const std::filesystem::path& outDir);
 

@@ -47,6 +47,7 @@ FIG=$OUT/figures
   --out "$OUT/eval/report.json"
 "$proreff" figures --eval "$OUT/eval/report.json" --out "$FIG"
 "$proreff" figures --data "$DATA" --model "$MODEL" --base "$BASE" --qualitative --out "$FIG"
+"$proreff" figures --umap --data "$DATA" --model "$MODEL" --base "$BASE" --out "$FIG"
 
 # The search benchmark on the default world's three test houses, 5 challenges each.
 [ -f "$OUT/challenges.json" ] ||

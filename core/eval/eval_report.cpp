@@ -169,16 +169,16 @@ std::string queryDependenceMarkdown(const QueryDependenceResult& q,
         o.radius, o.offsets, q.probes.size(), o.radius, 100 * q.chance());
     md +=
         "| configuration | query | mean pairwise cos of m(q) | retrieval top-1 | top-5 | mean "
-        "rank | largest of K = " +
-        std::to_string(o.k) + " clusters |\n|---|---|---:|---:|---:|---:|---:|\n";
+        "rank | in the largest of the K = " +
+        std::to_string(o.k) + " GT clusters |\n|---|---|---:|---:|---:|---:|---:|\n";
     for (const QueryDependenceRow& r : q.rows)
         md += fmt::format("| {} | {} | {:.3f} | {:.1f}% | {:.1f}% | {:.1f} | {:.0f}% |\n", r.config,
                           r.query, r.pairwiseCosine, 100 * r.retrieval.top1, 100 * r.retrieval.top5,
                           r.retrieval.meanRank, 100 * r.largestClusterShare);
     md += fmt::format(
         "\nReferences: mean pairwise cos of the text queries {:.3f}, of the image queries {:.3f}, "
-        "of the GT neighbourhoods {:.3f}; the pooled GT neighbourhood points' largest cluster "
-        "{:.0f}%.{}\n\n",
+        "of the GT neighbourhoods {:.3f}; the pooled GT neighbourhood points in their largest "
+        "cluster: {:.0f}%.{}\n\n",
         q.textPairwiseCosine, q.imagePairwiseCosine, q.neighbourhoodPairwiseCosine,
         100 * q.neighbourhoodLargestClusterShare,
         q.leftOut.empty() ? std::string()

@@ -71,16 +71,29 @@ double meanPairwiseCosine(const Eigen::MatrixXf& unitColumns) {
 }
 
 /// Share of the largest of K spherical k-means clusters of the columns.
-double largestClusterShare(const Eigen::MatrixXf& columns, int k, uint64_t seed, int threads) {
-    const Eigen::MatrixXf rows = columns.transpose();
-    const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> r = rows;
+/// The K spherical k-means centroids (K x E, unit rows) of the columns.
+Eigen::MatrixXf clusterCentroids(const Eigen::MatrixXf& columns, int k, uint64_t seed,
+                                 int threads) {
+    const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> r =
+        columns.transpose();
     KMeansOptions ko;
     ko.k = std::min<int>(k, int(r.rows()));
     ko.seed = seed;
     ko.threads = threads;
     ko.sampleCap = 0;
-    const KMeansResult km = sphericalKMeans(r.data(), size_t(r.rows()), int(r.cols()), ko);
-    return double(*std::max_element(km.sizes.begin(), km.sizes.end())) / double(r.rows());
+    return sphericalKMeans(r.data(), size_t(r.rows()), int(r.cols()), ko).centroids;
+}
+
+/// Share of the columns whose nearest centroid (largest cosine) is the most popular one.
+double largestClusterShare(const Eigen::MatrixXf& columns, const Eigen::MatrixXf& centroids) {
+    std::vector<size_t> count(size_t(centroids.rows()), 0);
+    const Eigen::MatrixXf cos = centroids * columns;
+    for (Eigen::Index j = 0; j < cos.cols(); ++j) {
+        Eigen::Index best;
+        cos.col(j).maxCoeff(&best);
+        ++count[size_t(best)];
+    }
+    return double(*std::max_element(count.begin(), count.end())) / double(columns.cols());
 }
 
 RetrievalScore retrieval(const Eigen::MatrixXf& predictions, const Eigen::MatrixXf& targets) {
@@ -253,6 +266,7 @@ QueryDependenceResult queryDependence(std::vector<CategoryProbe> probes,
 
     std::mt19937_64 rng = evalRng(o.seed, 0x9d, 0);
     const Eigen::Matrix3Xf offsets = sphereOffsets(size_t(o.offsets), o.radius, rng);
+    Eigen::MatrixXf gtCentroids;  // the K clusters of the pooled GT neighbourhood points
     {
         Eigen::Index total = 0;
         for (const CategoryProbe& p : probes) total += p.neighbourhoodSample.cols();
@@ -263,7 +277,8 @@ QueryDependenceResult queryDependence(std::vector<CategoryProbe> probes,
             at += p.neighbourhoodSample.cols();
         }
         for (Eigen::Index j = 0; j < pooled.cols(); ++j) pooled.col(j).normalize();
-        r.neighbourhoodLargestClusterShare = largestClusterShare(pooled, o.k, o.seed, o.threads);
+        gtCentroids = clusterCentroids(pooled, o.k, o.seed, o.threads);
+        r.neighbourhoodLargestClusterShare = largestClusterShare(pooled, gtCentroids);
     }
 
     for (const NamedPredictor& p : predictors) {
@@ -283,7 +298,7 @@ QueryDependenceResult queryDependence(std::vector<CategoryProbe> probes,
             row.query = kind;
             row.pairwiseCosine = meanPairwiseCosine(means);
             row.retrieval = retrieval(means, around);
-            row.largestClusterShare = largestClusterShare(pooled, o.k, o.seed, o.threads);
+            row.largestClusterShare = largestClusterShare(pooled, gtCentroids);
             r.rows.push_back(row);
         }
     }

@@ -14,9 +14,11 @@
 //       its query), beside the same figure for the queries and for the neighbourhoods;
 //   (b) neighbourhood retrieval: c is retrieved at rank r when n_c is the r-th most similar of
 //       all n_c' to m(q_c); top-1 and top-5 shares (chance 1 / categories);
-//   (d) the share of the pooled predictions (every category's sphere predictions) in the largest
-//       of K spherical k-means clusters, beside the same share for the pooled neighbourhood
-//       points (a seeded uniform sample of as many per category).
+//   (d) the K spherical k-means clusters of the pooled neighbourhood points (a seeded uniform
+//       sample of `offsets` per category); the share of the pooled predictions (every category's
+//       sphere predictions) whose nearest of those clusters is the most popular one (1: every
+//       query predicts the same kind of surroundings), beside the same share for the pooled
+//       neighbourhood points themselves.
 // Categories without object points or without neighbourhood points are left out and counted.
 #include <Eigen/Core>
 #include <cstdint>

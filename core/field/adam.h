@@ -7,8 +7,7 @@
 namespace proreff {
 
 struct AdamOptions {
-    float lr =
-        1e-4f;  ///< Default 1e-4 (PyTorch's is 1e-3; 1e-4 is stable for the 1M-parameter field).
+    float lr = 1e-3f;  ///< Default 1e-3, PyTorch's (also what the README's training study chose).
     float beta1 = 0.9f;
     float beta2 = 0.999f;
     float eps = 1e-8f;

@@ -104,6 +104,9 @@ TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
     const cv::Mat png = cv::imread((figs / "loss_curves.png").string());
     EXPECT_EQ(png.cols, 720 * 2 + 300);
     EXPECT_EQ(png.rows, 520);
+    const std::string table = slurpFile(figs / "loss_curves.md");
+    EXPECT_NE(table.find("| two |"), std::string::npos) << table;  // named after the model
+    EXPECT_NE(table.find("val loss at"), std::string::npos) << table;
     const CliResult bad =
         runCli("figures --loss " + quoted(model) + " --out " + quoted(figs), dir_->path);
     EXPECT_EQ(bad.exitCode, 1);
