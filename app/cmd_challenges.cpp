@@ -6,8 +6,10 @@
 
 #include "app/commands.h"
 #include "core/errors.h"
+#include "core/io/output_guard.h"
 #include "core/search/challenge_io.h"
 #include "core/search/make_challenges.h"
+#include "core/world/data_folder.h"
 
 namespace proreff::app {
 namespace {
@@ -21,6 +23,7 @@ struct Options {
 };
 
 void run(const Options& o) {
+    refuseOverwritingInputs(o.out, "--out", dataFolderInputs(o.data));
     const ChallengeSet set = makeChallenges(o.data, o.split, o.challenge, [](const std::string& s) {
         fmt::print(stderr, "goals of {} derived\n", s);
     });

@@ -10,8 +10,10 @@
 #include "core/errors.h"
 #include "core/eval/field_evaluation.h"
 #include "core/io/atomic_file.h"
+#include "core/io/output_guard.h"
 #include "core/synthhouse/catalogue.h"
 #include "core/synthhouse/synth_encoders.h"
+#include "core/world/data_folder.h"
 
 namespace proreff::app {
 namespace {
@@ -28,6 +30,13 @@ struct Options {
 };
 
 void run(Options o) {
+    const fs::path md = o.markdown.empty() ? fs::path(o.out).replace_extension(".md") : o.markdown;
+    GuardedInputs inputs = dataFolderInputs(o.eval.data);
+    inputs.files.push_back(o.eval.model);
+    inputs.files.push_back(o.eval.base);
+    refuseOverwritingInputs(o.out, "--out", inputs);
+    refuseOverwritingInputs(md, "--markdown", inputs);
+    refuseOverwritingInputs(md, "--markdown", {{o.out}, {}});
     if (o.eval.cluster.k < 1) throw UsageError("--k must be >= 1");
     if (!(o.eval.cluster.radius > 0)) throw UsageError("--radius must be positive");
     o.eval.cluster.gtCap = o.gtCap;
@@ -48,7 +57,6 @@ void run(Options o) {
     }
     const EvalReport report = evaluateField(o.eval);
     writeEvalReport(o.out, report);
-    const fs::path md = o.markdown.empty() ? fs::path(o.out).replace_extension(".md") : o.markdown;
     const std::string text = evalReportMarkdown(report);
     AtomicFileWriter w(md, false);
     w.write(text.data(), text.size());

@@ -6,11 +6,15 @@
 #include <map>
 #include <memory>
 
+#include <unistd.h>
+
 #include "app/commands.h"
+#include "core/io/output_guard.h"
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
 #include "core/search/human_export.h"
 #include "core/search/search_world.h"
+#include "core/world/data_folder.h"
 
 namespace proreff::app {
 namespace {
@@ -23,6 +27,8 @@ struct Options {
 };
 
 void run(const Options& o) {
+    refuseOverwritingInputs(o.out, "--out", {{o.session, o.challenges}, {}});
+    refuseOverwritingInputs(o.out, "--out", dataFolderInputs(o.data));
     const ChallengeSet set = readChallenges(o.challenges);
     std::map<std::string, std::unique_ptr<SearchWorld>> worlds;
     SearchWorldOptions worldOptions;
@@ -39,12 +45,23 @@ void run(const Options& o) {
                    file.lastLineProblem);
     const std::vector<Episode> episodes =
         exportEpisodes(file.actions, set, loader, o.session.string(), o.episode);
-    if (fs::exists(o.out)) fs::remove(o.out);
-    EpisodeLog log(o.out);
+    // Written beside the output and renamed onto it: a failure (disk full) keeps the old file.
+    fs::path temp = o.out;
+    temp += ".partial-" + std::to_string(::getpid());
     int successes = 0;
-    for (const Episode& e : episodes) {
-        log.append(e);
-        successes += e.success;
+    try {
+        {
+            EpisodeLog log(temp);
+            for (const Episode& e : episodes) {
+                log.append(e);
+                successes += e.success;
+            }
+        }
+        fs::rename(temp, o.out);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(temp, ec);
+        throw;
     }
     fmt::print("{} episodes ({} successful) -> {}\n", episodes.size(), successes, o.out.string());
 }

@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "core/field/field_io.h"
 #include "core/io/npy.h"
+#include "core/io/output_guard.h"
 
 namespace proreff::app {
 namespace {
@@ -40,6 +41,9 @@ fs::path variancepath(const fs::path& out) {
 }
 
 void run(const QueryOptions& o) {
+    const GuardedInputs inputs{{o.model, o.query, o.offsets}, {}};
+    refuseOverwritingInputs(o.out, "--out", inputs);
+    refuseOverwritingInputs(variancepath(o.out), "--out (its .var.npy)", inputs);
     const LoadedField model = loadField(o.model);
     const int dim = model.field.embeddingDim();
     const NpyArray q = readNpy(o.query, false);

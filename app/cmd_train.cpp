@@ -17,6 +17,7 @@
 #include "core/features/feature_store.h"
 #include "core/field/field_io.h"
 #include "core/field/training_run.h"
+#include "core/io/output_guard.h"
 #include "core/synthhouse/field_provenance.h"
 #include "core/world/data_folder.h"
 
@@ -136,6 +137,8 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     mallopt(M_TOP_PAD, 256 << 20);
     if (fs::is_directory(o.out))
         throw UsageError("--out " + o.out.string() + " is a folder; give a model file name");
+    for (const fs::path& written : {o.out, checkpointPath(o.out), trainingLogPath(o.out)})
+        refuseOverwritingInputs(written, "--out", dataFolderInputs(o.data));
     const DataFolder folder = openDataFolder(o.data);
     const fs::path ckptPath = checkpointPath(o.out);
 
@@ -214,7 +217,8 @@ void setup(CLI::App& root) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--points", o->points, "Points sampled per viewpoint, N (default 200)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--lr", o->lr, "Adam learning rate (default 1e-3, the README's training study)")->check(CLI::PositiveNumber);
+    cmd->add_option("--lr", o->lr, "Adam learning rate (default 1e-3, the README's training study)")
+        ->check(CLI::PositiveNumber);
     cmd->add_flag("--no-align", o->noAlign, "Train the base model (no alignment network)");
     auto* rot = cmd->add_flag("--rotate", o->rotate,
                               "Random rotation per viewpoint (the default, for base and aligned)");

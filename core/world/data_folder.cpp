@@ -129,4 +129,17 @@ void requireScan(const DataFolder& folder, const std::string& scan) {
     throw UsageError(folder.root.string() + ": unknown scan '" + scan + "'; scans: " + known);
 }
 
+GuardedInputs dataFolderInputs(const std::filesystem::path& root) {
+    GuardedInputs in;
+    in.trees.push_back(root / "connectivity");
+    in.files.push_back(scanListPath(root));
+    for (const char* split : {"train", "val", "test"})
+        in.files.push_back(splitListPath(root, split));
+    std::error_code ec;
+    if (std::filesystem::exists(scanListPath(root), ec))
+        for (const std::string& scan : readScanList(scanListPath(root)))
+            in.trees.push_back(root / scan);
+    return in;
+}
+
 }  // namespace proreff

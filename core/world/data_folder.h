@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/io/output_guard.h"
+
 namespace proreff {
 
 /// Scan names, one per line, in file order. Blank lines and lines starting with '#' are skipped;
@@ -30,6 +32,11 @@ struct DataFolder {
 /// scans.txt is missing, a listed scan lacks its connectivity file, or a split names a scan
 /// that scans.txt does not list.
 DataFolder openDataFolder(const std::filesystem::path& root);
+
+/// What the verbs read from a data folder, for refusing outputs over it (core/io/output_guard.h):
+/// the scan folders and the connectivity folder as trees, scans.txt and the split lists as files.
+/// Other files of the root (a challenge file, a model) are not inputs.
+GuardedInputs dataFolderInputs(const std::filesystem::path& root);
 
 /// Throws UsageError naming the folder and listing its scans when `scan` is not one of them.
 void requireScan(const DataFolder& folder, const std::string& scan);

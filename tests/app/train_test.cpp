@@ -3,6 +3,7 @@
 // bad files are named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -192,6 +193,53 @@ TEST_F(TrainCli, ResumeNeedsTheCheckpointAndOutMustBeAFile) {
     EXPECT_EQ(f.exitCode, 1);
     EXPECT_NE(f.err.find("is a folder"), std::string::npos) << f.err;
     EXPECT_FALSE(fs::exists(checkpointPath(folder)));
+}
+
+TEST_F(TrainCli, OutputsThatWouldOverwriteInputsAreRefused) {
+    const fs::path model = dir_->path / "guard.safetensors";
+    ASSERT_EQ(train(model, "--epochs 1 --no-align").exitCode, 0);
+    fs::path cloudFile;
+    for (const auto& e : fs::directory_iterator(data_))
+        if (fs::exists(e.path() / "features" / "synth-dino" / "embeddings.npy"))
+            cloudFile = e.path() / "features" / "synth-dino" / "embeddings.npy";
+    ASSERT_TRUE(fs::exists(cloudFile));
+    const std::string cloudBytes = slurpFile(cloudFile);
+    const std::string modelBytes = slurpFile(model);
+    const auto refused = [&](const std::string& args, const fs::path& kept,
+                             const std::string& bytes) {
+        const CliResult r = runCli(args, dir_->path);
+        EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.out << r.err;
+        EXPECT_NE(r.err.find("would overwrite"), std::string::npos) << args << "\n" << r.err;
+        EXPECT_EQ(slurpFile(kept), bytes) << args;
+    };
+    refused("train --data " + quoted(data_) + " --out " + quoted(cloudFile) + " --epochs 1",
+            cloudFile, cloudBytes);
+    refused("eval-field --data " + quoted(data_) + " --model " + quoted(model) + " --out " +
+                quoted(model),
+            model, modelBytes);
+    const fs::path report = dir_->path / "r.json";
+    refused("eval-field --data " + quoted(data_) + " --model " + quoted(model) + " --out " +
+                quoted(report) + " --markdown " + quoted(report),
+            model, modelBytes);
+    const fs::path connectivity = *fs::directory_iterator(data_ / "connectivity");
+    const std::string connBytes = slurpFile(connectivity);
+    refused("challenges --data " + quoted(data_) + " --out " + quoted(connectivity), connectivity,
+            connBytes);
+    std::vector<float> q(768, 0.f);
+    q[0] = 1;
+    const fs::path qFile = dir_->path / "guard_q.npy";
+    writeNpy(qFile, {1, 768}, q);
+    writeNpy(dir_->path / "guard_v.npy", {1, 3}, std::vector<float>{0, 0, 1});
+    const std::string qBytes = slurpFile(qFile);
+    refused("query --model " + quoted(model) + " --query " + quoted(qFile) + " --offsets " +
+                quoted(dir_->path / "guard_v.npy") + " --out " + quoted(qFile),
+            qFile, qBytes);
+    const fs::path session = dir_->path / "P1.jsonl";
+    std::ofstream(session) << "{\"raw\": \"participant session\"}\n";
+    const std::string sessionBytes = slurpFile(session);
+    refused("human-export " + quoted(session) + " --data " + quoted(data_) + " --challenges " +
+                quoted(dir_->path / "none.json") + " --out " + quoted(session),
+            session, sessionBytes);
 }
 
 TEST_F(TrainCli, DivergenceStopsWithoutWritingAModel) {
