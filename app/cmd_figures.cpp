@@ -170,6 +170,21 @@ std::vector<LineSegment> crossesAt(const House& house, const std::string& catego
     return out;
 }
 
+/// The options of the one-scene figures (qualitative, UMAP).
+QualitativeFigureOptions sceneFigureOptions(const FiguresOptions& o) {
+    QualitativeFigureOptions q;
+    q.data = o.data;
+    q.model = o.model;
+    q.base = o.base;
+    q.outDir = o.out;
+    q.split = o.split;
+    q.scan = o.scan;
+    q.encoder = o.encoder;
+    q.radius = o.radius;
+    q.seed = o.seed;
+    return q;
+}
+
 /// The evaluation figures: the charts of --eval, the qualitative heatmap with --qualitative.
 void runEval(const FiguresOptions& o) {
     fs::create_directories(o.out);
@@ -178,17 +193,7 @@ void runEval(const FiguresOptions& o) {
     if (o.qualitative) {
         if (o.data.empty()) throw UsageError("--qualitative needs --data");
         auto context = createContext("osmesa", 16, 16);
-        QualitativeFigureOptions q;
-        q.data = o.data;
-        q.model = o.model;
-        q.base = o.base;
-        q.outDir = o.out;
-        q.split = o.split;
-        q.scan = o.scan;
-        q.encoder = o.encoder;
-        q.radius = o.radius;
-        q.seed = o.seed;
-        written.push_back(writeQualitativeFigure(q));
+        written.push_back(writeQualitativeFigure(sceneFigureOptions(o)));
     }
     for (const auto& p : written) fmt::print("wrote {}\n", p.string());
 }
@@ -215,17 +220,7 @@ void run(const FiguresOptions& o) {
     }
     if (o.umap) {
         if (o.data.empty()) throw UsageError("--umap needs --data");
-        UmapFigureOptions u;
-        u.data = o.data;
-        u.model = o.model;
-        u.base = o.base;
-        u.outDir = o.out;
-        u.split = o.split;
-        u.scan = o.scan;
-        u.encoder = o.encoder;
-        u.radius = o.radius;
-        u.seed = o.seed;
-        fmt::print("wrote {}\n", writeUmapFigure(u).string());
+        fmt::print("wrote {}\n", writeUmapFigure(sceneFigureOptions(o)).string());
         return;
     }
     if (!o.sensitivity.empty()) {

@@ -115,16 +115,7 @@ std::vector<LineSegment> crossAt(const Eigen::Vector3f& c) {
 }  // namespace
 
 fs::path writeQualitativeFigure(const QualitativeFigureOptions& o) {
-    const DataFolder folder = openDataFolder(o.data);
-    std::string scan = o.scan;
-    if (scan.empty()) {
-        const auto it = folder.splits.find(o.split);
-        if (it == folder.splits.end() || it->second.empty())
-            throw DataError(splitListPath(o.data, o.split).string(),
-                            "the " + o.split + " split lists no scans");
-        scan = it->second.front();
-    }
-    requireScan(folder, scan);
+    const std::string scan = scanOrFirstOfSplit(openDataFolder(o.data), o.split, o.scan);
     const std::vector<EvalScene> scenes = openEvalScenes(o.data, {scan}, o.encoder);
     const StoredFeatureCloud& cloud = *scenes.front().cloud;
     const std::string what = fmt::format("the {} feature cloud of {}", o.encoder, scan);

@@ -57,11 +57,10 @@ cv::Mat drawPanels(const UmapScene& scene) {
             cv::circle(img, p, 10, chartColor(size_t(c)), cv::FILLED, cv::LINE_AA);
             cv::circle(img, p, 11, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
         }
-        panels.push_back(
-            withTitle(img,
-                      fmt::format("{} ({} points; mean angle to its centroid {:.2f} rad)", s.name,
-                                  s.points.rows(), s.meanAngleToCentroid),
-                      26));
+        panels.push_back(withTitle(img,
+                                   fmt::format("{}: {} points, spread {:.2f} rad", s.name,
+                                               s.points.rows(), s.meanAngleToCentroid),
+                                   26));
     }
     return sideBySide(panels);
 }
@@ -69,15 +68,7 @@ cv::Mat drawPanels(const UmapScene& scene) {
 }  // namespace
 
 fs::path writeUmapFigure(const UmapFigureOptions& o) {
-    const DataFolder folder = openDataFolder(o.data);
-    std::string scan = o.scan;
-    if (scan.empty()) {
-        const auto it = folder.splits.find(o.split);
-        if (it == folder.splits.end() || it->second.empty())
-            throw DataError(splitListPath(o.data, o.split).string(),
-                            "the " + o.split + " split lists no scans");
-        scan = it->second.front();
-    }
+    const std::string scan = scanOrFirstOfSplit(openDataFolder(o.data), o.split, o.scan);
     const std::vector<EvalScene> scenes = openEvalScenes(o.data, {scan}, o.encoder);
     const StoredFeatureCloud& cloud = *scenes.front().cloud;
     UmapSceneOptions uo;

@@ -142,4 +142,17 @@ GuardedInputs dataFolderInputs(const std::filesystem::path& root) {
     return in;
 }
 
+std::string scanOrFirstOfSplit(const DataFolder& folder, const std::string& split,
+                               const std::string& scan) {
+    if (!scan.empty()) {
+        requireScan(folder, scan);
+        return scan;
+    }
+    const auto it = folder.splits.find(split);
+    if (it == folder.splits.end() || it->second.empty())
+        throw DataError(splitListPath(folder.root, split).string(),
+                        "the " + split + " split lists no scans");
+    return it->second.front();
+}
+
 }  // namespace proreff

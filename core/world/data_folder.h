@@ -41,6 +41,11 @@ GuardedInputs dataFolderInputs(const std::filesystem::path& root);
 /// Throws UsageError naming the folder and listing its scans when `scan` is not one of them.
 void requireScan(const DataFolder& folder, const std::string& scan);
 
+/// `scan` when given (requireScan'd), else the first scan of `split`; throws DataError naming the
+/// split list when it lists none.
+std::string scanOrFirstOfSplit(const DataFolder& folder, const std::string& split,
+                               const std::string& scan);
+
 /// Whether `root` looks like a data folder (holds scans.txt and a connectivity/ folder).
 bool isDataFolder(const std::filesystem::path& root);
 
