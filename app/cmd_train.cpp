@@ -3,12 +3,8 @@
 #include <fmt/core.h>
 #include <malloc.h>
 
-#include <chrono>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
@@ -137,8 +133,9 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     mallopt(M_TOP_PAD, 256 << 20);
     if (fs::is_directory(o.out))
         throw UsageError("--out " + o.out.string() + " is a folder; give a model file name");
+    const GuardedInputs inputs = dataFolderInputs(o.data);
     for (const fs::path& written : {o.out, checkpointPath(o.out), trainingLogPath(o.out)})
-        refuseOverwritingInputs(written, "--out", dataFolderInputs(o.data));
+        refuseOverwritingInputs(written, "--out", inputs);
     const DataFolder folder = openDataFolder(o.data);
     const fs::path ckptPath = checkpointPath(o.out);
 

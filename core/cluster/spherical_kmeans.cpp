@@ -422,4 +422,8 @@ KMeansResult sphericalKMeans(const uint16_t* halves, size_t n, int dim,
     return run(RowReader(nullptr, halves, dim), n, dim, options);
 }
 
+KMeansResult sphericalKMeans(const Eigen::MatrixXf& columns, const KMeansOptions& options) {
+    return sphericalKMeans(columns.data(), size_t(columns.cols()), int(columns.rows()), options);
+}
+
 }  // namespace proreff

@@ -90,5 +90,8 @@ KMeansResult sphericalKMeans(const float* rows, size_t n, int dim, const KMeansO
 /// whole array first and calling the float overload).
 KMeansResult sphericalKMeans(const uint16_t* halves, size_t n, int dim,
                              const KMeansOptions& options);
+/// The same on the n columns of an E x n matrix (column-major storage is exactly the n x E
+/// row-major block the float overload reads: no copy).
+KMeansResult sphericalKMeans(const Eigen::MatrixXf& columns, const KMeansOptions& options);
 
 }  // namespace proreff

@@ -41,9 +41,11 @@ std::optional<EvalProtocol> evalProtocolFromName(const std::string& name) {
 }
 
 std::vector<size_t> queryCandidates(const StoredFeatureCloud& cloud,
-                                    const std::vector<size_t>& points, double fraction) {
+                                    const std::vector<size_t>& points, double fraction,
+                                    Eigen::VectorXf* sceneMean) {
     const Eigen::MatrixXf emb = embeddingsOf(cloud, points);
     const Eigen::VectorXf mean = emb.rowwise().sum().normalized();
+    if (sceneMean) *sceneMean = mean;
     std::vector<float> cos(points.size());
     for (size_t k = 0; k < points.size(); ++k) {
         const float n = emb.col(long(k)).norm();
@@ -82,8 +84,10 @@ std::vector<std::pair<size_t, int>> protocolScenes(const std::vector<EvalScene>&
     return out;
 }
 
-std::vector<size_t> queryCandidates(const StoredFeatureCloud& cloud, double fraction, int threads) {
+std::vector<size_t> queryCandidates(const StoredFeatureCloud& cloud, double fraction, int threads,
+                                    Eigen::VectorXf* sceneMean) {
     const Eigen::VectorXf mean = meanEmbedding({&cloud}, threads);
+    if (sceneMean) *sceneMean = mean;
     return lowestFraction(cosinesTo(cloud, mean, threads), fraction);
 }
 
@@ -136,11 +140,7 @@ ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredict
             std::iota(scenePoints.begin(), scenePoints.end(), size_t(0));
         } else {
             if (groupedBuilding != s) {
-                members.assign(cloud.meta().viewpoints.size(), {});
-                const auto vp = cloud.viewpoints();
-                for (size_t i = 0; i < vp.size(); ++i)
-                    if (vp[i] >= 0 && size_t(vp[i]) < members.size())
-                        members[size_t(vp[i])].push_back(i);
+                members = pointsByViewpoint(cloud);
                 groupedBuilding = s;
             }
             scenePoints = std::move(members[size_t(viewpoint)]);
@@ -148,17 +148,13 @@ ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredict
         // Streams are keyed by the unit's place in the full list, so a sample draws the same
         // queries for a scene as the full evaluation does.
         const uint64_t key = (uint64_t(s) << 24) | uint64_t(viewpoint + 1);
+        Eigen::VectorXf sceneMean;
         const std::vector<size_t> candidates =
-            viewpoint < 0 ? queryCandidates(cloud, options.candidateFraction, options.threads)
-                          : queryCandidates(cloud, scenePoints, options.candidateFraction);
+            viewpoint < 0
+                ? queryCandidates(cloud, options.candidateFraction, options.threads, &sceneMean)
+                : queryCandidates(cloud, scenePoints, options.candidateFraction, &sceneMean);
         const std::vector<size_t> queries =
             drawQueries(candidates, options.queries, options.seed, viewpoint < 0 ? s : key);
-        Eigen::VectorXf sceneMean;
-        if (!queries.empty())
-            sceneMean = viewpoint < 0
-                            ? meanEmbedding({&cloud}, options.threads)
-                            : Eigen::VectorXf(
-                                  embeddingsOf(cloud, scenePoints).rowwise().sum().normalized());
         for (size_t qi = 0; qi < queries.size(); ++qi) {
             ++result.drawn;
             const size_t point = queries[qi];

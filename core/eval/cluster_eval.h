@@ -69,18 +69,21 @@ struct ClusterEvalResult {
     size_t skippedFewGt = 0;            ///< drawn queries with fewer than K GT points
 };
 
-/// The protocol's query candidates of one scene (point indices, increasing).
+/// The protocol's query candidates of one scene (point indices, increasing); the scene's
+/// normalised mean embedding, which they are measured against, into `mean` when given.
 std::vector<size_t> queryCandidates(const StoredFeatureCloud& cloud, double fraction,
-                                    int threads = 2);
+                                    int threads = 2, Eigen::VectorXf* mean = nullptr);
 
 /// The query points drawn for scene number `sceneIndex` (a seeded choice of
 /// min(queries, candidates) distinct candidates, increasing).
 std::vector<size_t> drawQueries(const std::vector<size_t>& candidates, int queries, uint64_t seed,
                                 size_t sceneIndex);
 
-/// The protocol's query candidates among `points` of a cloud (increasing).
+/// The protocol's query candidates among `points` of a cloud (increasing); their normalised mean
+/// embedding into `mean` when given.
 std::vector<size_t> queryCandidates(const StoredFeatureCloud& cloud,
-                                    const std::vector<size_t>& points, double fraction);
+                                    const std::vector<size_t>& points, double fraction,
+                                    Eigen::VectorXf* mean = nullptr);
 
 /// The scenes the protocol evaluates, in order: (building index, viewpoint or -1). With
 /// options.scenes > 0 under Viewpoint, a seeded sample of that many (in order).

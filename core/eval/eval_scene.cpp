@@ -131,6 +131,14 @@ Eigen::MatrixXf embeddingsOf(const StoredFeatureCloud& cloud, const std::vector<
     return out;
 }
 
+std::vector<std::vector<size_t>> pointsByViewpoint(const StoredFeatureCloud& cloud) {
+    std::vector<std::vector<size_t>> members(cloud.meta().viewpoints.size());
+    const auto vp = cloud.viewpoints();
+    for (size_t i = 0; i < vp.size(); ++i)
+        if (vp[i] >= 0 && size_t(vp[i]) < members.size()) members[size_t(vp[i])].push_back(i);
+    return members;
+}
+
 std::vector<size_t> sampleWithoutReplacement(const std::vector<size_t>& items, size_t count,
                                              std::mt19937_64& rng) {
     if (count >= items.size()) return items;

@@ -35,6 +35,9 @@ Eigen::Vector3f pointPosition(const StoredFeatureCloud& cloud, size_t i);
 /// E x |indices| embeddings of the points (float32, as stored: unit up to float16 rounding).
 Eigen::MatrixXf embeddingsOf(const StoredFeatureCloud& cloud, const std::vector<size_t>& indices);
 
+/// The point indices of every viewpoint of the cloud (meta().viewpoints order), increasing.
+std::vector<std::vector<size_t>> pointsByViewpoint(const StoredFeatureCloud& cloud);
+
 /// `count` distinct elements of `items` drawn uniformly (all when count >= size), in increasing
 /// order of position in `items`.
 std::vector<size_t> sampleWithoutReplacement(const std::vector<size_t>& items, size_t count,

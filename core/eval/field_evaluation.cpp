@@ -180,17 +180,15 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
         report.scenes = ce.scenes;
         report.availableScenes = ce.availableScenes;
         for (EvalConfig c : distanceConfigs) {
-            std::vector<double> values;
-            ConfigResult r;
+            std::vector<double> values, centroid, spread;
             for (const ClusterQuery& q : ce.queries) {
                 values.push_back(q.distance.at(c));
-                r.centroidTerms.push_back(q.centroidTerm.at(c));
-                r.spreadTerms.push_back(q.spreadTerm.at(c));
+                centroid.push_back(q.centroidTerm.at(c));
+                spread.push_back(q.spreadTerm.at(c));
             }
-            ConfigResult full = resultOf(c, std::move(values));
-            full.centroidTerms = std::move(r.centroidTerms);
-            full.spreadTerms = std::move(r.spreadTerms);
-            report.distance.push_back(std::move(full));
+            ConfigResult& r = report.distance.emplace_back(resultOf(c, std::move(values)));
+            r.centroidTerms = std::move(centroid);
+            r.spreadTerms = std::move(spread);
         }
     }
     report.comparisons = claimComparisons(report.distance);

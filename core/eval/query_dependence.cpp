@@ -74,14 +74,12 @@ double meanPairwiseCosine(const Eigen::MatrixXf& unitColumns) {
 /// The K spherical k-means centroids (K x E, unit rows) of the columns.
 Eigen::MatrixXf clusterCentroids(const Eigen::MatrixXf& columns, int k, uint64_t seed,
                                  int threads) {
-    const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> r =
-        columns.transpose();
     KMeansOptions ko;
-    ko.k = std::min<int>(k, int(r.rows()));
+    ko.k = std::min<int>(k, int(columns.cols()));
     ko.seed = seed;
     ko.threads = threads;
     ko.sampleCap = 0;
-    return sphericalKMeans(r.data(), size_t(r.rows()), int(r.cols()), ko).centroids;
+    return sphericalKMeans(columns, ko).centroids;
 }
 
 /// Share of the columns whose nearest centroid (largest cosine) is the most popular one.

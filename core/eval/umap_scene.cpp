@@ -12,8 +12,6 @@
 namespace proreff {
 namespace {
 
-using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
 struct Clustered {
     std::string name;
     Eigen::MatrixXf columns;  ///< E x n, unit
@@ -22,14 +20,13 @@ struct Clustered {
 
 Clustered cluster(std::string name, Eigen::MatrixXf columns, const UmapSceneOptions& o) {
     for (Eigen::Index j = 0; j < columns.cols(); ++j) columns.col(j).normalize();
-    const RowMatrix rows = columns.transpose();
     KMeansOptions ko;
-    ko.k = std::min<int>(o.k, int(rows.rows()));
+    ko.k = std::min<int>(o.k, int(columns.cols()));
     ko.seed = o.seed;
     ko.threads = o.threads;
     ko.sampleCap = 0;
     Clustered c{std::move(name), std::move(columns), {}};
-    c.km = sphericalKMeans(rows.data(), size_t(rows.rows()), int(rows.cols()), ko);
+    c.km = sphericalKMeans(c.columns, ko);
     return c;
 }
 
@@ -38,12 +35,12 @@ UmapScene layOut(const std::vector<Clustered>& sets, const UmapSceneOptions& o) 
     Eigen::Index total = 0;
     for (const Clustered& c : sets) total += c.columns.cols() + c.km.centroids.rows();
     const int dim = int(sets.front().columns.rows());
-    RowMatrix all(total, dim);
+    Eigen::MatrixXf all(dim, total);  // column-major: the rows umapLayout reads
     Eigen::Index at = 0;
     for (const Clustered& c : sets) {
-        all.middleRows(at, c.columns.cols()) = c.columns.transpose();
+        all.middleCols(at, c.columns.cols()) = c.columns;
         at += c.columns.cols();
-        all.middleRows(at, c.km.centroids.rows()) = c.km.centroids;
+        all.middleCols(at, c.km.centroids.rows()) = c.km.centroids.transpose();
         at += c.km.centroids.rows();
     }
     UmapOptions uo;
@@ -76,10 +73,7 @@ UmapScene umapQueryScene(const StoredFeatureCloud& cloud, FieldPredictor& predic
     if (cloud.dim() != predictor.dim())
         throw DataError(name, "E=" + std::to_string(cloud.dim()) +
                                   " but the model has E=" + std::to_string(predictor.dim()));
-    std::vector<std::vector<size_t>> members(cloud.meta().viewpoints.size());
-    const auto vp = cloud.viewpoints();
-    for (size_t i = 0; i < vp.size(); ++i)
-        if (vp[i] >= 0 && size_t(vp[i]) < members.size()) members[size_t(vp[i])].push_back(i);
+    const std::vector<std::vector<size_t>> members = pointsByViewpoint(cloud);
     std::vector<size_t> order(members.size());
     std::iota(order.begin(), order.end(), size_t(0));
     auto rng = evalRng(o.seed, 21, 0);

@@ -162,8 +162,6 @@ struct TrainingRun::Impl {
                 if (options.maxSteps > 0 && position.step >= options.maxSteps) {
                     checkpoint();
                     outcome.stoppedAtMaxSteps = true;
-                    outcome.epochsDone = position.epoch;
-                    outcome.lastValLoss = lastVal;
                     return outcome;
                 }
                 const auto s0 = Clock::now();
@@ -175,7 +173,6 @@ struct TrainingRun::Impl {
                 const float loss = trainer->step(batch);
                 ++position.step;
                 ++position.batch;
-                ++outcome.steps;
                 if (!std::isfinite(loss)) diverged(fmt::format("loss {}", loss));
                 const double n = batch.numTriplets();
                 position.lossSum += double(loss) * n;
@@ -204,10 +201,7 @@ struct TrainingRun::Impl {
             }
             if (bar) bar->finish();
             endEpoch();
-            ++outcome.epochsDone;
         }
-        outcome.epochsDone = position.epoch;
-        outcome.lastValLoss = lastVal;
         return outcome;
     }
 

@@ -27,10 +27,7 @@ struct TrainingRunOptions {
 
 /// What run() did.
 struct TrainingOutcome {
-    long steps = 0;      ///< steps of this call
-    int epochsDone = 0;  ///< completed epochs in all
-    bool stoppedAtMaxSteps = false;
-    double lastValLoss = 0;  ///< NaN without val viewpoints or before any validation
+    bool stoppedAtMaxSteps = false;  ///< false: every asked-for epoch is done
 };
 
 class TrainingRun {
