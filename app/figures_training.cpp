@@ -74,14 +74,15 @@ std::string lossTable(const std::vector<NamedTrainingLog>& logs) {
     double most = 0;
     for (const NamedTrainingLog& l : logs)
         for (const TrainingLogRecord& r : l.records) most = std::max(most, r.triplets);
-    const double bucket = niceTickStep(most, 5);  // columns at multiples of a round step
+    const double bucket = niceTickStep(most, 5);   // columns at multiples of a round step
     std::map<long, std::map<size_t, double>> val;  // bucket -> log -> loss
-    std::vector<std::optional<double>> lastTrain(logs.size());
+    std::vector<std::optional<double>> lastTrain(logs.size()), lastGain(logs.size());
     for (size_t i = 0; i < logs.size(); ++i)
         for (const TrainingLogRecord& r : logs[i].records) {
             if ((r.kind == "val" || r.kind == "epoch") && r.valLoss)
                 val[std::lround(r.triplets / bucket)][i] = *r.valLoss;
             if (r.kind == "train" && r.trainLoss) lastTrain[i] = r.trainLoss;
+            if (r.valLoss && r.valLossShuffled) lastGain[i] = *r.valLossShuffled - *r.valLoss;
         }
     std::string md = "| run |";
     std::string rule = "|---|";
@@ -89,14 +90,15 @@ std::string lossTable(const std::vector<NamedTrainingLog>& logs) {
         md += fmt::format(" val loss at {:g} M |", double(b) * bucket / 1e6);
         rule += "---:|";
     }
-    md += " last train loss |\n" + rule + "---:|\n";
+    md += " last train loss | query gain |\n" + rule + "---:|---:|\n";
     for (size_t i = 0; i < logs.size(); ++i) {
         md += "| " + logs[i].name + " |";
         for (const auto& [b, byLog] : val) {
             const auto it = byLog.find(i);
             md += it == byLog.end() ? " |" : fmt::format(" {:.3f} |", it->second);
         }
-        md += lastTrain[i] ? fmt::format(" {:.3f} |\n", *lastTrain[i]) : std::string(" |\n");
+        md += lastTrain[i] ? fmt::format(" {:.3f} |", *lastTrain[i]) : std::string(" |");
+        md += lastGain[i] ? fmt::format(" {:+.3f} |\n", *lastGain[i]) : std::string(" |\n");
     }
     return md;
 }

@@ -60,6 +60,7 @@ std::vector<TrainingLogRecord> readTrainingLog(const fs::path& log, bool* cutLas
             r.trainLoss = optionalNumber(j, "train_loss");
             r.valLoss = optionalNumber(j, "val_loss");
             r.valLossWorld = optionalNumber(j, "val_loss_world");
+            r.valLossShuffled = optionalNumber(j, "val_loss_shuffled");
             records.push_back(std::move(r));
         } catch (const nlohmann::json::exception& e) {
             if (i + 1 == lines.size() && cutLastLine) {

@@ -3,10 +3,12 @@
 // line, every record with "kind", "step" (optimiser steps so far), "epoch" (fractional) and
 // "triplets" (seen so far):
 //   "train"  "train_loss": the mean loss of the last log-every steps;
-//   "val"    "val_loss" (with g, augmented like training) and "val_loss_world" (the field alone
-//            at the raw world-frame offsets), null without val viewpoints;
+//   "val"    "val_loss" (with g, augmented like training), "val_loss_shuffled" (the same with
+//            each viewpoint's queries permuted: equal to val_loss for a field that ignores its
+//            query) and "val_loss_world" (the field alone at the raw world-frame offsets), null
+//            without val viewpoints; val viewpoints have N = 200 points whatever --points is;
 //   "epoch"  at an epoch end: "train_loss" (the epoch's mean), "train_seconds",
-//            "triplets_per_s", "val_loss", "val_loss_world" (and "epoch" is the integer count).
+//            "triplets_per_s" and the last val record's losses (and "epoch" is the integer count).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,7 +21,7 @@ struct TrainingLogRecord {
     std::string kind;
     long step = 0;
     double epoch = 0, triplets = 0;
-    std::optional<double> trainLoss, valLoss, valLossWorld;
+    std::optional<double> trainLoss, valLoss, valLossWorld, valLossShuffled;
 };
 
 /// Appends one record and flushes. Throws DataError naming the log when it cannot.

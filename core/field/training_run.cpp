@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "core/errors.h"
 #include "core/field/field_trainer.h"
@@ -45,7 +46,7 @@ struct TrainingRun::Impl {
           out(std::move(o)),
           options(opt),
           trainSampler(std::move(train), samplerOptions(info.training)),
-          valSampler(std::move(val), samplerOptions(info.training)),
+          valSampler(std::move(val), samplerOptions(info.training, opt.valPoints)),
           field(trainSampler.dim(), uint32_t(info.training.seed * 2 + 1)) {
         const TrainingConfig& t = info.training;
         if (withAlign) align.emplace(field.embeddingDim(), uint32_t(t.seed * 2 + 2));
@@ -69,22 +70,27 @@ struct TrainingRun::Impl {
         worldEval = std::make_unique<FieldTrainer>(field, nullptr, topt);
     }
 
-    static TripletSamplerOptions samplerOptions(const TrainingConfig& t) {
+    static TripletSamplerOptions samplerOptions(const TrainingConfig& t, int points = 0) {
         TripletSamplerOptions so;
-        so.points = t.points;
+        so.points = points > 0 ? points : t.points;
         so.jitter = t.jitter;
         so.rotate = t.rotate;
         so.seed = t.seed;
         return so;
     }
 
-    /// Mean loss over the val selection (weighted by triplets); `augment` as in training.
-    double validationLoss(FieldTrainer& t, bool augment) const {
+    /// Mean loss over the val selection (weighted by triplets); `augment` as in training;
+    /// `shuffled`: each viewpoint's queries permuted (TripletBatch::permuteQueries, seeded).
+    double validationLoss(FieldTrainer& t, bool augment, bool shuffled = false) const {
         double sum = 0;
         size_t count = 0;
         for (size_t k : valSel) {
             TripletBatch batch;
             valSampler.addViewpoint(batch, k, -1, augment);
+            if (shuffled) {
+                std::mt19937_64 rng(info.training.seed * 0x9e3779b97f4a7c15ull + k);
+                batch.permuteQueries(rng);
+            }
             sum += double(t.evaluate(batch)) * batch.numTriplets();
             count += size_t(batch.numTriplets());
         }
@@ -118,15 +124,18 @@ struct TrainingRun::Impl {
     void validationRecord() {
         const double val = validationLoss(*trainer, true);
         const double world = validationLoss(*worldEval, false);
+        const double shuffled = validationLoss(*trainer, true, true);
         if (!valSel.empty() && !std::isfinite(val)) diverged("validation loss is not finite");
         lastVal = val;
         lastValWorld = world;
+        lastValShuffled = shuffled;
         appendTrainingLog(logPath(), {{"kind", "val"},
                                       {"step", position.step},
                                       {"epoch", epochFraction()},
                                       {"triplets", double(position.step) * tripletsPerStep()},
                                       {"val_loss", orNull(valSel, val)},
-                                      {"val_loss_world", orNull(valSel, world)}});
+                                      {"val_loss_world", orNull(valSel, world)},
+                                      {"val_loss_shuffled", orNull(valSel, shuffled)}});
     }
 
     /// Index into the epoch order of batch b's first viewpoint.
@@ -219,17 +228,18 @@ struct TrainingRun::Impl {
                                       {"train_seconds", trainSeconds},
                                       {"triplets_per_s", double(epochTriplets) / trainSeconds},
                                       {"val_loss", orNull(valSel, lastVal)},
-                                      {"val_loss_world", orNull(valSel, lastValWorld)}});
+                                      {"val_loss_world", orNull(valSel, lastValWorld)},
+                                      {"val_loss_shuffled", orNull(valSel, lastValShuffled)}});
         ++position.epoch;
         position.batch = 0;
         position.lossSum = position.lossCount = position.trainSeconds = 0;
         checkpoint();
         if (options.progress) {
             fmt::print(
-                "epoch {}/{}: train loss {:.5f}, val loss {:.5f} (field alone, world frame "
-                "{:.5f}), {:.0f} triplets/s; checkpoint {}\n",
-                position.epoch, info.training.epochs, trainLoss, lastVal, lastValWorld,
-                double(epochTriplets) / trainSeconds, out.string());
+                "epoch {}/{}: train loss {:.5f}, val loss {:.5f} (queries shuffled {:.5f}; field "
+                "alone, world frame {:.5f}), {:.0f} triplets/s; checkpoint {}\n",
+                position.epoch, info.training.epochs, trainLoss, lastVal, lastValShuffled,
+                lastValWorld, double(epochTriplets) / trainSeconds, out.string());
             std::fflush(stdout);
         }
     }
@@ -245,7 +255,7 @@ struct TrainingRun::Impl {
     std::unique_ptr<FieldTrainer> trainer, worldEval;
     TrainingPosition position;
     long lastGoodStep = -1;
-    double lastVal = std::nan(""), lastValWorld = std::nan("");
+    double lastVal = std::nan(""), lastValWorld = std::nan(""), lastValShuffled = std::nan("");
     Clock::time_point lastCheckpoint;
 };
 

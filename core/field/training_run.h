@@ -22,6 +22,7 @@ struct TrainingRunOptions {
     long valEvery = 0;      ///< a val-loss record every this many steps too; 0: epoch ends only
     long logEvery = 20;     ///< a train-loss record (mean of those steps) every this many steps
     int valViewpoints = 0;  ///< a seeded subset of the val viewpoints; 0: all (or max_viewpoints)
+    int valPoints = 200;    ///< N of a val viewpoint, whatever --points trains with (the paper's N)
     bool progress = true;   ///< a progress bar per epoch on stderr and a line per epoch on stdout
 };
 

@@ -1,5 +1,8 @@
 #include "core/field/triplet_batch.h"
 
+#include <algorithm>
+#include <numeric>
+
 #include <string>
 
 #include "core/errors.h"
@@ -53,6 +56,13 @@ void TripletBatch::addViewpoint(const Eigen::MatrixXf& features,
             offsets.col(k++) = positions.col(j) - positions.col(i);
         }
     }
+}
+
+void TripletBatch::permuteQueries(std::mt19937_64& rng) {
+    std::vector<int> perm(static_cast<size_t>(numPoints()));
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    for (int& q : qIndex) q = perm[size_t(q)];
 }
 
 TripletBatch randomTripletBatch(int embeddingDim, int viewpoints, int pointsPerViewpoint,

@@ -25,6 +25,11 @@ struct TripletBatch {
     /// Appends all N^2 triplets (i, j) of one viewpoint (including i = j, v = 0): `features` E x N
     /// embeddings at `positions` 3 x N. Throws UsageError on mismatched sizes.
     void addViewpoint(const Eigen::MatrixXf& features, const Eigen::Matrix3Xf& positions);
+
+    /// Gives every triplet the query of another point of the batch (one uniform permutation of
+    /// the points; v and q' kept): a field that ignores its query scores the same loss on the
+    /// result, so the loss difference is what the field draws from q.
+    void permuteQueries(std::mt19937_64& rng);
 };
 
 /// Random unit-embedding data: `viewpoints` groups of `pointsPerViewpoint` points in a 4 m cube,

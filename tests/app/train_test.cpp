@@ -82,6 +82,8 @@ TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
     for (const auto& l : log) {
         EXPECT_TRUE(std::isfinite(l.at("val_loss").get<double>()));
         EXPECT_TRUE(std::isfinite(l.at("val_loss_world").get<double>()));
+        EXPECT_TRUE(std::isfinite(l.at("val_loss_shuffled").get<double>()));
+        EXPECT_NE(l.at("val_loss_shuffled").get<double>(), l.at("val_loss").get<double>());
         EXPECT_GT(l.at("train_seconds").get<double>(), 0.0);
     }
     EXPECT_LT(log[1].at("train_loss").get<double>(), log[0].at("train_loss").get<double>());
@@ -108,6 +110,7 @@ TEST_F(TrainCli, TwoEpochsLowerTheLossAndWriteACheckpoint) {
     const std::string table = slurpFile(figs / "loss_curves.md");
     EXPECT_NE(table.find("| two |"), std::string::npos) << table;  // named after the model
     EXPECT_NE(table.find("val loss at"), std::string::npos) << table;
+    EXPECT_NE(table.find("query gain"), std::string::npos) << table;
     const CliResult bad =
         runCli("figures --loss " + quoted(model) + " --out " + quoted(figs), dir_->path);
     EXPECT_EQ(bad.exitCode, 1);

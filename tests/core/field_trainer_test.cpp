@@ -45,6 +45,33 @@ TEST(TripletBatch, AllPairsOfAViewpoint) {
     EXPECT_THROW(b.addViewpoint(f, Eigen::Matrix3Xf(3, 2)), UsageError);
 }
 
+TEST(TripletBatch, PermutedQueriesKeepTargetsAndOffsets) {
+    std::mt19937 rng(5);
+    const TripletBatch before = randomTripletBatch(8, 2, 9, rng);
+    TripletBatch after = before;
+    std::mt19937_64 perm(7);
+    after.permuteQueries(perm);
+    EXPECT_EQ(after.tIndex, before.tIndex);
+    EXPECT_TRUE(after.offsets.isApprox(before.offsets));
+    EXPECT_TRUE(after.points.isApprox(before.points));
+    // One permutation of the points: the same old query always becomes the same new one, and
+    // every point is some triplet's query once more.
+    std::vector<int> image(size_t(before.numPoints()), -1);
+    for (int t = 0; t < before.numTriplets(); ++t) {
+        int& m = image[size_t(before.qIndex[size_t(t)])];
+        if (m < 0) m = after.qIndex[size_t(t)];
+        EXPECT_EQ(m, after.qIndex[size_t(t)]) << t;
+    }
+    std::vector<int> sorted = image;
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 0; i < before.numPoints(); ++i) EXPECT_EQ(sorted[size_t(i)], i);
+    EXPECT_NE(after.qIndex, before.qIndex);
+    TripletBatch again = before;
+    std::mt19937_64 same(7);
+    again.permuteQueries(same);
+    EXPECT_EQ(again.qIndex, after.qIndex);
+}
+
 TEST(FieldTrainer, BatchedForwardMatchesNaivePerTriplet) {
     const int E = 16;
     FieldModel f(E, 11);
