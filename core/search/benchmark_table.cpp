@@ -41,8 +41,10 @@ TableRow summarise(const std::string& agent, const std::vector<const Episode*>& 
     TableRow r;
     r.agent = agent;
     r.label = agentLabel(agent);
-    double sr[3] = {0, 0, 0}, spl[3] = {0, 0, 0};
+    double sr[3] = {0, 0, 0}, spl[3] = {0, 0, 0}, splRegion = 0;
+    int withRegion = 0;
     for (const Episode* e : list) {
+        if (!std::isnan(e->splRegion)) splRegion += e->splRegion, ++withRegion;
         const int k = e->multiFloor ? 2 : 1;
         for (int i : {0, k}) {
             sr[i] += e->success ? 1.0 : 0.0;
@@ -58,6 +60,7 @@ TableRow summarise(const std::string& agent, const std::vector<const Episode*>& 
     r.splSingle = rate(spl[1], r.single);
     r.srMulti = rate(sr[2], r.multi);
     r.splMulti = rate(spl[2], r.multi);
+    r.splRegion = withRegion == r.episodes ? rate(splRegion, withRegion) : kNaN;
     // One resampling unit per challenge: the mean over its episodes (several seeds).
     std::map<std::string, std::pair<double, double>> perChallenge;  // sums of success, SPL
     std::map<std::string, int> counts;
@@ -107,10 +110,10 @@ std::string interval(const Interval& i) {
 }
 
 std::string markdownRow(const TableRow& r, const std::string& first) {
-    return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", first,
+    return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", first,
                        percent(r.sr), percent(r.spl), percent(r.srSingle), percent(r.splSingle),
                        percent(r.srMulti), percent(r.splMulti), r.episodes, interval(r.srCi),
-                       interval(r.splCi));
+                       interval(r.splCi), percent(r.splRegion));
 }
 
 nlohmann::json intervalJson(const Interval& i) {
@@ -134,7 +137,8 @@ nlohmann::json rowJson(const TableRow& r) {
             {"sr_multi_floor", num(r.srMulti)},
             {"sr_ci95", intervalJson(r.srCi)},
             {"spl_ci95", intervalJson(r.splCi)},
-            {"spl_multi_floor", num(r.splMulti)}};
+            {"spl_multi_floor", num(r.splMulti)},
+            {"spl_region", num(r.splRegion)}};
 }
 
 }  // namespace
@@ -191,8 +195,9 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
     }
     t.mean.agent = "mean";
     t.mean.label = agentLabel("mean");
-    for (double TableRow::*f : {&TableRow::sr, &TableRow::spl, &TableRow::srSingle,
-                                &TableRow::splSingle, &TableRow::srMulti, &TableRow::splMulti})
+    for (double TableRow::*f :
+         {&TableRow::sr, &TableRow::spl, &TableRow::srSingle, &TableRow::splSingle,
+          &TableRow::srMulti, &TableRow::splMulti, &TableRow::splRegion})
         t.mean.*f = meanOf(agents, f);
     for (const TableRow& r : agents) {
         t.mean.episodes += r.episodes;
@@ -235,10 +240,11 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
 std::string formatTablesMarkdown(const BenchmarkTables& t) {
     std::string out = fmt::format(
         "Table I: object search (SR and SPL in %; ProReFF at tau = {}; 95% bootstrap intervals "
-        "over challenges)\n\n"
+        "over challenges; SPL (region): l = the shortest path to where the episode could have "
+        "succeeded)\n\n"
         "| Agent | SR | SPL | SR single-floor | SPL single-floor | SR multi-floor | "
-        "SPL multi-floor | episodes | SR 95% | SPL 95% |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n",
+        "SPL multi-floor | episodes | SR 95% | SPL 95% | SPL (region) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n",
         t.table1Tau);
     for (const TableRow& r : t.table1)
         if (!r.control && r.agent != "human") out += markdownRow(r, r.label);
@@ -271,8 +277,8 @@ std::string formatTablesMarkdown(const BenchmarkTables& t) {
         out +=
             "\nTable II: ProReFF's exploit threshold tau (SR and SPL in %)\n\n"
             "| tau | SR | SPL | SR single-floor | SPL single-floor | SR multi-floor | "
-            "SPL multi-floor | episodes | SR 95% | SPL 95% |\n"
-            "|---|---|---|---|---|---|---|---|---|---|\n";
+            "SPL multi-floor | episodes | SR 95% | SPL 95% | SPL (region) |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const TableRow& r : t.table2) out += markdownRow(r, fmt::format("{}", r.tau));
     }
     return out;

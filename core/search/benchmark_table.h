@@ -22,6 +22,8 @@ struct TableRow {
     bool control = false;  ///< proreff-blind / proreff-nofield: below a rule, not in the mean
     int episodes = 0, single = 0, multi = 0;
     double sr = 0, spl = 0, srSingle = 0, splSingle = 0, srMulti = 0, splMulti = 0;
+    /// The second SPL (episode.h's spl_region); NaN when an episode of the row lacks it.
+    double splRegion = 0;
     /// 95% bootstrap intervals of SR and SPL over challenges (episodes of one challenge, e.g.
     /// several seeds, count as one resampling unit: their mean). NaN for the mean row.
     Interval srCi, splCi;

@@ -1,13 +1,17 @@
 #pragma once
 // An episode: what one agent did on one challenge. Written as one JSON line (DESIGN.md section 4):
 //   {"agent","challenge","scan","start","target","goals":[ids],"path":[ids],"path_length",
-//    "shortest","steps","success","stop_reason","spl","multi_floor","seed",
+//    "shortest","steps","success","stop_reason","spl","shortest_region","spl_region",
+//    "multi_floor","seed",
 //    "decisions":[{"step","at","to","passed":[ids],"mode","best_similarity","level",
 //                  "level_costs","running_best","chosen_cell","goal_point",
 //                  "cells":[{"center","points","visited","score"}],"ms"}]}
 // `path` is every viewpoint passed, start included; `path_length` metres along graph edges;
 // `shortest` the graph distance from the start to the nearest goal; spl = success * shortest /
-// max(path_length, shortest).
+// max(path_length, shortest). The second SPL: `shortest_region` the graph distance to the nearest
+// viewpoint where the episode could have succeeded (success_region.h: a goal, or one whose spin
+// passes the stop test), spl_region = success * shortest_region / max(path_length,
+// shortest_region) <= spl, so a similarity stop far from the goal scores no more than its path.
 #include <string>
 #include <vector>
 
@@ -35,6 +39,8 @@ struct Episode {
     /// "agent_stop", "gave_up" (human).
     std::string stopReason;
     double spl = 0.0;
+    double shortestRegion = 0.0;  ///< NaN when read from a file without it
+    double splRegion = 0.0;       ///< NaN when read from a file without it
     bool multiFloor = false;
     uint64_t seed = 0;
     /// The exploit threshold the agent ran with (ProReFF's Table II ablation; "tau" in the JSON).

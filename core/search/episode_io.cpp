@@ -156,6 +156,8 @@ std::string formatEpisode(const Episode& e) {
                     {"success", e.success},
                     {"stop_reason", e.stopReason},
                     {"spl", number(e.spl)},
+                    {"shortest_region", number(e.shortestRegion)},
+                    {"spl_region", number(e.splRegion)},
                     {"multi_floor", e.multiFloor},
                     {"seed", e.seed},
                     {"tau", number(e.tau)},
@@ -194,6 +196,10 @@ Episode parseEpisode(std::string_view line) {
     e.success = boolean(j, "success");
     e.stopReason = j.contains("stop_reason") ? jsonText(j, "stop_reason") : "";
     e.spl = real(jsonField(j, "spl"), "spl");
+    e.shortestRegion = j.contains("shortest_region") ? real(j["shortest_region"], "shortest_region",
+                                                            std::numeric_limits<double>::infinity())
+                                                     : kNaN;
+    e.splRegion = j.contains("spl_region") ? real(j["spl_region"], "spl_region") : kNaN;
     e.multiFloor = boolean(j, "multi_floor");
     if (j.contains("seed")) {
         if (!j["seed"].is_number_unsigned() && !j["seed"].is_number_integer())

@@ -46,6 +46,14 @@ EpisodeRunner::EpisodeRunner(const SearchWorld& world, const Challenge& challeng
         throw UsageError(name + ": the world has no '" + options.stopEncoder +
                          "' cloud for the similarity stop test");
     stopSimilarity_ = world.similarities(options.stopEncoder, challenge.target);
+    std::vector<int> goalNodes;
+    for (int v = 0; v < graph.nodeCount(); ++v)
+        if (goal_[size_t(v)]) goalNodes.push_back(v);
+    const std::vector<char> region =
+        successRegion(world, challenge.target, goalNodes, options.stopEncoder, options.tauStop);
+    double shortestRegion = std::numeric_limits<double>::infinity();
+    for (int v = 0; v < graph.nodeCount(); ++v)
+        if (region[size_t(v)]) shortestRegion = std::min(shortestRegion, graph.distance(start, v));
 
     episode_.agent = agent.name();
     episode_.challenge = challenge.id;
@@ -54,6 +62,7 @@ EpisodeRunner::EpisodeRunner(const SearchWorld& world, const Challenge& challeng
     episode_.target = challenge.target;
     episode_.goals = challenge.goals;
     episode_.shortest = shortest;
+    episode_.shortestRegion = shortestRegion;
     episode_.multiFloor = challenge.multiFloor;
     episode_.seed = episodeSeed(options.seed, challenge.id, episode_.agent);
 
@@ -70,8 +79,7 @@ EpisodeRunner::EpisodeRunner(const SearchWorld& world, const Challenge& challeng
         done_ = true;
         episode_.stopReason = "max_steps";
     }
-    episode_.spl =
-        successWeightedPathLength(episode_.success, episode_.shortest, episode_.pathLength);
+    updateSpl();
 }
 
 bool EpisodeRunner::arrive(int node) {
@@ -139,8 +147,14 @@ void EpisodeRunner::step() {
         done_ = true;
         episode_.stopReason = "max_steps";
     }
+    updateSpl();
+}
+
+void EpisodeRunner::updateSpl() {
     episode_.spl =
         successWeightedPathLength(episode_.success, episode_.shortest, episode_.pathLength);
+    episode_.splRegion =
+        successWeightedPathLength(episode_.success, episode_.shortestRegion, episode_.pathLength);
 }
 
 void EpisodeRunner::run() {

@@ -48,6 +48,7 @@ class EpisodeRunner {
   private:
     /// Visits `node` (observing it when new) and tests success; true when the episode ended.
     bool arrive(int node);
+    void updateSpl();
 
     const SearchWorld& world_;
     Challenge challenge_;  ///< the agent's EpisodeContext points here

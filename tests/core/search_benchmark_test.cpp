@@ -2,6 +2,8 @@
 // from shards giving the same tables, challenge making, and bad input found before any episode.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/search/success_region.h"
 
 #include <algorithm>
@@ -31,6 +33,7 @@ Episode episode(const std::string& agent, const std::string& challenge, bool suc
     e.challenge = challenge;
     e.success = success;
     e.spl = spl;
+    e.splRegion = spl / 2;
     e.multiFloor = multi;
     e.tau = tau;
     return e;
@@ -141,6 +144,7 @@ TEST(BenchmarkTable, RatesPerFloorTypeMeanRowHumansAndTauTable) {
     EXPECT_DOUBLE_EQ(qf.spl, 0.625);
     EXPECT_DOUBLE_EQ(qf.splSingle, 1.0);
     EXPECT_DOUBLE_EQ(qf.splMulti, 0.25);
+    EXPECT_DOUBLE_EQ(qf.splRegion, 0.625 / 2);
     EXPECT_EQ(t.table1[2].episodes, 2);  // the tau = 0.3 episodes only
     EXPECT_DOUBLE_EQ(t.table1[3].sr, 0.5);
     EXPECT_DOUBLE_EQ(t.mean.sr, (0.5 + 1.0 + 0.5) / 3);  // humans not in the mean
@@ -167,6 +171,14 @@ TEST(BenchmarkTable, RatesPerFloorTypeMeanRowHumansAndTauTable) {
     EXPECT_NE(md.find("ProReFF minus each agent"), std::string::npos) << md;
     EXPECT_NE(md.find("| Query Follower (DINO) | 2 | -22.5 |"), std::string::npos) << md;
     EXPECT_NE(formatTablesJson(t).find("\"spl_ci95\""), std::string::npos);
+    EXPECT_NE(md.find("SPL (region)"), std::string::npos) << md;
+    EXPECT_DOUBLE_EQ(
+        nlohmann::json::parse(formatTablesJson(t))["table1"]["rows"][1]["spl_region"].get<double>(),
+        0.3125);
+    // Episodes from files without the second SPL leave it out of the row, not as a zero.
+    std::vector<Episode> old = e;
+    old[2].splRegion = std::nan("");
+    EXPECT_TRUE(std::isnan(computeTables(old).table1[1].splRegion));
     EXPECT_NE(formatTablesJson(t).find("\"paired_with_proreff\""), std::string::npos);
     EXPECT_NE(md.find("Table II"), std::string::npos);
     EXPECT_NE(formatTablesJson(t).find("\"sr_multi_floor\""), std::string::npos);

@@ -30,6 +30,8 @@ Episode sampleEpisode(const std::string& agent, const std::string& challenge, bo
     e.success = success;
     e.stopReason = success ? "goal" : "max_steps";
     e.spl = success ? 4.0 / 4.25 : 0.0;
+    e.shortestRegion = 3.0;
+    e.splRegion = success ? 3.0 / 4.25 : 0.0;
     e.multiFloor = true;
     e.seed = 18446744073709551557ull;
     e.tau = 0.25;
@@ -78,6 +80,8 @@ TEST_F(SearchIoTest, EpisodeLinesRoundTrip) {
     EXPECT_EQ(b.pathLength, e.pathLength);
     EXPECT_EQ(b.shortest, e.shortest);
     EXPECT_EQ(b.spl, e.spl);  // bit-exact doubles
+    EXPECT_EQ(b.shortestRegion, e.shortestRegion);
+    EXPECT_EQ(b.splRegion, e.splRegion);
     EXPECT_EQ(b.steps, 2);
     EXPECT_EQ(b.stopReason, "goal");
     EXPECT_TRUE(b.multiFloor);
@@ -106,6 +110,7 @@ TEST_F(SearchIoTest, EpisodeLinesRoundTrip) {
         R"({"agent":"human","scan":"s","start":"a","target":"cup","goals":["b"],"path":["a","b"],)"
         R"("path_length":2.0,"steps":1,"success":true,"spl":1.0,"multi_floor":false})");
     EXPECT_EQ(m.challenge, "s/a/cup");
+    EXPECT_TRUE(std::isnan(m.splRegion));  // absent: not a zero
     EXPECT_THROW(parseEpisode(R"({"agent":"x"})"), std::invalid_argument);
     EXPECT_THROW(parseEpisode("[1,2]"), std::invalid_argument);
 }

@@ -192,11 +192,23 @@ TEST_F(SimulatorTest, AnObservationAboveTauStopSucceedsAndOneBelowDoesNot) {
     EXPECT_TRUE(e.success);
     EXPECT_EQ(e.stopReason, "similarity");
     EXPECT_EQ(e.path.back(), "v2");
-    EXPECT_DOUBLE_EQ(e.spl, 1.0);  // shortest 8 m, but the episode ended after 4 m
+    EXPECT_DOUBLE_EQ(e.spl, 1.0);             // shortest 8 m, but the episode ended after 4 m
+    EXPECT_DOUBLE_EQ(e.shortestRegion, 4.0);  // v2's spin passes the stop test
+    EXPECT_DOUBLE_EQ(e.splRegion, 1.0);
+    // A detour to the similarity stop: the paper's SPL still 1 (8 m walked, 8 m to the goal),
+    // the second SPL 4 / 8.
+    ScriptedAgent detour({1, 0, 2});
+    const Episode d = runEpisode(w, world_->challenge("v0", {"v4"}), detour);
+    EXPECT_EQ(d.stopReason, "similarity");
+    EXPECT_DOUBLE_EQ(d.pathLength, 8.0);
+    EXPECT_DOUBLE_EQ(d.spl, 1.0);
+    EXPECT_DOUBLE_EQ(d.splRegion, 0.5);
     EpisodeOptions strict;
     strict.tauStop = 0.65;
     const Episode f = runEpisode(w, world_->challenge("v0", {"v4"}), agent, strict);
     EXPECT_EQ(f.stopReason, "goal");
+    EXPECT_DOUBLE_EQ(f.shortestRegion, 8.0);  // only the goal is in the region
+    EXPECT_DOUBLE_EQ(f.splRegion, f.spl);
     // The stop test is in the DINO space: a CLIP-only high similarity does not stop.
     world_ = std::make_unique<SearchTestWorld>(dir_.path() / "clip");
     for (int i = 0; i < 3; ++i) world_->addViewpoint(2.0 * i, 0);
