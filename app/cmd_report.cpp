@@ -91,7 +91,7 @@ void run(const Options& o) {
                            file.string(), f.lastLineProblem);
             for (Episode& e : f.episodes) {
                 // Humans may play a challenge more than once (other participants).
-                if (e.agent != "human" && !seen.insert(jobKey(e)).second) {
+                if (e.agent != "human" && !seen.insert(episodeIdentity(e)).second) {
                     ++duplicates;
                     continue;
                 }

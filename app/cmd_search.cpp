@@ -29,6 +29,7 @@ struct Options {
     fs::path data, challenges, out;
     std::vector<std::string> agents;
     std::vector<double> taus{0.3};
+    std::vector<uint64_t> seeds{0};
     std::string shard = "0/1";
     AgentParams params;
     EpisodeOptions episode;
@@ -52,12 +53,11 @@ void checkFieldFits(const Options& o) {
                o.params.model, o.data.string(), mismatch);
 }
 
-/// What must not change between a run and its resumption (agents, taus and the model file may
-/// change: finished episodes are kept per (agent, challenge, tau)).
+/// What must not change between a run and its resumption (agents, taus, seeds and the model file
+/// may change: finished episodes are kept per (agent, challenge, tau, seed)).
 nlohmann::json settings(const Options& o, const std::string& challengeText) {
     const AgentParams& p = o.params;
     return {{"challenges_hash", fmt::format("{:016x}", synth::hashString(challengeText))},
-            {"seed", o.episode.seed},
             {"max_steps", o.episode.maxSteps},
             {"tau_stop", o.episode.tauStop},
             {"radii", p.radii},
@@ -117,7 +117,7 @@ void run(const Options& o) {
     config.agents = o.agents;
     config.taus = o.taus;
     config.params = o.params;
-    config.params.seed = o.episode.seed;
+    config.seeds = o.seeds;
     // Episodes in parallel: each agent's own inner parallelism would oversubscribe the cores.
     if (o.threads > 1) config.params.threads = 1;
     config.episode = o.episode;
@@ -142,7 +142,7 @@ void run(const Options& o) {
         fmt::print(stderr, "{}: {}: cut off (an interrupted write); that episode runs again\n",
                    file.string(), previous.lastLineProblem);
     std::set<std::string> done;
-    for (const Episode& e : benchmark.select(previous.episodes)) done.insert(jobKey(e));
+    for (const Episode& e : benchmark.select(previous.episodes)) done.insert(benchmark.jobKeyOf(e));
     const size_t todo = benchmark.jobs().size() - done.size();
     fmt::print(
         "{} episodes ({} agents x {} challenges{}), {} done, {} to run -> {} ({} in "
@@ -193,7 +193,14 @@ void setup(CLI::App& root) {
     cmd->add_flag("--allow-foreign-field", o->allowForeignField,
                   "Run a field trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Run folder (episodes, tables)")->required();
-    cmd->add_option("--seed", o->episode.seed, "Random seed")->capture_default_str();
+    auto* seeds = cmd->add_option("--seeds", o->seeds,
+                                  "Run seeds, comma-separated (e.g. 1,2,3): every episode once per "
+                                  "seed; tables pool them per challenge")
+                      ->delimiter(',')
+                      ->capture_default_str();
+    cmd->add_option("--seed", o->seeds, "One run seed (the same as --seeds N)")
+        ->expected(1)
+        ->excludes(seeds);
     cmd->add_option("--max-steps", o->episode.maxSteps, "Decisions per episode (T)")
         ->capture_default_str();
     cmd->add_option("--tau-stop", o->episode.tauStop, "Similarity of a successful observation")

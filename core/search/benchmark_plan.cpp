@@ -39,25 +39,29 @@ std::pair<int, int> parseShard(const std::string& text) {
 }
 
 std::vector<BenchmarkJob> planJobs(const ChallengeSet& set, const std::vector<std::string>& agents,
-                                   const std::vector<double>& taus, int shardIndex,
+                                   const std::vector<double>& taus,
+                                   const std::vector<uint64_t>& seeds, int shardIndex,
                                    int shardCount) {
     std::vector<BenchmarkJob> jobs;
     const double primary = primaryTau(taus);
     for (size_t c = 0; c < set.challenges.size(); ++c) {
         if (int(c % size_t(shardCount)) != shardIndex) continue;
         for (const std::string& agent : agents) {
-            if (agentUsesTau(agent))
-                for (double tau : taus) jobs.push_back({c, agent, tau});
-            else
-                jobs.push_back({c, agent, primary});
+            for (double tau : agentUsesTau(agent) ? taus : std::vector<double>{primary})
+                for (uint64_t seed : seeds) jobs.push_back({c, agent, tau, seed});
         }
     }
     return jobs;
 }
 
-std::string jobKey(const std::string& agent, const std::string& challenge, double tau) {
-    if (!agentUsesTau(agent)) return agent + "\t" + challenge;
-    return fmt::format("{}\t{}\t{:.6f}", agent, challenge, tau);
+std::string episodeIdentity(const Episode& e) {
+    return jobKey(e.agent, e.challenge, e.tau, e.seed);
+}
+
+std::string jobKey(const std::string& agent, const std::string& challenge, double tau,
+                   uint64_t seed) {
+    if (!agentUsesTau(agent)) return fmt::format("{}\t{}\tseed {}", agent, challenge, seed);
+    return fmt::format("{}\t{}\t{:.6f}\tseed {}", agent, challenge, tau, seed);
 }
 
 }  // namespace proreff

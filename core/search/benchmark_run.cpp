@@ -5,7 +5,9 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
+#include <tuple>
 
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
@@ -63,9 +65,9 @@ Benchmark::Benchmark(BenchmarkConfig config) : config_(std::move(config)) {
             createAgent(a, p);
         }
     }
-    jobs_ = planJobs(c.challenges, c.agents, c.taus, c.shardIndex, c.shardCount);
+    jobs_ = planJobs(c.challenges, c.agents, c.taus, c.seeds, c.shardIndex, c.shardCount);
     for (const BenchmarkJob& j : jobs_)
-        keys_.insert(jobKey(j.agent, c.challenges.challenges[j.challenge].id, j.tau));
+        keys_.insert(jobKey(j.agent, c.challenges.challenges[j.challenge].id, j.tau, j.seed));
 }
 
 Benchmark::~Benchmark() = default;
@@ -74,7 +76,8 @@ void Benchmark::run(const std::set<std::string>& done, EpisodeLog& log,
                     const std::function<void(const Episode&)>& onEpisode) const {
     std::vector<const BenchmarkJob*> todo;
     for (const BenchmarkJob& j : jobs_)
-        if (!done.count(jobKey(j.agent, config_.challenges.challenges[j.challenge].id, j.tau)))
+        if (!done.count(
+                jobKey(j.agent, config_.challenges.challenges[j.challenge].id, j.tau, j.seed)))
             todo.push_back(&j);
     // Jobs come in challenge order, so a building's jobs finish together: then its clouds'
     // pages are dropped, and a long run holds only the buildings in progress in memory.
@@ -86,21 +89,23 @@ void Benchmark::run(const std::set<std::string>& done, EpisodeLog& log,
     std::exception_ptr error;
     std::mutex mutex;
     auto worker = [&] {
-        std::map<std::pair<std::string, double>, std::unique_ptr<Agent>> agents;
+        std::map<std::tuple<std::string, double, uint64_t>, std::unique_ptr<Agent>> agents;
         while (!failed) {
             const size_t k = next++;
             if (k >= todo.size()) return;
             const BenchmarkJob& job = *todo[k];
             try {
-                auto& agent = agents[{job.agent, job.tau}];
+                auto& agent = agents[{job.agent, job.tau, job.seed}];
                 if (!agent) {
                     AgentParams p = config_.params;
                     p.tau = job.tau;
+                    p.seed = job.seed;
                     agent = createAgent(job.agent, p);
                 }
                 const Challenge& challenge = config_.challenges.challenges[job.challenge];
-                Episode e =
-                    runEpisode(*worlds_.at(challenge.scan), challenge, *agent, config_.episode);
+                EpisodeOptions options = config_.episode;
+                options.seed = job.seed;
+                Episode e = runEpisode(*worlds_.at(challenge.scan), challenge, *agent, options);
                 e.tau = job.tau;
                 log.append(e);
                 std::lock_guard lock(mutex);
@@ -126,10 +131,17 @@ std::vector<Episode> Benchmark::select(const std::vector<Episode>& episodes) con
     std::vector<Episode> out;
     std::set<std::string> seen;
     for (const Episode& e : episodes) {
-        const std::string key = jobKey(e);
+        const std::string key = jobKeyOf(e);
         if (keys_.count(key) && seen.insert(key).second) out.push_back(e);
     }
     return out;
+}
+
+std::string Benchmark::jobKeyOf(const Episode& e) const {
+    std::optional<uint64_t> seed = e.runSeed;
+    for (size_t k = 0; !seed && k < config_.seeds.size(); ++k)
+        if (episodeSeed(config_.seeds[k], e.challenge, e.agent) == e.seed) seed = config_.seeds[k];
+    return seed ? jobKey(e.agent, e.challenge, e.tau, *seed) : std::string();
 }
 
 }  // namespace proreff

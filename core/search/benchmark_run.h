@@ -23,7 +23,8 @@ struct BenchmarkConfig {
     std::filesystem::path data;
     ChallengeSet challenges;
     std::vector<std::string> agents;
-    std::vector<double> taus{0.3};  ///< ProReFF's exploit thresholds (AgentParams::tau each)
+    std::vector<double> taus{0.3};   ///< ProReFF's exploit thresholds (AgentParams::tau each)
+    std::vector<uint64_t> seeds{0};  ///< run seeds: every job once per seed (episode.seed unused)
     AgentParams params;
     EpisodeOptions episode;
     int shardIndex = 0, shardCount = 1;
@@ -54,6 +55,11 @@ class Benchmark {
 
     /// The episodes among `episodes` that belong to this shard's jobs (first one per key).
     std::vector<Episode> select(const std::vector<Episode>& episodes) const;
+
+    /// The job key of a finished episode; its run seed, when the file lacks one, is the seed
+    /// of config().seeds whose episodeSeed matches the episode's (else the episode is foreign:
+    /// "").
+    std::string jobKeyOf(const Episode& e) const;
 
   private:
     BenchmarkConfig config_;

@@ -2,7 +2,7 @@
 // An episode: what one agent did on one challenge. Written as one JSON line (DESIGN.md section 4):
 //   {"agent","challenge","scan","start","target","goals":[ids],"path":[ids],"path_length",
 //    "shortest","steps","success","stop_reason","spl","shortest_region","spl_region",
-//    "multi_floor","seed",
+//    "multi_floor","seed","run_seed",
 //    "decisions":[{"step","at","to","passed":[ids],"mode","best_similarity","level",
 //                  "level_costs","running_best","chosen_cell","goal_point",
 //                  "cells":[{"center","points","visited","score"}],"ms"}]}
@@ -12,6 +12,8 @@
 // viewpoint where the episode could have succeeded (success_region.h: a goal, or one whose spin
 // passes the stop test), spl_region = success * shortest_region / max(path_length,
 // shortest_region) <= spl, so a similarity stop far from the goal scores no more than its path.
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,7 +44,10 @@ struct Episode {
     double shortestRegion = 0.0;  ///< NaN when read from a file without it
     double splRegion = 0.0;       ///< NaN when read from a file without it
     bool multiFloor = false;
-    uint64_t seed = 0;
+    uint64_t seed = 0;  ///< the episode's own seed (episodeSeed of the run seed, challenge, agent)
+    /// The run's seed (search --seeds; "run_seed"); absent in older files (then
+    /// Benchmark::select recovers it from `seed`).
+    std::optional<uint64_t> runSeed;
     /// The exploit threshold the agent ran with (ProReFF's Table II ablation; "tau" in the JSON).
     double tau = 0.3;
     std::vector<StepRecord> decisions;

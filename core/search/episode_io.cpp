@@ -160,6 +160,7 @@ std::string formatEpisode(const Episode& e) {
                     {"spl_region", number(e.splRegion)},
                     {"multi_floor", e.multiFloor},
                     {"seed", e.seed},
+                    {"run_seed", e.runSeed ? json(*e.runSeed) : json(nullptr)},
                     {"tau", number(e.tau)},
                     {"decisions", decisions},
                     {"timing", {{"decision_ms", decisionMs}}}};
@@ -205,6 +206,11 @@ Episode parseEpisode(std::string_view line) {
         if (!j["seed"].is_number_unsigned() && !j["seed"].is_number_integer())
             throw std::invalid_argument("\"seed\" is not an integer");
         e.seed = j["seed"].get<uint64_t>();
+    }
+    if (j.contains("run_seed") && !j["run_seed"].is_null()) {
+        if (!j["run_seed"].is_number_unsigned() && !j["run_seed"].is_number_integer())
+            throw std::invalid_argument("\"run_seed\" is not an integer");
+        e.runSeed = j["run_seed"].get<uint64_t>();
     }
     e.tau = j.contains("tau") ? real(j["tau"], "tau", 0.3) : 0.3;
     if (j.contains("decisions")) {

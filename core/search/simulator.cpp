@@ -65,6 +65,7 @@ EpisodeRunner::EpisodeRunner(const SearchWorld& world, const Challenge& challeng
     episode_.shortestRegion = shortestRegion;
     episode_.multiFloor = challenge.multiFloor;
     episode_.seed = episodeSeed(options.seed, challenge.id, episode_.agent);
+    episode_.runSeed = options.seed;
 
     EpisodeContext context;
     context.world = &world;

@@ -1,4 +1,5 @@
 // The benchmark from the command line on the tiny preset: challenges -> search -> report.
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,6 +76,25 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(": 0 of"), std::string::npos) << r.out;
     EXPECT_EQ(slurpFile(out / "table.md"), table);
+
+    // One more seed on a copy of the run: only the new seed's episodes run, the old ones stay.
+    const fs::path seeds = dir.path / "seeds";
+    fs::copy(runs, seeds, fs::copy_options::recursive);
+    const std::string twoSeeds = search.substr(0, search.find(" --seed 3")) + " --seeds 3,4 --out ";
+    r = runCli(twoSeeds + quoted(seeds), dir.path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(fmt::format("{} done, {} to run", 2 * set.challenges.size(),
+                                     2 * set.challenges.size())),
+              std::string::npos)
+        << r.out;
+    const EpisodeFile both = readEpisodeFile(seeds / "episodes.jsonl");
+    ASSERT_EQ(both.episodes.size(), 4 * set.challenges.size());
+    for (const Episode& e : both.episodes) {
+        ASSERT_TRUE(e.runSeed.has_value());
+        EXPECT_TRUE(*e.runSeed == 3 || *e.runSeed == 4);
+    }
+    r = runCli(twoSeeds + quoted(dir.path / "clash") + " --seed 5", dir.path);
+    EXPECT_NE(r.exitCode, 0);
 
     // Bad input: a clear error before any episode.
     r = runCli("search --data " + quoted(data) + " --challenges " + quoted(challenges) +

@@ -2,6 +2,8 @@
 // from shards giving the same tables, challenge making, and bad input found before any episode.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "core/search/success_region.h"
@@ -101,8 +103,9 @@ TEST(BenchmarkPlan, ShardsAreDisjointAndCoverEveryJob) {
     }
     const std::vector<std::string> agents{"bfs", "proreff"};
     const std::vector<double> taus{0.2, 0.3};
-    const auto all = planJobs(set, agents, taus);
-    EXPECT_EQ(all.size(), 7u * 3u);  // bfs once, proreff per tau
+    const std::vector<uint64_t> seeds{1, 2};
+    const auto all = planJobs(set, agents, taus, seeds);
+    EXPECT_EQ(all.size(), 7u * 3u * 2u);  // bfs once, proreff per tau; each per seed
     for (const BenchmarkJob& j : all) {
         if (j.agent == "bfs") {
             EXPECT_EQ(j.tau, 0.3);
@@ -110,9 +113,9 @@ TEST(BenchmarkPlan, ShardsAreDisjointAndCoverEveryJob) {
     }
     std::multiset<std::string> keys;
     for (int s = 0; s < 3; ++s)
-        for (const BenchmarkJob& j : planJobs(set, agents, taus, s, 3)) {
+        for (const BenchmarkJob& j : planJobs(set, agents, taus, seeds, s, 3)) {
             EXPECT_EQ(int(j.challenge % 3), s);
-            keys.insert(jobKey(j.agent, set.challenges[j.challenge].id, j.tau));
+            keys.insert(jobKey(j.agent, set.challenges[j.challenge].id, j.tau, j.seed));
         }
     EXPECT_EQ(keys.size(), all.size());
     EXPECT_EQ(std::set<std::string>(keys.begin(), keys.end()).size(), all.size());
@@ -121,8 +124,9 @@ TEST(BenchmarkPlan, ShardsAreDisjointAndCoverEveryJob) {
         EXPECT_THROW(parseShard(bad), UsageError) << bad;
     EXPECT_EQ(primaryTau({0.2, 0.35}), 0.2);
     EXPECT_EQ(primaryTau({0.2, 0.3}), 0.3);
-    EXPECT_EQ(jobKey("bfs", "c", 0.2), jobKey("bfs", "c", 0.3));
-    EXPECT_NE(jobKey("proreff", "c", 0.2), jobKey("proreff", "c", 0.3));
+    EXPECT_EQ(jobKey("bfs", "c", 0.2, 1), jobKey("bfs", "c", 0.3, 1));
+    EXPECT_NE(jobKey("proreff", "c", 0.2, 1), jobKey("proreff", "c", 0.3, 1));
+    EXPECT_NE(jobKey("bfs", "c", 0.3, 1), jobKey("bfs", "c", 0.3, 2));
 }
 
 TEST(BenchmarkTable, RatesPerFloorTypeMeanRowHumansAndTauTable) {
@@ -274,7 +278,7 @@ TEST_F(BenchmarkTest, ThreadsResumeAndShardsGiveTheSameTables) {
     const EpisodeFile before = resumeEpisodeFile(cut);
     EXPECT_TRUE(before.badLastLine);
     std::set<std::string> done;
-    for (const Episode& e : one.select(before.episodes)) done.insert(jobKey(e));
+    for (const Episode& e : one.select(before.episodes)) done.insert(one.jobKeyOf(e));
     EXPECT_EQ(done.size(), 9u);
     size_t rerun = 0;
     {
@@ -300,6 +304,49 @@ TEST_F(BenchmarkTest, ThreadsResumeAndShardsGiveTheSameTables) {
     }
     EXPECT_EQ(merged.size(), one.jobs().size());
     EXPECT_EQ(formatTablesMarkdown(computeTables(merged)), table);
+}
+
+TEST_F(BenchmarkTest, SeedsRunEveryJobOncePerSeedAndTablesPoolThemPerChallenge) {
+    BenchmarkConfig c = config({"random", "bfs"});
+    c.seeds = {1, 2};
+    const Benchmark two(c);
+    ASSERT_EQ(two.jobs().size(), 6u * 2u * 2u);
+    const fs::path file = dir_.path() / "seeds.jsonl";
+    {
+        EpisodeLog log(file);
+        two.run({}, log);
+    }
+    const std::vector<Episode> episodes = readEpisodeFile(file).episodes;
+    ASSERT_EQ(two.select(episodes).size(), two.jobs().size());
+    std::map<std::string, std::set<std::vector<std::string>>> randomPaths;  // challenge -> paths
+    for (const Episode& e : episodes) {
+        ASSERT_TRUE(e.runSeed.has_value());
+        EXPECT_TRUE(*e.runSeed == 1 || *e.runSeed == 2);
+        if (e.agent == "random") randomPaths[e.challenge].insert(e.path);
+    }
+    size_t differ = 0;  // the random walk depends on the seed
+    for (const auto& [challenge, paths] : randomPaths) differ += paths.size() > 1;
+    EXPECT_GT(differ, 0u);
+    // A file written before run seeds were recorded: the seed is recovered from the episode's
+    // own; an episode of another seed belongs to no job.
+    Episode legacy = episodes.front();
+    legacy.runSeed.reset();
+    EXPECT_EQ(two.jobKeyOf(legacy), two.jobKeyOf(episodes.front()));
+    BenchmarkConfig other = c;
+    other.seeds = {7};
+    EXPECT_EQ(Benchmark(other).jobKeyOf(legacy), "");
+    // Resuming with one more seed runs only the new seed's jobs.
+    BenchmarkConfig three = c;
+    three.seeds = {1, 2, 3};
+    const Benchmark more(three);
+    std::set<std::string> done;
+    for (const Episode& e : more.select(episodes)) done.insert(more.jobKeyOf(e));
+    EXPECT_EQ(done.size(), two.jobs().size());
+    EXPECT_EQ(more.jobs().size() - done.size(), 6u * 2u);
+    // Tables: every episode counts, the intervals resample challenges.
+    const BenchmarkTables t = computeTables(episodes);
+    ASSERT_FALSE(t.table1.empty());
+    EXPECT_EQ(t.table1[0].episodes, 12);
 }
 
 TEST_F(BenchmarkTest, BadInputIsFoundBeforeAnyEpisode) {
