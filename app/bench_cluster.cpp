@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/cluster/angular_wasserstein.h"
 #include "core/io/float16.h"
 #include "core/synthhouse/rng.h"
@@ -169,7 +170,8 @@ void setup(CLI::App& bench) {
     cmd->add_option("--dim", o->dim, "Embedding width (default 768)")->check(CLI::PositiveNumber);
     cmd->add_option("--k", o->k, "Clusters, planted and fitted (default 10)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", o->seed, "Seed of the data and the clustering (default 1)");
+    cmd->add_option("--seed", o->seed, "Seed of the data and the clustering (default 1)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--sample-cap", o->sampleCap, "K-means subsample cap (default 4096)");
     cmd->add_option("--repeats", o->repeats, "Timed repeats; medians are reported (default 5)")
         ->check(CLI::PositiveNumber);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/io/float16.h"
 #include "core/search/map_options.h"
 #include "core/search/proreff_planner.h"
@@ -205,7 +206,8 @@ void setup(CLI::App& bench) {
     cmd->add_option("--dim", o->dim, "Embedding width (default 768)")->check(CLI::PositiveNumber);
     cmd->add_option("--voxel", o->voxel, "Map voxel in metres, 0 keeps every point (default 0.10)")
         ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--seed", o->seed, "Seed of the map, field and clustering (default 1)");
+    cmd->add_option("--seed", o->seed, "Seed of the map, field and clustering (default 1)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--sample-cap", o->agent.clusterSampleCap, "K-means subsample cap per cell");
     cmd->add_option("--tolerance", o->agent.clusterTolerance,
                     "K-means stop: share of points moved");

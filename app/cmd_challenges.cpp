@@ -1,10 +1,13 @@
 // proreff challenges: the benchmark's challenges for the buildings of a split.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/io/output_guard.h"
 #include "core/search/challenge_io.h"
@@ -31,11 +34,12 @@ void run(const Options& o) {
         throw DataError(o.data.string(), "no challenge could be made in split '" + o.split +
                                              "' (no target with a goal viewpoint and a start)");
     writeChallenges(o.out, set);
-    std::set<std::string> scans, targets;
+    std::set<std::string> targets;
+    std::map<std::string, int> perScan;
     int multi = 0;
     double share = 0;
     for (const Challenge& c : set.challenges) {
-        scans.insert(c.scan);
+        ++perScan[c.scan];
         targets.insert(c.target);
         multi += c.multiFloor;
         share += c.successShare;
@@ -43,8 +47,16 @@ void run(const Options& o) {
     fmt::print(
         "{} challenges in {} buildings ({} multi-floor), {} distinct targets, success region "
         "{:.1f}% of a building on average -> {}\n",
-        set.challenges.size(), scans.size(), multi, targets.size(),
+        set.challenges.size(), perScan.size(), multi, targets.size(),
         100.0 * share / double(set.challenges.size()), o.out.string());
+    const long fewer = std::count_if(perScan.begin(), perScan.end(), [&](const auto& p) {
+        return p.second < o.challenge.perBuilding;
+    });
+    if (fewer > 0)
+        fmt::print(stderr,
+                   "warning: {} of {} buildings gave fewer than {} challenges: each (start, "
+                   "target) pair is used once\n",
+                   fewer, perScan.size(), o.challenge.perBuilding);
 }
 
 void setup(CLI::App& root) {
@@ -56,24 +68,29 @@ void setup(CLI::App& root) {
     cmd->add_option("--out", o->out, "Challenge file (JSON)")->required();
     cmd->add_option("--per-building", o->challenge.perBuilding, "Challenges per building")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", o->challenge.seed, "Random seed")->capture_default_str();
+        ->check(integerAtLeast(1));
+    cmd->add_option("--seed", o->challenge.seed, "Random seed")
+        ->capture_default_str()
+        ->check(integerAtLeast(0));
     cmd->add_option("--multi-floor-share", o->challenge.multiFloorShare,
                     "Share of challenges starting on a floor without a goal (buildings of "
                     "several floors)")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(finiteIn(0, 1));
     cmd->add_option("--min-distance", o->challenge.minStartDistance,
                     "Preferred least graph distance from the start to a goal, metres")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteNonNegative());
     cmd->add_option("--goal-distance", o->challenge.goals.maxDistance,
                     "A goal viewpoint sees the target within this distance, metres")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finitePositive());
     cmd->add_option("--tau-stop", o->challenge.tauStop,
                     "Starts fail this stop test (use the value `search` runs with)")
-        ->check(CLI::Range(0.0, 1.0))
+        ->check(finiteIn(0, 1, true, true))
         ->capture_default_str();
-    cmd->add_option("--threads", o->challenge.goals.threads, "Worker threads (0 = all cores)");
+    cmd->add_option("--threads", o->challenge.goals.threads, "Worker threads (0 = all cores)")
+        ->check(integerAtLeast(0));
     cmd->callback([o] { run(*o); });
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/cluster/angular_wasserstein.h"
 #include "core/errors.h"
 #include "core/io/npy.h"
@@ -91,7 +92,8 @@ void setup(CLI::App& root) {
     cmd->add_option("a", o->a, "First embeddings .npy")->required();
     cmd->add_option("b", o->b, "Second embeddings .npy")->required();
     cmd->add_option("--k", o->k, "Clusters per set (default 10)");
-    cmd->add_option("--seed", o->seed, "Seed of k-means++ and the subsample (default 0)");
+    cmd->add_option("--seed", o->seed, "Seed of k-means++ and the subsample (default 0)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--sample-cap", o->sampleCap,
                     "Cluster at most this many points per set, then assign all; 0 = all "
                     "(default 4096)");

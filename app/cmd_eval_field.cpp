@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/eval/field_evaluation.h"
 #include "core/io/atomic_file.h"
@@ -103,7 +104,9 @@ void setup(CLI::App& root) {
     cmd->add_option("--gt-cap", o->gtCap, "GT points per query at most (seeded subsample)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", e.cluster.seed, "Seed of every draw")->capture_default_str();
+    cmd->add_option("--seed", e.cluster.seed, "Seed of every draw")
+        ->capture_default_str()
+        ->check(integerAtLeast(0));
     cmd->add_option("--points", e.pointwise.points,
                     "Points N per viewpoint for the pointwise triplets")
         ->capture_default_str()

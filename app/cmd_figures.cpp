@@ -15,6 +15,7 @@
 #include "app/figures_sensitivity.h"
 #include "app/figures_training.h"
 #include "app/figures_umap.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/features/pca.h"
@@ -318,7 +319,8 @@ void setup(CLI::App& root) {
         ->capture_default_str();
     cmd->add_option("--seed", o->seed,
                     "Seed of the qualitative query choice; the run seed for --challenges")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(0));
     cmd->add_option("--challenges", o->challenges,
                     "A challenge file: draw search_paths_<challenge>.png, the agents' paths, the "
                     "similarity heatmap and the cell scores (instead of the building figures)");

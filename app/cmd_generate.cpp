@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/io/file_bytes.h"
 #include "core/matterport/images.h"
@@ -109,7 +110,8 @@ void setup(CLI::App& root) {
     cmd->add_option("--preset", o->preset, "tiny | default | paper")->capture_default_str();
     cmd->add_option("--out", o->out, "Output data folder")->required();
     cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(0));
     cmd->add_option("--width", o->width, "Rig image width in pixels")
         ->check(CLI::Range(16, 4096))
         ->capture_default_str();

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/features/synth_random.h"
 #include "core/field/field_io.h"
@@ -106,8 +107,19 @@ long peakRssKiB() {
     return usage.ru_maxrss;
 }
 
+/// What the per-option validators cannot see: options that must agree with one another.
+void checkConsistency(const Options& o) {
+    const AgentParams& p = o.params;
+    requireAscending("--radii", p.radii);
+    requireAtLeastOption("--sphere-offsets", p.sphereOffsets, "--clusters", p.clusters,
+                         "each level's predictions are clustered into K");
+    requireAtLeastOption("--cluster-sample-cap", static_cast<long long>(p.clusterSampleCap),
+                         "--clusters", p.clusters, "a cell's subsample is clustered into K");
+}
+
 void run(const Options& o) {
     const auto started = std::chrono::steady_clock::now();
+    checkConsistency(o);
     checkFieldFits(o);
     const auto [shardIndex, shardCount] = parseShard(o.shard);
     const std::string challengeText = readFileBytes(o.challenges);
@@ -197,18 +209,23 @@ void setup(CLI::App& root) {
                                   "Run seeds, comma-separated (e.g. 1,2,3): every episode once per "
                                   "seed; tables pool them per challenge")
                       ->delimiter(',')
-                      ->capture_default_str();
+                      ->capture_default_str()
+                      ->check(integerAtLeast(0));
     cmd->add_option("--seed", o->seeds, "One run seed (the same as --seeds N)")
         ->expected(1)
-        ->excludes(seeds);
+        ->excludes(seeds)
+        ->check(integerAtLeast(0));
     cmd->add_option("--max-steps", o->episode.maxSteps, "Decisions per episode (T)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--tau-stop", o->episode.tauStop, "Similarity of a successful observation")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 1, true, true));
     cmd->add_option("--tau", o->taus,
                     "ProReFF's exploit threshold; several (0.2,0.25,0.3,0.35) give Table II")
         ->delimiter(',')
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 1, true, true));
     cmd->add_option("--shard", o->shard, "Run the I-th of N disjoint parts (0-based)")
         ->capture_default_str();
     cmd->add_option("--threads", o->threads, "Episodes in parallel")
@@ -216,44 +233,58 @@ void setup(CLI::App& root) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--radii", o->params.radii, "Context levels: field query sphere radii, m")
         ->delimiter(',')
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finitePositive());
     cmd->add_option("--sphere-offsets", o->params.sphereOffsets, "Offsets sampled per sphere")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--clusters", o->params.clusters, "K for predictions and cells")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--epsilon", o->params.epsilon, "Running-best tolerance across levels")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteNonNegative());
     cmd->add_option("--cell-size", o->params.cellSize, "Semantic map cell side, m")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finitePositive());
     cmd->add_option("--visit-radius", o->params.visitRadius,
                     "Points this close to a visited viewpoint are visited, m")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteNonNegative());
     cmd->add_option("--cell-visited-share", o->params.cellVisitedShare,
                     "A cell is visited at this share of visited points")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 1, true, false));
     cmd->add_option("--voxel", o->params.voxel, "Semantic map voxel merge size, m (0 = keep all)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteNonNegative());
     cmd->add_option("--cow-threshold", o->params.cowThreshold,
                     "CLIP on Wheels: go to a frontier point above this similarity")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(-1, 1));
     cmd->add_option("--cluster-sample-cap", o->params.clusterSampleCap,
                     "K-means subsample cap per cell / prediction set")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--cluster-iterations", o->params.clusterIterations,
                     "K-means iteration cap per cell / prediction set")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--cluster-tolerance", o->params.clusterTolerance,
                     "K-means stops when at most this share of points move")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 1));
     cmd->add_option("--warm-start", o->params.warmStart,
                     "Recluster a changed cell from its last centroids (true/false)")
         ->capture_default_str();
     cmd->add_option("--camera-height", o->params.cameraHeight,
                     "Camera above its floor, m (floor z = median camera z - it)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteNonNegative());
     cmd->add_option("--floor-slack", o->params.floorSlack,
                     "Points this far below a floor's ground are on it, m")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteNonNegative());
     cmd->add_flag("--no-cells", o->noCells, "Leave the cell scores out of the episode log");
     cmd->callback([o] { run(*o); });
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/field/field_io.h"
@@ -222,7 +223,8 @@ void setup(CLI::App& root) {
     cmd->add_flag("--no-rotate", o->noRotate, "No random rotation per viewpoint")->excludes(rot);
     cmd->add_option("--jitter", o->jitter, "Sigma of the perturbation of v, metres (default 0.02)")
         ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--seed", o->seed, "Seed (sampling, shuffling, initialisation; default 0)");
+    cmd->add_option("--seed", o->seed, "Seed (sampling, shuffling, initialisation; default 0)")
+        ->check(integerAtLeast(0));
     cmd->add_flag("--resume", o->resume, "Continue from the checkpoint at --out");
     cmd->add_option("--threads", o->threads, "Threads (default 2; 0: OpenMP default)");
     cmd->add_option("--max-viewpoints", o->maxViewpoints,

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_script.h"
 #include "core/errors.h"
@@ -83,7 +84,8 @@ void setup(CLI::App& root) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     cmd->add_option("--seed", o.seed, "Assignment seed of a new session (--human)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(0));
     std::string actions;
     for (const auto& u : studioActions().usages()) actions += "\n  " + u;
     cmd->footer("Script actions:" + actions);

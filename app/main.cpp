@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
     try {
         root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return root.exit(e);
+        // --help exits 0; every usage error exits 1, as the README says (not CLI11's 105-114).
+        return root.exit(e) == 0 ? 0 : 1;
     } catch (const std::exception& e) {
         fmt::print(stderr, "proreff: error: {}\n", e.what());
         return 1;

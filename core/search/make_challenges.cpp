@@ -95,13 +95,18 @@ std::vector<Challenge> buildingChallenges(const SearchWorld& world,
     const int multiQuota = severalFloors ? int(std::lround(o.multiFloorShare * o.perBuilding)) : 0;
     int multiCount = 0;
     std::set<int> usedStarts;
+    std::set<std::pair<int, std::string>> usedPairs;  // never the same (start, target) twice
     std::vector<Challenge> out;
-    for (int k = 0; k < o.perBuilding; ++k) {
-        const TargetInfo& t = *order[size_t(k) % order.size()];
+    // Targets in turn; one whose starts are all used is passed over, and the building ends with
+    // fewer challenges once every target's are.
+    for (size_t k = 0, exhausted = 0; int(out.size()) < o.perBuilding && exhausted < order.size();
+         ++k) {
+        const TargetInfo& t = *order[k % order.size()];
         const bool wantMulti = multiCount < multiQuota && t.allowsMulti;
         // Preference tiers: wanted floor type, far enough, unused; relaxed one by one.
         std::vector<std::vector<int>> tiers(8);
         for (int n : t.starts) {
+            if (usedPairs.count({n, t.name})) continue;
             const bool goalFloor = t.goalFloors.count(world.floors()[size_t(n)]) > 0;
             const bool floorOk = wantMulti ? !goalFloor : goalFloor;
             const bool far = t.toGoal[size_t(n)] >= o.minStartDistance;
@@ -110,9 +115,15 @@ std::vector<Challenge> buildingChallenges(const SearchWorld& world,
             tiers[size_t(tier)].push_back(n);
         }
         const int start = drawFirst(rng, tiers);
+        if (start < 0) {
+            ++exhausted;
+            continue;
+        }
+        exhausted = 0;
         usedStarts.insert(start);
+        usedPairs.insert({start, t.name});
         Challenge c;
-        c.id = world.scan() + "-" + std::to_string(k);
+        c.id = world.scan() + "-" + std::to_string(out.size());
         c.scan = world.scan();
         c.start = world.graph().id(start);
         c.target = t.name;

@@ -6,7 +6,8 @@
 //    a goal is reachable (search_world.h goalNodes());
 //  - targets: drawn without replacement, each with weight 1 / (buildings of the split that hold
 //    the category), so targets are distinct within a building and rare ones are preferred; with
-//    fewer candidates than perBuilding the drawn list repeats (with other starts);
+//    fewer candidates than perBuilding the drawn list repeats (with other starts), but never a
+//    (start, target) pair twice: a building whose pairs run out gives fewer challenges;
 //  - starts: uniformly drawn viewpoints outside the success region (success_region.h: not a goal,
 //    and no spin that passes the stop test for the target), with a finite path to a goal, at least
 //    minStartDistance (graph metres) from the nearest goal when any is, not reused in the

@@ -243,6 +243,16 @@ TEST_F(BenchmarkTest, ChallengesAreValidDiverseAndSeeded) {
     o.seed = 5;
     EXPECT_NE(formatChallenges(makeChallenges(root_, "test", o)), formatChallenges(set));
     EXPECT_THROW(makeChallenges(root_, "nope", o), UsageError);
+    // More than the buildings can give: every (start, target) pair at most once, unique ids.
+    o.perBuilding = 100000;
+    const ChallengeSet many = makeChallenges(root_, "test", o);
+    std::set<std::string> pairs, ids;
+    for (const Challenge& c : many.challenges) {
+        EXPECT_TRUE(pairs.insert(c.scan + "/" + c.start + "/" + c.target).second) << c.id;
+        EXPECT_TRUE(ids.insert(c.id).second) << c.id;
+    }
+    EXPECT_GT(many.challenges.size(), set.challenges.size());
+    EXPECT_LT(many.challenges.size(), 2u * 100000u);
 }
 
 TEST_F(BenchmarkTest, ThreadsResumeAndShardsGiveTheSameTables) {

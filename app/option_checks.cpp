@@ -1,0 +1,90 @@
+#include "app/option_checks.h"
+
+#include <fmt/core.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/errors.h"
+
+namespace proreff::app {
+namespace {
+
+/// The whole of `text` as a finite double, else false.
+bool finiteNumber(const std::string& text, double& value) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    value = std::strtod(text.c_str(), &end);
+    return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+std::string bound(double v) {
+    return fmt::format("{:g}", v);
+}
+
+}  // namespace
+
+CLI::Validator finiteIn(double lo, double hi, bool openLo, bool openHi) {
+    const std::string range =
+        fmt::format("{}{}, {}{}", openLo ? "(" : "[", bound(lo), bound(hi), openHi ? ")" : "]");
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            double v = 0;
+            const bool inside =
+                finiteNumber(text, v) && (openLo ? v > lo : v >= lo) && (openHi ? v < hi : v <= hi);
+            return inside ? std::string() : "'" + text + "' is not a number in " + range;
+        },
+        "in " + range);
+}
+
+CLI::Validator finitePositive() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            double v = 0;
+            return finiteNumber(text, v) && v > 0 ? std::string()
+                                                  : "'" + text + "' is not a finite number > 0";
+        },
+        "> 0");
+}
+
+CLI::Validator finiteNonNegative() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            double v = 0;
+            return finiteNumber(text, v) && v >= 0 ? std::string()
+                                                   : "'" + text + "' is not a finite number >= 0";
+        },
+        ">= 0");
+}
+
+CLI::Validator integerAtLeast(long long least) {
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            char* end = nullptr;
+            errno = 0;
+            const long long v = text.empty() ? 0 : std::strtoll(text.c_str(), &end, 10);
+            const bool whole = !text.empty() && errno == 0 && end == text.c_str() + text.size();
+            return whole && v >= least ? std::string()
+                                       : fmt::format("'{}' is not an integer >= {}", text, least);
+        },
+        fmt::format("integer >= {}", least));
+}
+
+void requireAscending(const std::string& option, const std::vector<double>& values) {
+    if (values.empty()) throw UsageError(option + ": needs at least one value");
+    for (size_t i = 1; i < values.size(); ++i)
+        if (!(values[i] > values[i - 1]))
+            throw UsageError(fmt::format("{}: values must be strictly ascending ({:g} after {:g})",
+                                         option, values[i], values[i - 1]));
+}
+
+void requireAtLeastOption(const std::string& option, long long value, const std::string& other,
+                          long long least, const std::string& why) {
+    if (value < least)
+        throw UsageError(
+            fmt::format("{} ({}) must be at least {} ({}): {}", option, value, other, least, why));
+}
+
+}  // namespace proreff::app

@@ -1,0 +1,65 @@
+// Every verb's options are validated while parsing, before anything is written: a bad value
+// exits 1 (not CLI11's 105-114) with a message naming the option.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "run_cli.h"
+
+using namespace proreff::test;
+namespace fs = std::filesystem;
+
+TEST(OptionChecks, BadValuesExitOneNamingTheOptionAndWriteNothing) {
+    const TempDir dir("options");
+    const fs::path out = dir.path / "out";
+    // Inputs need not exist: the options are refused before any file is read.
+    const std::string search = "search --data " + quoted(dir.path / "data") + " --challenges " +
+                               quoted(dir.path / "c.json") + " --agents bfs --out " + quoted(out);
+    const std::string challenges =
+        "challenges --data " + quoted(dir.path / "data") + " --out " + quoted(out / "c.json");
+    const std::string train = "train --data " + quoted(dir.path / "data") + " --out " +
+                              quoted(out / "m.safetensors");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {search + " --tau nan", "--tau"},
+        {search + " --tau 2", "--tau"},
+        {search + " --tau -1", "--tau"},
+        {search + " --tau inf", "--tau"},
+        {search + " --tau-stop 2", "--tau-stop"},
+        {search + " --max-steps -1", "--max-steps"},
+        {search + " --max-steps 0", "--max-steps"},
+        {search + " --radii -1", "--radii"},
+        {search + " --radii 0", "--radii"},
+        {search + " --radii 1,0.1", "--radii"},
+        {search + " --cluster-sample-cap 0", "--cluster-sample-cap"},
+        {search + " --cluster-sample-cap 5", "--cluster-sample-cap"},
+        {search + " --sphere-offsets 3", "--sphere-offsets"},
+        {search + " --cell-visited-share 0", "--cell-visited-share"},
+        {search + " --seed -1", "--seed"},
+        {search + " --seeds 1,-2", "--seeds"},
+        {search + " --seed 1 --seeds 2", "--seed"},
+        {search + " --threads 0", "--threads"},
+        {challenges + " --goal-distance 0", "--goal-distance"},
+        {challenges + " --per-building 0", "--per-building"},
+        {challenges + " --multi-floor-share nan", "--multi-floor-share"},
+        {challenges + " --seed -1", "--seed"},
+        {challenges + " --tau-stop 1", "--tau-stop"},
+        {train + " --seed -1", "--seed"},
+        {"generate --preset tiny --out " + quoted(out) + " --seed -1", "--seed"},
+        {"eval-field --data " + quoted(dir.path) + " --model " + quoted(dir.path / "m") +
+             " --seed -1",
+         "--seed"},
+        {search + " --bogus", "--bogus"},
+    };
+    for (const auto& [args, option] : cases) {
+        const CliResult r = runCli(args, dir.path);
+        EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
+        EXPECT_NE(r.err.find(option), std::string::npos) << args << "\n" << r.err;
+        EXPECT_FALSE(fs::exists(out)) << args;
+    }
+    const CliResult help = runCli("search --help", dir.path);
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_NE(help.out.find("--seeds"), std::string::npos);
+}
