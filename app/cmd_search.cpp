@@ -13,6 +13,7 @@
 #include "core/features/synth_random.h"
 #include "core/field/field_io.h"
 #include "core/io/file_bytes.h"
+#include "core/io/file_lock.h"
 #include "core/search/benchmark_run.h"
 #include "core/search/benchmark_table.h"
 #include "core/search/challenge_io.h"
@@ -54,11 +55,19 @@ void checkFieldFits(const Options& o) {
                o.params.model, o.data.string(), mismatch);
 }
 
-/// What must not change between a run and its resumption (agents, taus, seeds and the model file
-/// may change: finished episodes are kept per (agent, challenge, tau, seed)).
+/// The field's identity in run.json: a hash of the file's bytes ("" without --model).
+std::string fieldFingerprint(const Options& o) {
+    if (o.params.model.empty()) return "";
+    return fmt::format("{:016x}", synth::hashString(readFileBytes(o.params.model)));
+}
+
+/// What must not change between a run and its resumption (agents, taus and seeds may: finished
+/// episodes are kept per (agent, challenge, tau, seed)). The field may be given to a folder that
+/// ran without one, never changed.
 nlohmann::json settings(const Options& o, const std::string& challengeText) {
     const AgentParams& p = o.params;
     return {{"challenges_hash", fmt::format("{:016x}", synth::hashString(challengeText))},
+            {"model_hash", fieldFingerprint(o)},
             {"max_steps", o.episode.maxSteps},
             {"tau_stop", o.episode.tauStop},
             {"radii", p.radii},
@@ -89,13 +98,20 @@ void checkRunSettings(const fs::path& out, const nlohmann::json& current,
         } catch (const nlohmann::json::exception& e) {
             throw DataError(file.string(), std::string("not valid JSON: ") + e.what());
         }
+        bool grown = false;
         for (const auto& [key, value] : current.items()) {
             if (!stored.contains(key) && defaults.value(key, nlohmann::json()) == value) continue;
+            if (key == "model_hash" && stored.value(key, std::string()).empty()) {
+                grown = grown || !value.get<std::string>().empty();
+                stored[key] = value;
+                continue;
+            }
             if (stored.value(key, nlohmann::json()) != value)
                 throw UsageError(out.string() + " holds a run with another " + key + " (" +
                                  stored.value(key, nlohmann::json()).dump() + ", now " +
                                  value.dump() + "): use another --out or the same settings");
         }
+        if (grown) writeFileAtomic(file, stored.dump(1) + "\n");
         return;
     }
     writeFileAtomic(file, current.dump(1) + "\n");
@@ -140,6 +156,7 @@ void run(const Options& o) {
     const Benchmark benchmark(std::move(config));
 
     fs::create_directories(o.out);
+    const FileLock lock(o.out / ".lock", o.out.string(), "another proreff search");
     // The world's encoder knobs: a run folder is one world (and the sensitivity figure reads them).
     nlohmann::json current = settings(o, challengeText),
                    defaults = settings(Options{}, challengeText);

@@ -1,13 +1,7 @@
 #include "core/search/human_session.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <fmt/core.h>
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <ctime>
 #include <nlohmann/json.hpp>
 
@@ -177,38 +171,19 @@ HumanSessionFile readHumanSession(const fs::path& file) {
 
 HumanSession::HumanSession(const fs::path& file) : path_(file) {
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
-    const fs::path lock = file.string() + ".lock";
-    lockFd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (lockFd_ < 0)
-        throw DataError(file.string(),
-                        "cannot open the lock " + lock.string() + ": " + strerror(errno));
-    if (::flock(lockFd_, LOCK_EX | LOCK_NB) != 0) {
-        const int err = errno;
-        ::close(lockFd_);
-        lockFd_ = -1;
-        throw DataError(file.string(), err == EWOULDBLOCK
-                                           ? "in use by another studio (its lock " + lock.string() +
-                                                 " is held); close that one first"
-                                           : "cannot lock " + lock.string() + ": " + strerror(err));
+    lock_.emplace(file.string() + ".lock", file.string(), "another studio");
+    HumanSessionFile f = readHumanSession(file);
+    if (f.badLastLine) {
+        cutBadLastLine(file, f.goodBytes);
+        repaired_ = f.lastLineProblem;
     }
-    try {
-        HumanSessionFile f = readHumanSession(file);
-        if (f.badLastLine) {
-            cutBadLastLine(file, f.goodBytes);
-            repaired_ = f.lastLineProblem;
-        }
-        actions_ = std::move(f.actions);
-        progress_ = replayHumanSession(actions_);
-        writer_.emplace(file);
-    } catch (...) {
-        ::close(lockFd_);
-        throw;
-    }
+    actions_ = std::move(f.actions);
+    progress_ = replayHumanSession(actions_);
+    writer_.emplace(file);
 }
 
 HumanSession::~HumanSession() {
     writer_.reset();
-    if (lockFd_ >= 0) ::close(lockFd_);
 }
 
 void HumanSession::append(HumanAction action) {

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/file_lock.h"
 #include "core/io/json_lines.h"
 
 namespace proreff {
@@ -104,8 +105,8 @@ class HumanSession {
     void append(HumanAction action);
 
     std::filesystem::path path_;
+    std::optional<FileLock> lock_;             ///< held while the session is open
     std::optional<DurableLineWriter> writer_;  ///< opened after the file was read
-    int lockFd_ = -1;
     std::vector<HumanAction> actions_;
     HumanProgress progress_;
     std::string repaired_;

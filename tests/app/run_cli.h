@@ -77,10 +77,10 @@ inline void makeTinyChallenges(const std::filesystem::path& data, const std::fil
 }
 
 /// A random-weight synth-dino field (E = 768, seed 3) written to `file`.
-inline void writeRandomField(const std::filesystem::path& file) {
+inline void writeRandomField(const std::filesystem::path& file, uint32_t seed = 3) {
     FieldFileInfo info;
     info.encoder = "synth-dino";
-    saveField(file, FieldModel(768, 3), nullptr, info);
+    saveField(file, FieldModel(768, seed), nullptr, info);
 }
 
 }  // namespace proreff::test

@@ -8,6 +8,7 @@
 
 #include <fstream>
 
+#include "core/io/file_lock.h"
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
 #include "run_cli.h"
@@ -123,6 +124,25 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     EXPECT_NE(r.err.find("WARNING"), std::string::npos) << r.err;
     EXPECT_EQ(readEpisodeFile(dir.path / "foreign" / "episodes.jsonl").episodes.size(),
               set.challenges.size());
+    // The folder ran with one field: another one is refused (the tables would mix two fields).
+    const fs::path other = dir.path / "other.safetensors";
+    writeRandomField(other, 4);
+    r = runCli(withField.substr(0, withField.find(quoted(field))) + quoted(other) +
+                   withField.substr(withField.find(quoted(field)) + quoted(field).size()) +
+                   quoted(dir.path / "foreign") + " --allow-foreign-field",
+               dir.path);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("model_hash"), std::string::npos) << r.err;
+    // A folder another search is writing is refused, not written twice.
+    {
+        const proreff::FileLock held(dir.path / "foreign" / ".lock", "test", "the test");
+        r = runCli(withField + quoted(dir.path / "foreign") + " --allow-foreign-field", dir.path);
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find("in use by another proreff search"), std::string::npos) << r.err;
+    }
+    r = runCli(withField + quoted(dir.path / "foreign") + " --allow-foreign-field", dir.path);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(" 0 to run"), std::string::npos) << r.out;
     // run.json records the world's encoder knobs (the sensitivity figure reads them).
     EXPECT_NE(slurpFile(runs / "run.json").find("\"distractor_rate\""), std::string::npos);
 }
