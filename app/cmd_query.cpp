@@ -25,6 +25,8 @@ std::string shapeText(const std::vector<size_t>& shape) {
     return s + "]";
 }
 
+constexpr double kMaxOffset = 1000;  ///< metres
+
 std::vector<float> finiteFloats(const NpyArray& a) {
     std::vector<float> v = a.toFloats();
     for (float x : v)
@@ -57,6 +59,10 @@ void run(const QueryOptions& o) {
                                     shapeText(qs), o.model.string(), dim, dim, dim));
     }
     const std::vector<float> qv = finiteFloats(q);
+    double norm = 0;
+    for (float x : qv) norm += double(x) * x;
+    if (!(std::sqrt(norm) > 1e-6))
+        throw DataError(o.query.string(), "the query is all zeros (an embedding is a unit vector)");
     const NpyArray v = readNpy(o.offsets, false);
     if (v.shape().size() != 2 || v.shape()[1] != 3) {
         throw DataError(o.offsets.string(),
@@ -65,6 +71,12 @@ void run(const QueryOptions& o) {
     const std::vector<float> vv = finiteFloats(v);
     const long n = long(v.shape()[0]);
     const Eigen::Matrix3Xf offsets = Eigen::Map<const Eigen::Matrix3Xf>(vv.data(), 3, n);
+    for (long k = 0; k < n; ++k)
+        if (offsets.col(k).norm() > kMaxOffset)
+            throw DataError(o.offsets.string(),
+                            fmt::format("offset {} is {:g} m long; offsets must be within {:g} m "
+                                        "(a field is trained on offsets inside a building)",
+                                        k, offsets.col(k).norm(), kMaxOffset));
     Eigen::MatrixXf mu;
     Eigen::VectorXf var;
     if (n > 0) {
@@ -73,9 +85,19 @@ void run(const QueryOptions& o) {
         mu.resize(dim, 0);
         var.resize(0);
     }
-    writeNpy(o.out, {size_t(n), size_t(dim)}, std::span<const float>(mu.data(), size_t(mu.size())));
+    if (!mu.allFinite() || !var.allFinite())
+        throw DataError(o.model.string(), "the field's prediction is not finite for this query");
+    // The variance first: if the mean then fails, the variance goes too (both or neither).
     const fs::path varPath = variancepath(o.out);
     writeNpy(varPath, {size_t(n)}, std::span<const float>(var.data(), size_t(var.size())));
+    try {
+        writeNpy(o.out, {size_t(n), size_t(dim)},
+                 std::span<const float>(mu.data(), size_t(mu.size())));
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(varPath, ec);
+        throw;
+    }
     fmt::print("{} offsets: mu [{}, {}] -> {}, sigma^2 [{}] -> {}\n", n, n, dim, o.out.string(), n,
                varPath.string());
 }

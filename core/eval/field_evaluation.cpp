@@ -175,6 +175,11 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
             clusterEval(scenes, predictor, trainMean, distanceConfigs, o.cluster, [&] {
                 if (bar) bar->advance();
             });
+        if (ce.drawn > 0 && ce.queries.empty())
+            throw UsageError(fmt::format(
+                "none of the {} drawn queries has K = {} ground-truth points within {:g} m "
+                "(--k is too large for these scenes)",
+                ce.drawn, o.cluster.k, o.cluster.radius));
         report.queriesDrawn = ce.drawn;
         report.queriesSkippedFewGt = ce.skippedFewGt;
         report.scenes = ce.scenes;

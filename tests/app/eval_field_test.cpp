@@ -154,6 +154,15 @@ TEST_F(EvalFieldCli, BadInputIsNamed) {
                   " --encoder synth-clip --out " + quoted(dir_->path / "x.json"));
     EXPECT_NE(clouds.exitCode, 0);
     EXPECT_NE(clouds.err.find("synth-clip"), std::string::npos) << clouds.err;
+    // A K no scene can give: an error, not a report of zeros.
+    const CliResult bigK = runCli("eval-field --data " + quoted(data_) + " --model " +
+                                      quoted(model("aligned.safetensors")) +
+                                      " --queries 4 --points 12 --viewpoints 3 --k 100000 --out " +
+                                      quoted(dir_->path / "k.json"),
+                                  dir_->path);
+    EXPECT_EQ(bigK.exitCode, 1);
+    EXPECT_NE(bigK.err.find("--k is too large"), std::string::npos) << bigK.err;
+    EXPECT_FALSE(fs::exists(dir_->path / "k.json"));
     const CliResult report = runCli("figures --eval " + quoted(dir_->path / "nothing.json") +
                                         " --out " + quoted(dir_->path / "f"),
                                     dir_->path);

@@ -3,6 +3,8 @@
 // bad files are named.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -343,6 +345,21 @@ TEST_F(TrainCli, QueryWritesMuAndVariance) {
     EXPECT_EQ(wrongE.exitCode, 1);
     EXPECT_NE(wrongE.err.find("q512.npy"), std::string::npos) << wrongE.err;
     EXPECT_NE(wrongE.err.find("768"), std::string::npos) << wrongE.err;
+    // An all-zero query and an offset no building has are refused, and nothing is written.
+    writeNpy(dir_->path / "zero.npy", {768}, std::vector<float>(768, 0.f));
+    writeNpy(dir_->path / "far.npy", {2, 3}, std::vector<float>{0, 0, 0, 1e30f, 0, 0});
+    const fs::path none = dir_->path / "none.npy";
+    for (const auto& [query, offsets, needle] : {std::tuple{"zero.npy", "v.npy", "all zeros"},
+                                                 std::tuple{"q.npy", "far.npy", "offset 1"}}) {
+        const CliResult bad =
+            runCli("query --model " + quoted(model) + " --query " + quoted(dir_->path / query) +
+                       " --offsets " + quoted(dir_->path / offsets) + " --out " + quoted(none),
+                   dir_->path);
+        EXPECT_EQ(bad.exitCode, 1) << query;
+        EXPECT_NE(bad.err.find(needle), std::string::npos) << bad.err;
+        EXPECT_FALSE(fs::exists(none));
+        EXPECT_FALSE(fs::exists(dir_->path / "none.var.npy"));
+    }
 }
 
 TEST_F(TrainCli, BadModelFilesAreNamed) {
