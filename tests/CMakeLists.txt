@@ -32,6 +32,29 @@ if(TARGET proreff_torch)
   proreff_test_binary(proreff_torch_tests torch WHOLE proreff_torch)
 endif()
 
+# The fuzz targets in every build, each driven for a few seconds of random mutations of its seed
+# corpus by tests/fuzz/smoke_driver.cpp (PROREFF_FUZZ_SECONDS, default 20): a regression that
+# crashes a parser fails CTest. PROREFF_FUZZ below builds them for libFuzzer instead.
+set(PROREFF_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz smoke test runs")
+set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+foreach(spec "npy_fuzz|corpus/npy|-" "safetensors_fuzz|corpus/safetensors|-"
+             "house_fuzz|corpus/house|house.dict" "conf_fuzz|corpus/conf|conf.dict"
+             "connectivity_fuzz|connectivity_corpus|connectivity.dict"
+             "search_files_fuzz|corpus/search_files|search_files.dict")
+  string(REPLACE "|" ";" parts "${spec}")
+  list(GET parts 0 n)
+  list(GET parts 1 corpus)
+  list(GET parts 2 dict)
+  string(REPLACE "_fuzz" "_smoke" smoke ${n})
+  add_executable(${smoke} ${fuzz_dir}/${n}.cpp ${fuzz_dir}/smoke_driver.cpp)
+  target_link_libraries(${smoke} PRIVATE proreff_core)
+  if(NOT dict STREQUAL "-")
+    set(dict ${fuzz_dir}/${dict})
+  endif()
+  add_test(NAME fuzz_smoke_${n} COMMAND ${smoke} ${fuzz_dir}/${corpus} ${dict}
+           ${PROREFF_FUZZ_SECONDS} 1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
 if(PROREFF_FUZZ)
   file(GLOB fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
   foreach(f ${fuzzers})

@@ -72,7 +72,7 @@ ChallengeSet parseChallenges(std::string_view text, const std::string& name) {
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
         throw DataError(name, std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object() || !j.contains("format") || j["format"] != "proreff-challenges")

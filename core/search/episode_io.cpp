@@ -171,7 +171,7 @@ Episode parseEpisode(std::string_view line) {
     json j;
     try {
         j = json::parse(line);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
         throw std::invalid_argument(std::string("not valid JSON (") + e.what() + ")");
     }
     if (!j.is_object()) throw std::invalid_argument("not a JSON object");

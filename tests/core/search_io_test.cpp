@@ -113,6 +113,10 @@ TEST_F(SearchIoTest, EpisodeLinesRoundTrip) {
     EXPECT_TRUE(std::isnan(m.splRegion));  // absent: not a zero
     EXPECT_THROW(parseEpisode(R"({"agent":"x"})"), std::invalid_argument);
     EXPECT_THROW(parseEpisode("[1,2]"), std::invalid_argument);
+    // A number JSON cannot hold (found by the fuzz smoke test): a named error, not a crash.
+    EXPECT_THROW(parseEpisode(R"({"agent":"x","spl":1e999999})"), std::invalid_argument);
+    EXPECT_THROW(parseChallenges(R"({"format":"proreff-challenges","seed":1e999999})", "c.json"),
+                 DataError);
 }
 
 TEST_F(SearchIoTest, APartialLastLineIsReportedAndCutOnResume) {
