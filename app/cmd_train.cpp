@@ -43,6 +43,7 @@ struct TrainOptions {
     long valEvery = 0;
     long logEvery = 20;
     int valViewpoints = 0;
+    int valPoints = 200;
 };
 
 /// The run as configured: from the flags, or from the checkpoint when resuming.
@@ -171,6 +172,7 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     ro.valEvery = o.valEvery;
     ro.logEvery = o.logEvery;
     ro.valViewpoints = o.valViewpoints;
+    ro.valPoints = o.valPoints;
     TrainingRun trainingRun(trainClouds, openClouds(o.data, splitScans(folder, "val"), cfg.encoder),
                             info, cfg.align, o.out, ro);
     if (checkpoint) {
@@ -250,6 +252,10 @@ void setup(CLI::App& root) {
     cmd->add_option("--val-viewpoints", o->valViewpoints,
                     "Validate on a seeded subset of this many val viewpoints (0: all)")
         ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--val-points", o->valPoints,
+                    "Points N of a val viewpoint, whatever --points is, so runs of any N compare "
+                    "(default 200, the paper's N)")
+        ->check(integerAtLeast(2));
     cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 

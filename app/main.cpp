@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
     for (const auto& [name, setup] : verbs) setup(root);
     try {
         root.parse(argc, argv);
+    } catch (const CLI::RuntimeError& e) {
+        return e.get_exit_code();  // a verb's own status (field-info: 3 when a field misfits)
     } catch (const CLI::ParseError& e) {
         // --help exits 0; every usage error exits 1, as the README says (not CLI11's 105-114).
         return root.exit(e) == 0 ? 0 : 1;

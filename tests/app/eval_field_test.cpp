@@ -24,11 +24,12 @@ class EvalFieldCli : public ::testing::Test {
         for (const char* extra : {"", "--no-align"}) {
             const fs::path out = dir_->path / (std::string(extra).empty() ? "aligned.safetensors"
                                                                           : "base.safetensors");
-            const CliResult t = runCli("train --data " + quoted(data_) + " --out " + quoted(out) +
-                                           " --epochs 1 --points 16 --max-viewpoints 3 "
-                                           "--threads 2 --lr 1e-3 " +
-                                           extra,
-                                       dir_->path);
+            const CliResult t =
+                runCli("train --data " + quoted(data_) + " --val-points 24 --out " + quoted(out) +
+                           " --epochs 1 --points 16 --max-viewpoints 3 "
+                           "--threads 2 --lr 1e-3 " +
+                           extra,
+                       dir_->path);
             ASSERT_EQ(t.exitCode, 0) << t.err;
         }
     }

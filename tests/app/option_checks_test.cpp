@@ -20,8 +20,8 @@ TEST(OptionChecks, BadValuesExitOneNamingTheOptionAndWriteNothing) {
                                quoted(dir.path / "c.json") + " --agents bfs --out " + quoted(out);
     const std::string challenges =
         "challenges --data " + quoted(dir.path / "data") + " --out " + quoted(out / "c.json");
-    const std::string train = "train --data " + quoted(dir.path / "data") + " --out " +
-                              quoted(out / "m.safetensors");
+    const std::string train =
+        "train --data " + quoted(dir.path / "data") + " --out " + quoted(out / "m.safetensors");
     const std::vector<std::pair<std::string, std::string>> cases = {
         {search + " --tau nan", "--tau"},
         {search + " --tau 2", "--tau"},

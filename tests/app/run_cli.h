@@ -2,6 +2,11 @@
 // Helpers for tests that run the `proreff` binary: a fresh temporary folder and a command runner.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
 
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +57,40 @@ inline CliResult runCli(const std::string& args, const std::filesystem::path& sc
                                 quoted(err) + " < /dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurpFile(out), slurpFile(err)};
+}
+
+/// Starts `proreff ARGS` (output to files of `scratch`) and returns its pid, for kill tests.
+inline pid_t spawnCli(const std::string& args, const std::filesystem::path& scratch) {
+    const std::string command = "exec " + quoted(PROREFF_BINARY) + " " + args + " > " +
+                                quoted(scratch / "spawn_stdout.txt") + " 2> " +
+                                quoted(scratch / "spawn_stderr.txt") + " < /dev/null";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
+/// SIGKILLs `pid` after `ms` milliseconds unless it ended first; true when it was killed
+/// (false: it exited by itself, with `*exitCode`).
+inline bool killAfter(pid_t pid, int ms, int* exitCode = nullptr) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+    int status = 0;
+    while (std::chrono::steady_clock::now() < until) {
+        if (waitpid(pid, &status, WNOHANG) == pid) {
+            if (exitCode) *exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            return false;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) {  // it ended between the last poll and the signal
+        if (exitCode) *exitCode = WEXITSTATUS(status);
+        return false;
+    }
+    return true;
 }
 
 /// The tiny SynthHouse world the CLI tests share (seed 5, 160 x 128 images, feature clouds at

@@ -3,6 +3,10 @@
 // bad files are named.
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include <chrono>
+
 #include <tuple>
 
 #include <algorithm>
@@ -36,7 +40,7 @@ class TrainCli : public ::testing::Test {
     /// `lr`).
     static CliResult train(const fs::path& out, const std::string& extra,
                            const std::string& lr = "1e-3") {
-        return runCli("train --data " + quoted(data_) + " --out " + quoted(out) +
+        return runCli("train --data " + quoted(data_) + " --val-points 24 --out " + quoted(out) +
                           " --points 24 --max-viewpoints 6 --seed 3 --threads 2 --lr " + lr + " " +
                           extra,
                       dir_->path);
@@ -127,8 +131,8 @@ TEST_F(TrainCli, ResumeEqualsAnUninterruptedRun) {
     ASSERT_EQ(train(whole, "--epochs 2").exitCode, 0);
     ASSERT_EQ(train(parts, "--epochs 1").exitCode, 0);
     EXPECT_EQ(loadField(parts).info.epoch, 1);
-    const CliResult r = runCli("train --data " + quoted(data_) + " --out " + quoted(parts) +
-                                   " --epochs 2 --resume --threads 2",
+    const CliResult r = runCli("train --data " + quoted(data_) + " --val-points 24 --out " +
+                                   quoted(parts) + " --epochs 2 --resume --threads 2",
                                dir_->path);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("resuming"), std::string::npos);
@@ -142,12 +146,12 @@ TEST_F(TrainCli, ResumeEqualsAnUninterruptedRun) {
     EXPECT_EQ(la[1].at("train_loss"), lb[1].at("train_loss"));
     EXPECT_EQ(untimedLog(whole), untimedLog(parts));
 
-    const CliResult again = runCli("train --data " + quoted(data_) + " --out " + quoted(parts) +
-                                       " --epochs 2 --resume --seed 9",
+    const CliResult again = runCli("train --data " + quoted(data_) + " --val-points 24 --out " +
+                                       quoted(parts) + " --epochs 2 --resume --seed 9",
                                    dir_->path);
     EXPECT_NE(again.exitCode, 0);
     EXPECT_NE(again.err.find("--seed"), std::string::npos) << again.err;
-    const CliResult none = runCli("train --data " + quoted(data_) + " --out " +
+    const CliResult none = runCli("train --data " + quoted(data_) + " --val-points 24 --out " +
                                       quoted(dir_->path / "absent.safetensors") + " --resume",
                                   dir_->path);
     EXPECT_NE(none.exitCode, 0);
@@ -173,7 +177,7 @@ TEST_F(TrainCli, MidEpochStopAndResumeEqualAnUninterruptedRun) {
     ASSERT_EQ(second.exitCode, 0) << second.err;
     EXPECT_NE(second.out.find("resuming"), std::string::npos) << second.out;
     const CliResult third =
-        runCli("train --data " + quoted(data_) + " --out " + quoted(parts) +
+        runCli("train --data " + quoted(data_) + " --val-points 24 --out " + quoted(parts) +
                    " --resume --epochs 2 --threads 2 --log-every 1 --val-every 2",
                dir_->path);
     ASSERT_EQ(third.exitCode, 0) << third.err;
@@ -183,6 +187,48 @@ TEST_F(TrainCli, MidEpochStopAndResumeEqualAnUninterruptedRun) {
     EXPECT_EQ(a.align->parameters(), b.align->parameters());
     EXPECT_EQ(untimedLog(whole), untimedLog(parts));
     EXPECT_EQ(readLog(whole, "train").size(), 6u);
+}
+
+TEST_F(TrainCli, KilledAtTenRandomMomentsResumesBitIdentically) {
+    // A checkpoint every step, so kills land before, inside and after checkpoint writes.
+    const fs::path whole = dir_->path / "kill_whole.safetensors",
+                   killed = dir_->path / "kill_parts.safetensors";
+    const std::string opts = "--epochs 3 --log-every 1 --checkpoint-minutes 0";
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_EQ(train(whole, opts).exitCode, 0);
+    const int wholeMs = int(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> delay(10, std::max(20, wholeMs));
+    const std::string args =
+        "train --data " + quoted(data_) + " --val-points 24 --out " + quoted(killed) +
+        " --points 24 --max-viewpoints 6 --seed 3 --threads 2 --lr 1e-3 " + opts;
+    int kills = 0, exitCode = -1;
+    for (int attempt = 0; attempt < 40 && kills < 10; ++attempt) {
+        const bool resume = fs::exists(checkpointPath(killed));
+        const pid_t pid = spawnCli(args + (resume ? " --resume" : ""), dir_->path);
+        if (!killAfter(pid, delay(rng), &exitCode)) {
+            ASSERT_EQ(exitCode, 0) << slurpFile(dir_->path / "spawn_stderr.txt");
+            std::error_code ec;  // it finished before the kill: start over for another one
+            fs::remove(killed, ec);
+            fs::remove(checkpointPath(killed), ec);
+            fs::remove(trainingLogPath(killed), ec);
+            continue;
+        }
+        ++kills;
+        // Whatever the moment, what is on disk loads.
+        if (fs::exists(killed)) EXPECT_NO_THROW(loadField(killed)) << "kill " << kills;
+        if (fs::exists(checkpointPath(killed)))
+            EXPECT_NO_THROW(loadCheckpoint(checkpointPath(killed))) << "kill " << kills;
+    }
+    EXPECT_EQ(kills, 10);
+    const bool resume = fs::exists(checkpointPath(killed));
+    const CliResult last = runCli(args + (resume ? " --resume" : ""), dir_->path);
+    ASSERT_EQ(last.exitCode, 0) << last.err;
+    const LoadedField a = loadField(whole), b = loadField(killed);
+    EXPECT_EQ(a.field.parameters(), b.field.parameters());
+    EXPECT_EQ(a.align->parameters(), b.align->parameters());
+    EXPECT_EQ(untimedLog(whole), untimedLog(killed));
 }
 
 TEST_F(TrainCli, ResumeNeedsTheCheckpointAndOutMustBeAFile) {
@@ -217,7 +263,8 @@ TEST_F(TrainCli, OutputsThatWouldOverwriteInputsAreRefused) {
         EXPECT_NE(r.err.find("would overwrite"), std::string::npos) << args << "\n" << r.err;
         EXPECT_EQ(slurpFile(kept), bytes) << args;
     };
-    refused("train --data " + quoted(data_) + " --out " + quoted(cloudFile) + " --epochs 1",
+    refused("train --data " + quoted(data_) + " --val-points 24 --out " + quoted(cloudFile) +
+                " --epochs 1",
             cloudFile, cloudBytes);
     refused("eval-field --data " + quoted(data_) + " --model " + quoted(model) + " --out " +
                 quoted(model),
@@ -377,7 +424,8 @@ TEST_F(TrainCli, BadModelFilesAreNamed) {
         EXPECT_NE(r.err.find(m.filename().string()), std::string::npos) << r.err;
     }
     const CliResult resume = runCli(
-        "train --data " + quoted(data_) + " --out " + quoted(junk) + " --resume", dir_->path);
+        "train --data " + quoted(data_) + " --val-points 24 --out " + quoted(junk) + " --resume",
+        dir_->path);
     EXPECT_EQ(resume.exitCode, 1);
     EXPECT_NE(resume.err.find("junk.safetensors"), std::string::npos) << resume.err;
 }
