@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <set>
 #include <sstream>
 
 #include <fstream>
 
 #include "core/io/file_lock.h"
 #include "core/search/challenge_io.h"
+#include "core/search/episode.h"
 #include "core/search/episode_io.h"
 #include "run_cli.h"
 
@@ -77,6 +81,41 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(": 0 of"), std::string::npos) << r.out;
     EXPECT_EQ(slurpFile(out / "table.md"), table);
+
+    // Killed at 10 random moments: no episode lost or duplicated, the same table at the end.
+    {
+        const fs::path killed = dir.path / "killed";
+        const std::string args =
+            search.substr(0, search.rfind(quoted(runs))) + quoted(killed) + " --threads 2";
+        std::mt19937 rng(7);
+        const auto t0 = std::chrono::steady_clock::now();
+        ASSERT_EQ(runCli(search.substr(0, search.rfind(quoted(runs))) + quoted(dir.path / "timed"),
+                         dir.path)
+                      .exitCode,
+                  0);
+        const int ms =
+            int(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count());
+        std::uniform_int_distribution<int> delay(10, std::max(20, ms));
+        int kills = 0, code = -1;
+        for (int attempt = 0; attempt < 40 && kills < 10; ++attempt) {
+            if (killAfter(spawnCli(args, dir.path), delay(rng), &code)) {
+                ++kills;
+                continue;
+            }
+            ASSERT_EQ(code, 0) << slurpFile(dir.path / "spawn_stderr.txt");
+            fs::remove_all(killed);  // it finished first: start over for another kill
+        }
+        EXPECT_EQ(kills, 10);
+        r = runCli(args, dir.path);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_EQ(slurpFile(killed / "table.md"), table);
+        const EpisodeFile after = readEpisodeFile(killed / "episodes.jsonl", false);
+        std::set<std::string> keys;
+        for (const Episode& e : after.episodes)
+            EXPECT_TRUE(keys.insert(e.agent + "/" + e.challenge).second) << e.agent << e.challenge;
+        EXPECT_EQ(keys.size(), 2 * set.challenges.size());
+    }
 
     // One more seed on a copy of the run: only the new seed's episodes run, the old ones stay.
     const fs::path seeds = dir.path / "seeds";
