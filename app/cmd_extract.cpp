@@ -34,6 +34,7 @@ struct ExtractOptions {
 bool upToDate(const fs::path& data, const std::string& scan, const std::string& spec,
               const Encoder& encoder) {
     const fs::path dir = featureDir(data, scan, encoder.name());
+    recoverCutSwap(dir);
     if (!fs::exists(dir / "meta.json")) return false;
     try {
         const StoredFeatureCloud stored(dir);

@@ -15,8 +15,21 @@ fs::path featureDir(const fs::path& root, const std::string& scan, const std::st
     return root / scan / "features" / name;
 }
 
+bool recoverCutSwap(const fs::path& dir) {
+    const fs::path old = dir.string() + ".old";
+    std::error_code ec;
+    if (fs::exists(dir, ec) || !fs::exists(old / "meta.json", ec)) return false;
+    fs::rename(old, dir, ec);
+    if (ec)
+        throw DataError(dir.string(),
+                        "the previous cloud is in " + old.string() +
+                            " (an extraction was cut) and cannot be moved back: " + ec.message());
+    return true;
+}
+
 FeatureCloudWriter::FeatureCloudWriter(const fs::path& dir, FeatureMeta meta)
     : dir_(dir), staging_(dir.string() + ".partial"), meta_(std::move(meta)) {
+    recoverCutSwap(dir_);
     fs::remove_all(staging_);
     fs::create_directories(staging_);
     const auto dim = static_cast<size_t>(meta_.dim);
@@ -104,6 +117,7 @@ FeatureMeta readMeta(const fs::path& file) {
 }  // namespace
 
 StoredFeatureCloud::StoredFeatureCloud(const fs::path& dir) : dir_(dir) {
+    recoverCutSwap(dir);
     if (!fs::exists(dir / "meta.json"))
         throw DataError(dir.string(),
                         "no feature cloud here (meta.json missing: run `proreff "

@@ -30,6 +30,10 @@ struct FeatureMeta {
 std::filesystem::path featureDir(const std::filesystem::path& root, const std::string& scan,
                                  const std::string& encoder);
 
+/// A kill between finish()'s two renames leaves `dir` missing and the previous complete cloud in
+/// "<dir>.old": this moves it back (the writer and the reader call it). True when it did.
+bool recoverCutSwap(const std::filesystem::path& dir);
+
 /// Streams chunks of points into the four arrays of a staging folder "<dir>.partial"; finish()
 /// writes meta.json and swaps the staging folder into place, so `dir` always holds either the
 /// previous complete cloud or the new one. Without finish() the staging folder is removed.

@@ -65,6 +65,21 @@ TEST_F(FeatureStoreTest, UnfinishedWriteKeepsThePreviousCloud) {
     EXPECT_EQ(StoredFeatureCloud(dir_ / "cloud").size(), 10u);
 }
 
+TEST_F(FeatureStoreTest, ASwapCutBetweenItsRenamesIsRecovered) {
+    write(8, 1);
+    // What finish() leaves when killed after moving the old cloud aside: no cloud, ".old".
+    fs::rename(dir_ / "cloud", dir_ / "cloud.old");
+    EXPECT_TRUE(recoverCutSwap(dir_ / "cloud"));
+    EXPECT_FALSE(recoverCutSwap(dir_ / "cloud"));  // nothing left to do
+    fs::rename(dir_ / "cloud", dir_ / "cloud.old");
+    EXPECT_EQ(StoredFeatureCloud(dir_ / "cloud").size(), 10u);  // the reader recovers it
+    EXPECT_FALSE(fs::exists(dir_ / "cloud.old"));
+    fs::rename(dir_ / "cloud", dir_ / "cloud.old");
+    write(8, 2);  // and so does the next extraction, which then replaces it
+    EXPECT_EQ(StoredFeatureCloud(dir_ / "cloud").size(), 20u);
+    EXPECT_FALSE(fs::exists(dir_ / "cloud.old"));
+}
+
 TEST_F(FeatureStoreTest, WrongWidthChunkIsRejected) {
     FeatureMeta meta{"test-enc", 8, 4, 4, {"vpA"}, 0};
     FeatureCloudWriter w(dir_ / "cloud", meta);
