@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "core/io/output_guard.h"
+#include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
 #include "core/search/human_export.h"
@@ -30,6 +31,7 @@ void run(const Options& o) {
     refuseOverwritingInputs(o.out, "--out", {{o.session, o.challenges}, {}});
     refuseOverwritingInputs(o.out, "--out", dataFolderInputs(o.data));
     const ChallengeSet set = readChallenges(o.challenges);
+    checkChallenges(o.data, set);
     std::map<std::string, std::unique_ptr<SearchWorld>> worlds;
     SearchWorldOptions worldOptions;
     worldOptions.encoders = {o.episode.stopEncoder};

@@ -11,6 +11,7 @@
 #include "app/studio/studio_script.h"
 #include "core/errors.h"
 #include "core/matterport/images.h"
+#include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/human_study.h"
 #include "renderer/image_texture.h"
@@ -32,6 +33,8 @@ struct HumanMode::State {
 HumanMode::HumanMode(const StudioOptions& options) : s_(std::make_unique<State>()) {
     s_->options = options;
     s_->challenges = readChallenges(options.challenges);
+    // The whole file against the world before the first challenge is played.
+    if (!options.data.empty()) checkChallenges(options.data, s_->challenges);
 }
 
 HumanMode::~HumanMode() = default;

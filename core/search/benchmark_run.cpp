@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
+#include "core/search/challenge_check.h"
 #include "core/world/data_folder.h"
 
 namespace proreff {
@@ -45,17 +46,7 @@ Benchmark::Benchmark(BenchmarkConfig config) : config_(std::move(config)) {
                              scanListPath(c.data).string() + ")");
         auto& world = worlds_[ch.scan];
         if (!world) world = std::make_unique<SearchWorld>(c.data, ch.scan, options);
-        const NavGraph& graph = world->graph();
-        if (graph.nodeOf(ch.start) < 0)
-            throw UsageError(name + ": start '" + ch.start + "' is not a viewpoint of " + ch.scan);
-        for (const std::string& g : ch.goals)
-            if (graph.nodeOf(g) < 0)
-                throw UsageError(name + ": goal '" + g + "' is not a viewpoint of " + ch.scan);
-        const auto& categories = world->categories();
-        if (!categories.empty() &&
-            !std::binary_search(categories.begin(), categories.end(), ch.target))
-            throw UsageError(name + ": target '" + ch.target + "' is not an object category of " +
-                             ch.scan);
+        checkChallenge(*world, ch);
         for (const std::string& e : encoders) world->textQuery(e, ch.target);
     }
     for (const std::string& a : c.agents) {

@@ -20,6 +20,7 @@ struct Challenge {
     bool multiFloor = false;         ///< no goal on the start's floor
     int startFloor = 0;
     std::vector<int> goalFloors;  ///< floor of each goal, same order
+    bool floorsRecorded = true;   ///< false: the file had no start_floor / goal_floors
     /// Share of the building's viewpoints where the episode succeeds on arrival (goals and
     /// spins passing the stop test); -1 when unknown (files written before it was recorded).
     double successShare = -1;

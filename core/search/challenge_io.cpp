@@ -57,6 +57,7 @@ Challenge parseChallenge(const json& j) {
     } else {
         c.goalFloors.assign(c.goals.size(), 0);
     }
+    c.floorsRecorded = start != j.end() && floors != j.end();
     const auto share = j.find("success_share");
     if (share != j.end()) {
         if (!share->is_number() || !(share->get<double>() >= 0 && share->get<double>() <= 1))

@@ -18,6 +18,7 @@
 #include "core/search/benchmark_plan.h"
 #include "core/search/benchmark_run.h"
 #include "core/search/benchmark_table.h"
+#include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/make_challenges.h"
 #include "search_test_world.h"
@@ -381,6 +382,29 @@ TEST_F(BenchmarkTest, BadInputIsFoundBeforeAnyEpisode) {
     c = config({"bfs"});
     c.challenges.challenges[0].target = "piano";
     expectUsage(c, "piano");
+    // Metadata that disagrees with the world: a start that is a goal, floors, multi_floor.
+    c = config({"bfs"});
+    c.challenges.challenges[0].goals.push_back(c.challenges.challenges[0].start);
+    c.challenges.challenges[0].goalFloors.push_back(c.challenges.challenges[0].startFloor);
+    expectUsage(c, "is one of its goals");
+    c = config({"bfs"});
+    c.challenges.challenges[0].startFloor += 1;
+    expectUsage(c, "the file says");
+    c = config({"bfs"});
+    c.challenges.challenges[0].multiFloor = !c.challenges.challenges[0].multiFloor;
+    expectUsage(c, "multi_floor");
+    c = config({"bfs"});
+    c.challenges.challenges[0].goalFloors[0] += 7;
+    expectUsage(c, "the file says");
+    // The same check for the tools that play or export a file without running agents.
+    c = config({"bfs"});
+    EXPECT_NO_THROW(checkChallenges(root_, c.challenges));
+    c.challenges.challenges[1].startFloor += 1;
+    EXPECT_THROW(checkChallenges(root_, c.challenges), UsageError);
+    c.challenges.challenges[1].floorsRecorded = false;  // an older file without floors
+    EXPECT_NO_THROW(checkChallenges(root_, c.challenges));
+    c.challenges.challenges[0].scan = "elsewhere";
+    EXPECT_THROW(checkChallenges(root_, c.challenges), UsageError);
     EXPECT_ANY_THROW(Benchmark(config({"proreff"})));  // no model given
 }
 

@@ -1,0 +1,21 @@
+#pragma once
+// A challenge file checked against the world before any episode, so a wrong file fails at once
+// with the challenge named instead of after episodes have run (or been played by a person).
+#include <filesystem>
+
+#include "core/search/challenge.h"
+#include "core/search/search_world.h"
+
+namespace proreff {
+
+/// Throws UsageError naming the challenge when it does not fit `world`: another scan, a start or
+/// goal that is not a viewpoint, a target that is not an object category of the building, a
+/// start that is one of its goals, or (when the file records them) a start floor, goal floors or
+/// multi_floor flag that disagree with the world's floors.
+void checkChallenge(const SearchWorld& world, const Challenge& challenge);
+
+/// Every challenge of `set` against its building in `data` (a graph-only world per scan).
+/// Throws UsageError naming the challenge, or naming the scan list for an unknown scan.
+void checkChallenges(const std::filesystem::path& data, const ChallengeSet& set);
+
+}  // namespace proreff
