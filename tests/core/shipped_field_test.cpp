@@ -6,6 +6,8 @@
 #include "tests/common/scratch_dir.h"
 
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "core/field/field_io.h"
 #include "core/io/file_bytes.h"
@@ -19,9 +21,12 @@ namespace {
 class ShippedFieldTest : public test::ScratchDirTest {
   protected:
     /// A data folder claiming to be the default world (only its manifest is read).
-    fs::path defaultWorld() {
-        writeFileAtomic(dir_ / "synthhouse.json", R"({"preset":"default","seed":1})");
-        return dir_;
+    fs::path defaultWorld() { return world("default"); }
+    fs::path world(const std::string& preset) {
+        const fs::path d = dir_ / preset;
+        fs::create_directories(d);
+        writeFileAtomic(d / "synthhouse.json", R"({"preset":")" + preset + R"(","seed":1})");
+        return d;
     }
 };
 
@@ -41,6 +46,26 @@ TEST_F(ShippedFieldTest, DefaultFieldsMatchTheDefaultWorldAndEncoder) {
     EXPECT_FALSE(b.align.has_value());
     EXPECT_EQ(fieldProvenanceMismatch(b.info, world), "")
         << "retrain: scripts/train_default_field.sh";
+}
+
+TEST_F(ShippedFieldTest, PaperFieldsMatchThePaperWorldAreSmallAndHoldNoMachinePath) {
+    const fs::path world = this->world("paper");
+    for (const auto& [name, aligned] : {std::pair{"paper", true}, std::pair{"paper_base", false}}) {
+        const fs::path file =
+            fs::path(PROREFF_ASSETS_DIR) / "fields" / (std::string(name) + ".safetensors");
+        ASSERT_TRUE(fs::exists(file)) << file;
+        EXPECT_LT(fs::file_size(file), 5u << 20) << file;
+        const LoadedField m = loadField(file, 768);
+        EXPECT_EQ(m.info.encoder, "synth-dino");
+        EXPECT_EQ(m.align.has_value(), aligned) << file;
+        EXPECT_EQ(m.info.training.points, 32) << file;  // the study's schedule
+        EXPECT_EQ(fieldProvenanceMismatch(m.info, world), "")
+            << "retrain: scripts/train_paper_fields.sh";
+        EXPECT_EQ(m.info.training.data.find('/'), std::string::npos)
+            << file << ": " << m.info.training.data;
+        EXPECT_TRUE(fs::exists(fs::path(PROREFF_ASSETS_DIR) / "fields" /
+                               (std::string(name) + ".log.jsonl")));
+    }
 }
 
 }  // namespace
