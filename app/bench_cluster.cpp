@@ -18,7 +18,7 @@
 #include "app/option_checks.h"
 #include "core/cluster/angular_wasserstein.h"
 #include "core/io/float16.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff::app {
 namespace {

@@ -20,7 +20,7 @@
 #include "core/io/float16.h"
 #include "core/search/map_options.h"
 #include "core/search/proreff_planner.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff::app {
 namespace {

@@ -70,6 +70,10 @@ void recompute(std::vector<Episode>& episodes, const fs::path& data) {
         e.pathLength = m.pathLength;
         e.shortest = m.shortest;
         e.spl = m.spl;
+        // The region's distance needs the world's stop test, so it is the file's; the path is
+        // the graph's.
+        if (std::isfinite(e.shortestRegion))
+            e.splRegion = successWeightedPathLength(e.success, e.shortestRegion, m.pathLength);
     }
     fmt::print(
         "SPL recomputed from the graphs of {}: {} of {} episodes disagree with their "

@@ -101,10 +101,16 @@ void checkRunSettings(const fs::path& out, const nlohmann::json& current,
         bool grown = false;
         for (const auto& [key, value] : current.items()) {
             if (!stored.contains(key) && defaults.value(key, nlohmann::json()) == value) continue;
-            if (key == "model_hash" && stored.value(key, std::string()).empty()) {
-                grown = grown || !value.get<std::string>().empty();
-                stored[key] = value;
-                continue;
+            if (key == "model_hash") {
+                const nlohmann::json& was = stored.contains(key) ? stored[key] : nlohmann::json("");
+                if (!was.is_string())
+                    throw DataError(file.string(), "\"model_hash\" is not a string");
+                if (value.get<std::string>().empty()) continue;  // agents without a field
+                if (was.get<std::string>().empty()) {            // the first field given
+                    stored[key] = value;
+                    grown = true;
+                    continue;
+                }
             }
             if (stored.value(key, nlohmann::json()) != value)
                 throw UsageError(out.string() + " holds a run with another " + key + " (" +
@@ -156,7 +162,6 @@ void run(const Options& o) {
     const Benchmark benchmark(std::move(config));
 
     fs::create_directories(o.out);
-    const FileLock lock(o.out / ".lock", o.out.string(), "another proreff search");
     // The world's encoder knobs: a run folder is one world (and the sensitivity figure reads them).
     nlohmann::json current = settings(o, challengeText),
                    defaults = settings(Options{}, challengeText);
@@ -166,6 +171,8 @@ void run(const Options& o) {
     const std::string stem =
         shardCount > 1 ? fmt::format("shard-{}-of-{}", shardIndex, shardCount) : "";
     const fs::path file = o.out / (stem.empty() ? "episodes.jsonl" : "episodes." + stem + ".jsonl");
+    // One writer per episode file (the shards of a job array share the folder, not the file).
+    const FileLock lock(file.string() + ".lock", file.string(), "another proreff search");
     const EpisodeFile previous = resumeEpisodeFile(file, false);
     if (previous.badLastLine)
         fmt::print(stderr, "{}: {}: cut off (an interrupted write); that episode runs again\n",

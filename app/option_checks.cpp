@@ -62,12 +62,21 @@ CLI::Validator finiteNonNegative() {
 CLI::Validator integerAtLeast(long long least) {
     return CLI::Validator(
         [=](std::string& text) -> std::string {
-            char* end = nullptr;
+            // Digits only (a '-' first), so no sign, space or fraction slips through strtoll.
+            const bool negative = !text.empty() && text[0] == '-';
+            const size_t first = negative ? 1 : 0;
+            bool ok = text.size() > first;
+            for (size_t i = first; i < text.size(); ++i)
+                ok = ok && text[i] >= '0' && text[i] <= '9';
             errno = 0;
-            const long long v = text.empty() ? 0 : std::strtoll(text.c_str(), &end, 10);
-            const bool whole = !text.empty() && errno == 0 && end == text.c_str() + text.size();
-            return whole && v >= least ? std::string()
-                                       : fmt::format("'{}' is not an integer >= {}", text, least);
+            if (ok && negative) {
+                const long long v = std::strtoll(text.c_str(), nullptr, 10);
+                ok = errno == 0 && v >= least;
+            } else if (ok) {  // up to 2^64 - 1: seeds are unsigned
+                const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+                ok = errno == 0 && (least <= 0 || v >= static_cast<unsigned long long>(least));
+            }
+            return ok ? std::string() : fmt::format("'{}' is not an integer >= {}", text, least);
         },
         fmt::format("integer >= {}", least));
 }

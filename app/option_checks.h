@@ -19,7 +19,8 @@ CLI::Validator finitePositive();
 /// A finite number >= 0.
 CLI::Validator finiteNonNegative();
 
-/// An integer (no sign, no fraction) >= `least`.
+/// An integer >= `least`: digits only, '-' allowed first (then refused unless least allows
+/// it); non-negative values up to 2^64 - 1 (seeds).
 CLI::Validator integerAtLeast(long long least);
 
 /// Throws UsageError "--NAME: ..." unless `values` is strictly ascending (and not empty).

@@ -56,7 +56,7 @@ foreach(spec "npy_fuzz|corpus/npy|-" "safetensors_fuzz|corpus/safetensors|-"
 endforeach()
 
 if(PROREFF_FUZZ)
-  file(GLOB fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+  file(GLOB fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
   foreach(f ${fuzzers})
     get_filename_component(n ${f} NAME_WE)
     add_executable(${n} ${f})

@@ -10,7 +10,7 @@
 
 #include "core/cluster/cluster_kernel.h"
 #include "core/io/float16.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 #include "core/util/parallel.h"
 
 namespace proreff {

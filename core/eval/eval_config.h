@@ -1,7 +1,7 @@
 #pragma once
-// The configurations of the predictive evaluation (DESIGN.md 1.6), named exactly as in the report.
-// For a query point i (embedding q_i at p_i) and a target point j (embedding q_j at p_j),
-// v = p_j - p_i:
+// The configurations of the predictive evaluation (the README's "Predictive evaluation"), named
+// exactly as in the report. For a query point i (embedding q_i at p_i) and a target point j
+// (embedding q_j at p_j), v = p_j - p_i:
 //   base              the base model's field f_b(q_i, v)
 //   base-sphere       (distance only) f_b(q_i, u) at offsets u uniform on the GT-radius sphere,
 //                     as many as GT points (the base model as the agent would query it)

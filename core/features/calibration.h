@@ -1,5 +1,5 @@
 #pragma once
-// The similarity calibration of an encoder (SYNTHHOUSE.md, "The stand-in encoders"): every patch
+// The similarity calibration of an encoder (the README's "Stand-in encoders"): every patch
 // of a set of encoded images is put in one row of the table by what its cell of the instance image
 // shows, and the cosine similarity of the patch to the target's text embedding is summarised per
 // row. Works for any Encoder whose inputs come with instance images.

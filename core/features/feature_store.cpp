@@ -20,6 +20,7 @@ bool recoverCutSwap(const fs::path& dir) {
     std::error_code ec;
     if (fs::exists(dir, ec) || !fs::exists(old / "meta.json", ec)) return false;
     fs::rename(old, dir, ec);
+    if (ec && fs::exists(dir / "meta.json")) return true;  // another process moved it first
     if (ec)
         throw DataError(dir.string(),
                         "the previous cloud is in " + old.string() +
@@ -116,8 +117,11 @@ FeatureMeta readMeta(const fs::path& file) {
 
 }  // namespace
 
-StoredFeatureCloud::StoredFeatureCloud(const fs::path& dir) : dir_(dir) {
-    recoverCutSwap(dir);
+StoredFeatureCloud::StoredFeatureCloud(const fs::path& where) : dir_(where) {
+    // A swap cut between its renames: read the previous cloud where it is (moving it back is
+    // the writer's job; a reader renaming could race an extraction in progress).
+    const fs::path old = where.string() + ".old";
+    const fs::path dir = !fs::exists(where) && fs::exists(old / "meta.json") ? old : where;
     if (!fs::exists(dir / "meta.json"))
         throw DataError(dir.string(),
                         "no feature cloud here (meta.json missing: run `proreff "

@@ -31,7 +31,8 @@ std::filesystem::path featureDir(const std::filesystem::path& root, const std::s
                                  const std::string& encoder);
 
 /// A kill between finish()'s two renames leaves `dir` missing and the previous complete cloud in
-/// "<dir>.old": this moves it back (the writer and the reader call it). True when it did.
+/// "<dir>.old": this moves it back (the writer and extraction's up-to-date test call it; a
+/// reader reads "<dir>.old" in place). True when it did.
 bool recoverCutSwap(const std::filesystem::path& dir);
 
 /// Streams chunks of points into the four arrays of a staging folder "<dir>.partial"; finish()

@@ -6,7 +6,8 @@
 //   "val"    "val_loss" (with g, augmented like training), "val_loss_shuffled" (the same with
 //            each viewpoint's queries permuted: equal to val_loss for a field that ignores its
 //            query) and "val_loss_world" (the field alone at the raw world-frame offsets), null
-//            without val viewpoints; val viewpoints have N = 200 points whatever --points is;
+//            without val viewpoints; val viewpoints have --val-points points (default 200)
+//            whatever --points is;
 //   "epoch"  at an epoch end: "train_loss" (the epoch's mean), "train_seconds",
 //            "triplets_per_s" and the last val record's losses (and "epoch" is the integer count).
 #include <filesystem>

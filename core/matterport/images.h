@@ -1,5 +1,5 @@
 #pragma once
-// The per-image files of a scan in the Matterport3D layout (DESIGN.md section 4), and their
+// The per-image files of a scan in the Matterport3D layout (the README's "File formats"), and their
 // paths. Colour: JPEG, RGB. Depth: 16-bit PNG, 0.25 mm per unit, 0 = no reading. Instance ids
 // (SynthHouse only): 16-bit PNG.
 // Every reader throws DataError naming the file when it is missing or undecodable, has the wrong

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

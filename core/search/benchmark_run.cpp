@@ -23,9 +23,13 @@ Benchmark::Benchmark(BenchmarkConfig config) : config_(std::move(config)) {
     config_.agents = unique;
     std::sort(config_.taus.begin(), config_.taus.end());
     config_.taus.erase(std::unique(config_.taus.begin(), config_.taus.end()), config_.taus.end());
+    std::sort(config_.seeds.begin(), config_.seeds.end());
+    config_.seeds.erase(std::unique(config_.seeds.begin(), config_.seeds.end()),
+                        config_.seeds.end());
     const BenchmarkConfig& c = config_;
     if (c.agents.empty()) throw UsageError("no agents given (--agents)");
     if (c.taus.empty()) throw UsageError("no tau given (--tau)");
+    if (c.seeds.empty()) throw UsageError("no seed given (--seeds)");
     const std::vector<std::string> known = knownAgentNames();
     std::set<std::string> encoders{c.episode.stopEncoder};
     for (const std::string& a : c.agents) {

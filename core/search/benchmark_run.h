@@ -24,7 +24,8 @@ struct BenchmarkConfig {
     ChallengeSet challenges;
     std::vector<std::string> agents;
     std::vector<double> taus{0.3};   ///< ProReFF's exploit thresholds (AgentParams::tau each)
-    std::vector<uint64_t> seeds{0};  ///< run seeds: every job once per seed (episode.seed unused)
+    std::vector<uint64_t> seeds{0};  ///< run seeds, each job once per seed (episode.seed unused;
+                                     ///< sorted and de-duplicated)
     AgentParams params;
     EpisodeOptions episode;
     int shardIndex = 0, shardCount = 1;

@@ -195,10 +195,14 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
     }
     t.mean.agent = "mean";
     t.mean.label = agentLabel("mean");
-    for (double TableRow::*f :
-         {&TableRow::sr, &TableRow::spl, &TableRow::srSingle, &TableRow::splSingle,
-          &TableRow::srMulti, &TableRow::splMulti, &TableRow::splRegion})
+    for (double TableRow::*f : {&TableRow::sr, &TableRow::spl, &TableRow::srSingle,
+                                &TableRow::splSingle, &TableRow::srMulti, &TableRow::splMulti})
         t.mean.*f = meanOf(agents, f);
+    // Over the same agents as the other columns, or not at all.
+    t.mean.splRegion = std::any_of(agents.begin(), agents.end(),
+                                   [](const TableRow& r) { return std::isnan(r.splRegion); })
+                           ? kNaN
+                           : meanOf(agents, &TableRow::splRegion);
     for (const TableRow& r : agents) {
         t.mean.episodes += r.episodes;
         t.mean.single += r.single;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

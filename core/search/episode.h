@@ -1,5 +1,6 @@
 #pragma once
-// An episode: what one agent did on one challenge. Written as one JSON line (DESIGN.md section 4):
+// An episode: what one agent did on one challenge. Written as one JSON line (the README's
+// "Episodes" bullet under "Object search"):
 //   {"agent","challenge","scan","start","target","goals":[ids],"path":[ids],"path_length",
 //    "shortest","steps","success","stop_reason","spl","shortest_region","spl_region",
 //    "multi_floor","seed","run_seed",

@@ -11,7 +11,7 @@
 #include "core/features/synth_random.h"
 #include "core/search/search_world.h"
 #include "core/search/success_region.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 #include "core/world/data_folder.h"
 #include "core/world/floors.h"
 

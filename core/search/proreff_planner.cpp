@@ -8,8 +8,8 @@
 
 #include "core/cluster/angular_wasserstein.h"
 #include "core/errors.h"
-#include "core/synthhouse/rng.h"
 #include "core/util/parallel.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 namespace {

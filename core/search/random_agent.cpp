@@ -4,7 +4,7 @@
 
 #include "core/search/agent_util.h"
 #include "core/search/search_world.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 namespace {

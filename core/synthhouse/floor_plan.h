@@ -4,8 +4,8 @@
 // multi-floor buildings a stairwell at the same place on every level whose flights alternate
 // direction (a switch-back stair) and whose landings join the floors.
 #include "core/synthhouse/building_spec.h"
-#include "core/synthhouse/rng.h"
 #include "core/synthhouse/scene.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

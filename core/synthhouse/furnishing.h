@@ -3,8 +3,8 @@
 // usual arrangements (chairs around the dining table, coffee table before the sofa and the TV
 // opposite, nightstands beside the bed, the chair at the desk, stove and fridge in the counter
 // run), never blocking doors, and always leaving the room's doors joined by free floor.
-#include "core/synthhouse/rng.h"
 #include "core/synthhouse/scene.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

@@ -1,6 +1,7 @@
 #pragma once
 // The navigation-graph figures of SynthHouse buildings, to compare with the real Matterport3D
-// ones (SYNTHHOUSE.md): viewpoints, edge lengths, degrees, camera heights, floors, components.
+// ones (the README's "SynthHouse: the embedded world"): viewpoints, edge lengths, degrees, camera
+// heights, floors, components.
 #include <string>
 #include <vector>
 

@@ -1,7 +1,7 @@
 #include "core/synthhouse/presets.h"
 
 #include "core/errors.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

@@ -3,8 +3,8 @@
 // probability per support in a matching room and puts its objects exactly on top of a support
 // surface (or on the floor), near its anchor object when it has one. A few objects per floor
 // then go to unusual rooms.
-#include "core/synthhouse/rng.h"
 #include "core/synthhouse/scene.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

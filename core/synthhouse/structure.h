@@ -3,8 +3,8 @@
 // room side, on that room's side of the wall line), floor and ceiling slabs per room (with the
 // stair openings cut out), door frames, the steps of every stair flight and the railings around
 // the stair openings. Every piece is a scene object with its category.
-#include "core/synthhouse/rng.h"
 #include "core/synthhouse/scene.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

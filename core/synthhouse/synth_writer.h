@@ -1,6 +1,6 @@
 #pragma once
-// Writes SynthHouse buildings in the Matterport3D layout (DESIGN.md section 4), so the one set of
-// real loaders reads them back. Images are rendered and written by the caller (app/), since
+// Writes SynthHouse buildings in the Matterport3D layout (the README's "File formats"), so the one
+// set of real loaders reads them back. Images are rendered and written by the caller (app/), since
 // rendering needs the renderer layer.
 #include <filesystem>
 #include <string>

@@ -10,8 +10,8 @@
 #include <functional>
 #include <vector>
 
-#include "core/synthhouse/rng.h"
 #include "core/synthhouse/scene.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 

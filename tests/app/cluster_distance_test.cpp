@@ -7,7 +7,7 @@
 
 #include "core/cluster/angular_wasserstein.h"
 #include "core/io/npy.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 #include "tests/app/run_cli.h"
 
 using namespace proreff;

@@ -134,7 +134,8 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
         EXPECT_TRUE(*e.runSeed == 3 || *e.runSeed == 4);
     }
     r = runCli(twoSeeds + quoted(dir.path / "clash") + " --seed 5", dir.path);
-    EXPECT_NE(r.exitCode, 0);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
 
     // Bad input: a clear error before any episode.
     r = runCli("search --data " + quoted(data) + " --challenges " + quoted(challenges) +
@@ -174,11 +175,24 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     EXPECT_NE(r.err.find("model_hash"), std::string::npos) << r.err;
     // A folder another search is writing is refused, not written twice.
     {
-        const proreff::FileLock held(dir.path / "foreign" / ".lock", "test", "the test");
+        const proreff::FileLock held(dir.path / "foreign" / "episodes.jsonl.lock", "test",
+                                     "the test");
         r = runCli(withField + quoted(dir.path / "foreign") + " --allow-foreign-field", dir.path);
         EXPECT_EQ(r.exitCode, 1);
         EXPECT_NE(r.err.find("in use by another proreff search"), std::string::npos) << r.err;
+        // The shards of a job array share a folder but not a file: another shard runs.
+        fs::create_directories(dir.path / "sharded");
+        const proreff::FileLock shard0(dir.path / "sharded" / "episodes.shard-0-of-2.jsonl.lock",
+                                       "test", "the test");
+        r = runCli(withField + quoted(dir.path / "sharded") + " --allow-foreign-field --shard 1/2",
+                   dir.path);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
     }
+    // Agents without a field may join a folder that ran with one.
+    r = runCli("search --data " + quoted(data) + " --challenges " + quoted(challenges) +
+                   " --agents bfs --max-steps 2 --seed 3 --out " + quoted(dir.path / "foreign"),
+               dir.path);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
     r = runCli(withField + quoted(dir.path / "foreign") + " --allow-foreign-field", dir.path);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(" 0 to run"), std::string::npos) << r.out;

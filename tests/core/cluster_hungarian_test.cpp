@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "core/cluster/hungarian.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 using namespace proreff;
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/cluster/cluster_kernel.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 using namespace proreff;
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff::test {
 

@@ -72,9 +72,8 @@ TEST_F(FeatureStoreTest, ASwapCutBetweenItsRenamesIsRecovered) {
     EXPECT_TRUE(recoverCutSwap(dir_ / "cloud"));
     EXPECT_FALSE(recoverCutSwap(dir_ / "cloud"));  // nothing left to do
     fs::rename(dir_ / "cloud", dir_ / "cloud.old");
-    EXPECT_EQ(StoredFeatureCloud(dir_ / "cloud").size(), 10u);  // the reader recovers it
-    EXPECT_FALSE(fs::exists(dir_ / "cloud.old"));
-    fs::rename(dir_ / "cloud", dir_ / "cloud.old");
+    EXPECT_EQ(StoredFeatureCloud(dir_ / "cloud").size(), 10u);  // a reader reads it in place
+    EXPECT_FALSE(fs::exists(dir_ / "cloud"));
     write(8, 2);  // and so does the next extraction, which then replaces it
     EXPECT_EQ(StoredFeatureCloud(dir_ / "cloud").size(), 20u);
     EXPECT_FALSE(fs::exists(dir_ / "cloud.old"));

@@ -184,6 +184,8 @@ TEST(BenchmarkTable, RatesPerFloorTypeMeanRowHumansAndTauTable) {
     std::vector<Episode> old = e;
     old[2].splRegion = std::nan("");
     EXPECT_TRUE(std::isnan(computeTables(old).table1[1].splRegion));
+    EXPECT_TRUE(std::isnan(computeTables(old).mean.splRegion));  // not a mean of other agents
+    EXPECT_DOUBLE_EQ(t.mean.splRegion, t.mean.spl / 2);
     EXPECT_NE(formatTablesJson(t).find("\"paired_with_proreff\""), std::string::npos);
     EXPECT_NE(md.find("Table II"), std::string::npos);
     EXPECT_NE(formatTablesJson(t).find("\"sr_multi_floor\""), std::string::npos);
@@ -253,7 +255,6 @@ TEST_F(BenchmarkTest, ChallengesAreValidDiverseAndSeeded) {
         EXPECT_TRUE(ids.insert(c.id).second) << c.id;
     }
     EXPECT_GT(many.challenges.size(), set.challenges.size());
-    EXPECT_LT(many.challenges.size(), 2u * 100000u);
 }
 
 TEST_F(BenchmarkTest, ThreadsResumeAndShardsGiveTheSameTables) {

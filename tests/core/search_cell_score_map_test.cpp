@@ -10,7 +10,7 @@
 #include "core/search/cell_score_map.h"
 #include "core/search/floor_grounds.h"
 #include "core/search/proreff_planner.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 namespace {

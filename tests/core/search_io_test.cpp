@@ -105,7 +105,7 @@ TEST_F(SearchIoTest, EpisodeLinesRoundTrip) {
     Episode unreachable = e;
     unreachable.shortest = INFINITY;
     EXPECT_TRUE(std::isinf(parseEpisode(formatEpisode(unreachable)).shortest));
-    // The minimal record of DESIGN.md reads too.
+    // The minimal record (agent, scan, start, target, goals, path, lengths, success) reads too.
     const Episode m = parseEpisode(
         R"({"agent":"human","scan":"s","start":"a","target":"cup","goals":["b"],"path":["a","b"],)"
         R"("path_length":2.0,"steps":1,"success":true,"spl":1.0,"multi_floor":false})");

@@ -7,7 +7,7 @@
 
 #include "core/io/float16.h"
 #include "core/search/semantic_map.h"
-#include "core/synthhouse/rng.h"
+#include "core/util/rng.h"
 
 namespace proreff::test {
 

@@ -1,5 +1,6 @@
-// The paper preset against the real Matterport3D figures (SYNTHHOUSE.md), and the graph
-// invariants every building must keep. The preset is generated once per test process.
+// The paper preset against the real Matterport3D figures (the README's "SynthHouse: the embedded
+// world"), and the graph invariants every building must keep. The preset is generated once per test
+// process.
 #include <gtest/gtest.h>
 
 #include <set>

@@ -141,27 +141,42 @@ int main(int argc, char** argv) {
     }
     const std::vector<Bytes> dict =
         argc > 2 && std::string(argv[2]) != "-" ? readDictionary(argv[2]) : std::vector<Bytes>{};
-    double seconds = argc > 3 ? std::atof(argv[3]) : 20;
-    if (const char* env = std::getenv("PROREFF_FUZZ_SECONDS")) seconds = std::atof(env);
+    std::string secondsText = argc > 3 ? argv[3] : "20";
+    if (const char* env = std::getenv("PROREFF_FUZZ_SECONDS")) secondsText = env;
+    char* end = nullptr;
+    const double seconds = std::strtod(secondsText.c_str(), &end);
+    if (end == secondsText.c_str() || *end != '\0' || !(seconds > 0)) {
+        std::fprintf(stderr, "%s: '%s' is not a positive number of seconds\n", target.c_str(),
+                     secondsText.c_str());
+        return 2;
+    }
     const uint64_t seed = argc > 4 ? std::strtoull(argv[4], nullptr, 10) : 1;
 
-    for (const Bytes& b : corpus) LLVMFuzzerTestOneInput(b.data(), b.size());
-    Mutator mutator(corpus, dict, seed);
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     size_t runs = 0;
-    while (std::chrono::steady_clock::now() < end) {
-        const Bytes input = mutator.next();
+    const auto fail = [&](const Bytes& input, const char* what) {
+        const std::string file = "smoke-failure-" + target + ".bin";
+        std::ofstream(file, std::ios::binary)
+            .write(reinterpret_cast<const char*>(input.data()), long(input.size()));
+        std::fprintf(stderr, "%s: an exception escaped the target after %zu runs: %s (input: %s)\n",
+                     target.c_str(), runs, what, file.c_str());
+        return 1;
+    };
+    const auto run = [&](const Bytes& input) -> int {
         try {
             LLVMFuzzerTestOneInput(input.data(), input.size());
         } catch (const std::exception& e) {
-            const std::string file = "smoke-failure-" + target + ".bin";
-            std::ofstream(file, std::ios::binary)
-                .write(reinterpret_cast<const char*>(input.data()), long(input.size()));
-            std::fprintf(stderr,
-                         "%s: an exception escaped the target after %zu runs: %s (input: %s)\n",
-                         target.c_str(), runs, e.what(), file.c_str());
-            return 1;
+            return fail(input, e.what());
+        } catch (...) {
+            return fail(input, "not a std::exception");
         }
+        return 0;
+    };
+    for (const Bytes& b : corpus)
+        if (run(b)) return 1;
+    Mutator mutator(corpus, dict, seed);
+    const auto stop = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < stop) {
+        if (run(mutator.next())) return 1;
         ++runs;
     }
     std::printf("%s: %zu mutated inputs from %zu seeds in %.0f s, no broken promise\n",

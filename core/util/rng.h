@@ -1,6 +1,8 @@
 #pragma once
 // Rng: a small deterministic random generator (SplitMix64) whose streams are identical on every
-// platform and standard library, so a SynthHouse seed always gives the same building.
+// platform and standard library, so a SynthHouse seed always gives the same building and a
+// clustering or search seed the same result. In core/util so that clustering and search need not
+// include core/synthhouse/.
 #include <cmath>
 #include <cstdint>
 #include <vector>
