@@ -24,39 +24,33 @@ std::string bound(double v) {
     return fmt::format("{:g}", v);
 }
 
+/// A finite number for which `ok` holds; the message says "'TEXT' is not <what>".
+template <class Ok>
+CLI::Validator finiteNumberCheck(Ok ok, const std::string& what, const std::string& description) {
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            double v = 0;
+            return finiteNumber(text, v) && ok(v) ? std::string() : "'" + text + "' is not " + what;
+        },
+        description);
+}
+
 }  // namespace
 
 CLI::Validator finiteIn(double lo, double hi, bool openLo, bool openHi) {
     const std::string range =
         fmt::format("{}{}, {}{}", openLo ? "(" : "[", bound(lo), bound(hi), openHi ? ")" : "]");
-    return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            double v = 0;
-            const bool inside =
-                finiteNumber(text, v) && (openLo ? v > lo : v >= lo) && (openHi ? v < hi : v <= hi);
-            return inside ? std::string() : "'" + text + "' is not a number in " + range;
-        },
-        "in " + range);
+    return finiteNumberCheck(
+        [=](double v) { return (openLo ? v > lo : v >= lo) && (openHi ? v < hi : v <= hi); },
+        "a number in " + range, "in " + range);
 }
 
 CLI::Validator finitePositive() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            double v = 0;
-            return finiteNumber(text, v) && v > 0 ? std::string()
-                                                  : "'" + text + "' is not a finite number > 0";
-        },
-        "> 0");
+    return finiteNumberCheck([](double v) { return v > 0; }, "a finite number > 0", "> 0");
 }
 
 CLI::Validator finiteNonNegative() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            double v = 0;
-            return finiteNumber(text, v) && v >= 0 ? std::string()
-                                                   : "'" + text + "' is not a finite number >= 0";
-        },
-        ">= 0");
+    return finiteNumberCheck([](double v) { return v >= 0; }, "a finite number >= 0", ">= 0");
 }
 
 CLI::Validator integerAtLeast(long long least) {

@@ -79,22 +79,27 @@ struct TrainingRun::Impl {
         return so;
     }
 
-    /// Mean loss over the val selection (weighted by triplets); `augment` as in training;
-    /// `shuffled`: each viewpoint's queries permuted (TripletBatch::permuteQueries, seeded).
-    double validationLoss(FieldTrainer& t, bool augment, bool shuffled = false) const {
-        double sum = 0;
+    /// Mean loss over the val selection (weighted by triplets); `augment` as in training. With
+    /// `shuffled`, also (second) the loss on the same batches with each viewpoint's queries
+    /// permuted (TripletBatch::permuteQueries, seeded); else the second is NaN.
+    std::pair<double, double> validationLoss(FieldTrainer& t, bool augment, bool shuffled) const {
+        double sum = 0, sumShuffled = 0;
         size_t count = 0;
         for (size_t k : valSel) {
             TripletBatch batch;
             valSampler.addViewpoint(batch, k, -1, augment);
+            const double n = batch.numTriplets();
+            sum += double(t.evaluate(batch)) * n;
             if (shuffled) {
                 std::mt19937_64 rng(info.training.seed * 0x9e3779b97f4a7c15ull + k);
                 batch.permuteQueries(rng);
+                sumShuffled += double(t.evaluate(batch)) * n;
             }
-            sum += double(t.evaluate(batch)) * batch.numTriplets();
-            count += size_t(batch.numTriplets());
+            count += size_t(n);
         }
-        return count ? sum / double(count) : std::nan("");
+        const double nan = std::nan("");
+        if (count == 0) return {nan, nan};
+        return {sum / double(count), shuffled ? sumShuffled / double(count) : nan};
     }
 
     [[noreturn]] void diverged(const std::string& what) const {
@@ -122,9 +127,8 @@ struct TrainingRun::Impl {
     }
 
     void validationRecord() {
-        const double val = validationLoss(*trainer, true);
-        const double world = validationLoss(*worldEval, false);
-        const double shuffled = validationLoss(*trainer, true, true);
+        const auto [val, shuffled] = validationLoss(*trainer, true, true);
+        const double world = validationLoss(*worldEval, false, false).first;
         if (!valSel.empty() && !std::isfinite(val)) diverged("validation loss is not finite");
         lastVal = val;
         lastValWorld = world;

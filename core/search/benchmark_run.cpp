@@ -44,10 +44,7 @@ Benchmark::Benchmark(BenchmarkConfig config) : config_(std::move(config)) {
     options.encoders.assign(encoders.begin(), encoders.end());
     options.goals = false;
     for (const Challenge& ch : c.challenges.challenges) {
-        const std::string name = "challenge " + ch.id;
-        if (std::find(folder.scans.begin(), folder.scans.end(), ch.scan) == folder.scans.end())
-            throw UsageError(name + ": unknown scan '" + ch.scan + "' (not in " +
-                             scanListPath(c.data).string() + ")");
+        requireChallengeScan(folder, c.data, ch);
         auto& world = worlds_[ch.scan];
         if (!world) world = std::make_unique<SearchWorld>(c.data, ch.scan, options);
         checkChallenge(*world, ch);

@@ -7,7 +7,6 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "core/world/data_folder.h"
 
 namespace proreff {
 
@@ -50,6 +49,13 @@ void checkChallenge(const SearchWorld& world, const Challenge& ch) {
                                      name, ch.multiFloor, multi ? "no" : "a"));
 }
 
+void requireChallengeScan(const DataFolder& folder, const std::filesystem::path& data,
+                          const Challenge& ch) {
+    if (std::find(folder.scans.begin(), folder.scans.end(), ch.scan) == folder.scans.end())
+        throw UsageError("challenge " + ch.id + ": unknown scan '" + ch.scan + "' (not in " +
+                         scanListPath(data).string() + ")");
+}
+
 void checkChallenges(const std::filesystem::path& data, const ChallengeSet& set) {
     const DataFolder folder = openDataFolder(data);
     SearchWorldOptions options;
@@ -57,9 +63,7 @@ void checkChallenges(const std::filesystem::path& data, const ChallengeSet& set)
     options.encoders.clear();
     std::map<std::string, std::unique_ptr<SearchWorld>> worlds;
     for (const Challenge& ch : set.challenges) {
-        if (std::find(folder.scans.begin(), folder.scans.end(), ch.scan) == folder.scans.end())
-            throw UsageError("challenge " + ch.id + ": unknown scan '" + ch.scan + "' (not in " +
-                             scanListPath(data).string() + ")");
+        requireChallengeScan(folder, data, ch);
         auto& world = worlds[ch.scan];
         if (!world) world = std::make_unique<SearchWorld>(data, ch.scan, options);
         checkChallenge(*world, ch);

@@ -5,6 +5,7 @@
 
 #include "core/search/challenge.h"
 #include "core/search/search_world.h"
+#include "core/world/data_folder.h"
 
 namespace proreff {
 
@@ -13,6 +14,10 @@ namespace proreff {
 /// start that is one of its goals, or (when the file records them) a start floor, goal floors or
 /// multi_floor flag that disagree with the world's floors.
 void checkChallenge(const SearchWorld& world, const Challenge& challenge);
+
+/// Throws UsageError naming the challenge when its scan is not in `folder` (opened from `data`).
+void requireChallengeScan(const DataFolder& folder, const std::filesystem::path& data,
+                          const Challenge& challenge);
 
 /// Every challenge of `set` against its building in `data` (a graph-only world per scan).
 /// Throws UsageError naming the challenge, or naming the scan list for an unknown scan.

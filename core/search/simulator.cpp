@@ -35,20 +35,19 @@ EpisodeRunner::EpisodeRunner(const SearchWorld& world, const Challenge& challeng
     goal_.assign(size_t(graph.nodeCount()), 0);
     visited_.assign(size_t(graph.nodeCount()), 0);
     double shortest = std::numeric_limits<double>::infinity();
+    std::vector<int> goalNodes;
     for (const std::string& id : challenge.goals) {
         const int g = graph.nodeOf(id);
         if (g < 0)
             throw UsageError(name + ": goal '" + id + "' is not a viewpoint of " + world.scan());
         goal_[size_t(g)] = 1;
+        goalNodes.push_back(g);
         shortest = std::min(shortest, graph.distance(start, g));
     }
     if (!world.hasEncoder(options.stopEncoder))
         throw UsageError(name + ": the world has no '" + options.stopEncoder +
                          "' cloud for the similarity stop test");
     stopSimilarity_ = world.similarities(options.stopEncoder, challenge.target);
-    std::vector<int> goalNodes;
-    for (int v = 0; v < graph.nodeCount(); ++v)
-        if (goal_[size_t(v)]) goalNodes.push_back(v);
     const std::vector<char> region =
         successRegion(world, challenge.target, goalNodes, options.stopEncoder, options.tauStop);
     double shortestRegion = std::numeric_limits<double>::infinity();
