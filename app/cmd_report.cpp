@@ -1,6 +1,7 @@
 // proreff report: merges episode files (run folders, shards, human sessions) into the tables.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -9,6 +10,7 @@
 #include <set>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/search/benchmark_plan.h"
 #include "core/search/benchmark_table.h"
@@ -93,6 +95,9 @@ void run(const Options& o) {
             if (f.badLastLine)
                 fmt::print(stderr, "{}: {} (left out; a run still writing, or interrupted)\n",
                            file.string(), f.lastLineProblem);
+            if (f.blankLines)
+                fmt::print(stderr, "{}: {} blank line{} skipped\n", file.string(), f.blankLines,
+                           f.blankLines == 1 ? "" : "s");
             for (Episode& e : f.episodes) {
                 // Humans may play a challenge more than once (other participants).
                 if (e.agent != "human" && !seen.insert(episodeIdentity(e)).second) {
@@ -104,6 +109,18 @@ void run(const Options& o) {
         }
     fmt::print("{} episodes from {} files{}\n", episodes.size(), files,
                duplicates ? fmt::format(" ({} duplicates left out)", duplicates) : "");
+    if (!std::isnan(o.tau)) {
+        std::set<double> taus;
+        for (const Episode& e : episodes)
+            if (e.agent == "proreff") taus.insert(e.tau);
+        if (!taus.empty() && std::none_of(taus.begin(), taus.end(),
+                                          [&](double t) { return std::abs(t - o.tau) < 1e-9; })) {
+            std::string have;
+            for (double t : taus) have += (have.empty() ? "" : ", ") + fmt::format("{}", t);
+            throw UsageError(fmt::format(
+                "--tau {}: no ProReFF episode ran at it (the runs have {})", o.tau, have));
+        }
+    }
     if (!o.data.empty()) recompute(episodes, o.data);
     const BenchmarkTables tables =
         computeTables(episodes, std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau));
@@ -121,7 +138,8 @@ void setup(CLI::App& root) {
         ->required();
     cmd->add_option("--out", o->out, "Write table.md and table.json here");
     cmd->add_option("--data", o->data, "Recompute path lengths and SPL from this data's graphs");
-    cmd->add_option("--tau", o->tau, "ProReFF's tau for Table I (default 0.3 when present)");
+    cmd->add_option("--tau", o->tau, "ProReFF's tau for Table I (default 0.3 when present)")
+        ->check(finiteIn(0, 1, true, true));
     cmd->callback([o] { run(*o); });
 }
 

@@ -115,7 +115,11 @@ void AgentsMode::open(Studio& s) {
     if (replay) {
         std::set<std::string> seen;
         for (const auto& file : episodeFiles(o.runs)) {
-            for (Episode& e : readEpisodeFile(file).episodes) {
+            EpisodeFile read = readEpisodeFile(file);
+            if (read.badLastLine)
+                fmt::print(stderr, "{}: {} (left out; a run still writing, or interrupted)\n",
+                           file.string(), read.lastLineProblem);
+            for (Episode& e : read.episodes) {
                 if (seen.insert(e.challenge).second) challenges.push_back(challengeOf(e));
                 runEpisodes.push_back(std::move(e));
             }

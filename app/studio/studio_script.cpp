@@ -56,6 +56,7 @@ bool scriptOnOff(const std::string& word) {
 }
 
 std::vector<ScriptLine> readScript(const fs::path& file) {
+    if (fs::is_directory(file)) throw DataError(file.string(), "is a folder, not a script");
     std::ifstream in(file);
     if (!in) throw DataError(file.string(), "cannot read the script");
     std::vector<ScriptLine> out;

@@ -1,5 +1,8 @@
 #include "core/features/extract_scan.h"
 
+#include <fmt/core.h>
+
+#include <cmath>
 #include <mutex>
 #include <unordered_map>
 
@@ -25,6 +28,25 @@ struct ImageJob {
     int viewpoint;
     int camera;  // rig index: camera * 6 + yaw
 };
+
+/// Throws DataError when a depth image and the image read beside it differ in size, naming the
+/// one whose size fits the camera's principal point worse (the other is taken to be intact).
+void requireSameSize(const fs::path& depthPath, cv::Size depth, const fs::path& otherPath,
+                     cv::Size other, const Intrinsics& k) {
+    if (depth == other) return;
+    const auto misfit = [&](cv::Size s) {
+        return std::abs(s.width - 2 * k.cx) + std::abs(s.height - 2 * k.cy);
+    };
+    const bool depthWrong = misfit(depth) >= misfit(other);
+    const fs::path& culprit = depthWrong ? depthPath : otherPath;
+    const fs::path& intact = depthWrong ? otherPath : depthPath;
+    const cv::Size bad = depthWrong ? depth : other, good = depthWrong ? other : depth;
+    throw DataError(culprit.string(),
+                    fmt::format("image is {}x{}, but {} beside it is {}x{} (the camera's "
+                                "principal point ({:g}, {:g}) fits {}x{})",
+                                bad.width, bad.height, intact.filename().string(), good.width,
+                                good.height, k.cx, k.cy, good.width, good.height));
+}
 
 }  // namespace
 
@@ -66,9 +88,11 @@ ExtractResult extractScan(const fs::path& root, const std::string& scan, const E
                 EncoderInput input;
                 input.viewSeed = viewSeed(scan, image.pano, jobs[j].camera);
                 if (encoder.readsInstances()) {
-                    input.instance = readInstanceImage(
-                        instanceImagePath(root, scan, image.pano, image.camera, image.yaw),
-                        depth.size());
+                    const fs::path instancePath =
+                        instanceImagePath(root, scan, image.pano, image.camera, image.yaw);
+                    input.instance = readInstanceImage(instancePath);
+                    requireSameSize(depthPath, depth.size(), instancePath, input.instance.size(),
+                                    image.intrinsics);
                     input.instances = &infos;
                 } else {
                     input.rgb = readColorImage(

@@ -60,6 +60,8 @@ class StoredFeatureCloud {
     explicit StoredFeatureCloud(const std::filesystem::path& dir);
 
     const FeatureMeta& meta() const { return meta_; }
+    /// The folder read (its "<dir>.old" when a cut swap is read in place).
+    const std::filesystem::path& dir() const { return dir_; }
     size_t size() const { return meta_.points; }
     int dim() const { return meta_.dim; }
     std::span<const float> positions() const { return positions_.values<float>(); }  ///< 3n

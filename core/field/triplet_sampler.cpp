@@ -107,6 +107,13 @@ SampledViewpoint TripletSampler::addViewpoint(TripletBatch& batch, size_t k, int
         cloud.embedding(p, features.col(long(i)).data());
         positions.col(long(i)) << pos[3 * p], pos[3 * p + 1], pos[3 * p + 2];
     }
+    if (!features.allFinite() || !positions.allFinite()) {
+        const bool embeddings = !features.allFinite();
+        throw DataError((cloud.dir() / (embeddings ? "embeddings.npy" : "positions.npy")).string(),
+                        std::string("a non-finite ") + (embeddings ? "embedding" : "position") +
+                            " among the points of viewpoint " +
+                            cloud.meta().viewpoints[size_t(viewpoints_[k].viewpoint)]);
+    }
     const long first = batch.numTriplets();
     batch.addViewpoint(features, positions);
     if (!augment) return drawn;

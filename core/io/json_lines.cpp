@@ -25,7 +25,9 @@ JsonLinesRead readJsonLines(const fs::path& file,
         const size_t next = newline == std::string::npos ? bytes.size() : newline + 1;
         ++lineNumber;
         const std::string_view line(bytes.data() + pos, end - pos);
-        if (line.find_first_not_of(" \t\r") != std::string_view::npos) {
+        const bool blank = line.find_first_not_of(" \t\r") == std::string_view::npos;
+        if (blank && newline != std::string::npos) ++out.blankLines;
+        if (!blank) {
             try {
                 parse(line, lineNumber);
                 out.goodBytes = next;

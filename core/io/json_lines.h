@@ -15,6 +15,7 @@ struct JsonLinesRead {
     size_t goodBytes = 0;         ///< bytes up to and including the last good line
     bool badLastLine = false;     ///< the last non-blank line could not be parsed
     std::string lastLineProblem;  ///< "line N: why", when badLastLine
+    size_t blankLines = 0;        ///< blank lines skipped (before the last good line or after)
 };
 
 /// Calls parse(line, lineNumber) for every non-blank line of `file` (1-based numbers); parse

@@ -244,6 +244,7 @@ EpisodeFile readEpisodeFile(const fs::path& file, bool withDecisions) {
     out.badLastLine = r.badLastLine;
     out.lastLineProblem = r.lastLineProblem;
     out.goodBytes = r.goodBytes;
+    out.blankLines = r.blankLines;
     return out;
 }
 

@@ -30,6 +30,7 @@ struct EpisodeFile {
     bool badLastLine = false;     ///< the last line is partial or corrupt (not in `episodes`)
     std::string lastLineProblem;  ///< why, when badLastLine
     uint64_t goodBytes = 0;       ///< bytes up to the end of the last good line
+    size_t blankLines = 0;        ///< blank lines skipped
 };
 
 /// Reads an episode file (a missing file reads as empty). `withDecisions` false drops each

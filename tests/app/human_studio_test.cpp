@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include "core/search/challenge_io.h"
@@ -224,4 +225,71 @@ TEST_F(HumanStudio, KilledMidSessionResumesWithEveryCompletedAction) {
     ASSERT_GT(after.actions.size(), count);
     EXPECT_EQ(after.actions[count].type, "move");
     EXPECT_EQ(after.actions[count].from, now.current);
+}
+
+TEST_F(HumanStudio, KilledAtThirtyRandomMomentsLosesNoActionAndResumesInPlace) {
+    const fs::path sessions = scratch() / "sweep";
+    const fs::path script = scratch() / "sweep.script";
+    {
+        std::ofstream out(script);
+        for (int i = 0; i < 300; ++i) out << "frames 3\nlook 1 0\nmove-neighbour 0\n";
+    }
+    const ChallengeSet set = readChallenges(challenges());
+    std::mt19937 rng(17);
+    std::uniform_int_distribution<int> delay(50, 2500);
+    const int wanted = killSweepCount(30);
+    int participant = 0, kills = 0, grew = 0, resumedInPlace = 0, code = -1;
+    const auto name = [&] { return "s" + std::to_string(participant); };
+    std::vector<HumanAction> before;
+    for (int attempt = 0; attempt < 3 * wanted && kills < wanted; ++attempt) {
+        const fs::path session = sessions / (name() + ".jsonl");
+        if (!killAfter(
+                spawnCli(viewArgs(name(), sessions) + " --script " + quoted(script), scratch()),
+                delay(rng), &code)) {
+            // It ended first: the script ran out, or the participant finished every challenge
+            // (the next move then fails on "finished"), who is replaced by a new one.
+            const std::string err = slurpFile(scratch() / "spawn_stderr.txt");
+            ASSERT_TRUE(code == 0 || err.find("finished") != std::string::npos) << code << err;
+            before = readHumanSession(session).actions;
+            if (replayHumanSession(before).finished()) {
+                ++participant;
+                before.clear();
+            }
+            continue;
+        }
+        ++kills;
+        if (!fs::exists(session)) continue;  // killed before the session began
+        std::vector<HumanAction> now;
+        ASSERT_NO_THROW(now = readHumanSession(session).actions) << "kill " << kills;
+        // Every action written before this kill is still there, unchanged.
+        ASSERT_GE(now.size(), before.size()) << "kill " << kills;
+        if (now.size() > before.size()) ++grew;
+        for (size_t k = 0; k < before.size(); ++k) {
+            EXPECT_EQ(now[k].type, before[k].type) << "kill " << kills << " action " << k;
+            EXPECT_EQ(now[k].time, before[k].time) << "kill " << kills << " action " << k;
+            EXPECT_EQ(now[k].to, before[k].to) << "kill " << kills << " action " << k;
+        }
+        // The session resumes where the last written action left the participant.
+        const HumanProgress at = replayHumanSession(now);
+        HumanStudyOptions o;
+        o.data = data();
+        o.sessions = sessions;
+        o.participant = name();
+        o.count = 3;
+        o.seed = 4;
+        {
+            HumanStudy study(set, o);
+            if (at.inChallenge && !at.gaveUp && !study.finished() &&
+                study.challenge()->id == at.challenge) {
+                ++resumedInPlace;
+                EXPECT_EQ(study.viewpoint(), at.current) << "kill " << kills;
+                EXPECT_EQ(study.steps(), at.steps) << "kill " << kills;
+            }
+        }
+        before = readHumanSession(session).actions;
+    }
+    EXPECT_EQ(kills, wanted);
+    // Most kills land mid-session, after the studio wrote actions (not all during start-up).
+    EXPECT_GE(grew, wanted / 2) << grew << " of " << kills << " kills followed new actions";
+    EXPECT_GE(resumedInPlace, wanted / 2) << resumedInPlace << " of " << kills;
 }

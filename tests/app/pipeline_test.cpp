@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <random>
 
 #include <opencv2/imgcodecs.hpp>
 #include "core/features/feature_store.h"
@@ -176,6 +178,75 @@ TEST_F(TinyWorld, ExtractReportsABrokenDepthImageByName) {
     EXPECT_NE(r.err.find(depth.filename().string()), std::string::npos) << r.err;
     // The previous, complete clouds were not replaced by a partial one.
     EXPECT_NO_THROW(StoredFeatureCloud(featureDir(root, folder.scans[0], "synth-dino")));
+}
+
+TEST_F(TinyWorld, ExtractBlamesASmallDepthImageNotTheInstanceImageBesideIt) {
+    TempDir copy("pipeline_small_depth");
+    fs::copy(data_, copy.path / "data", fs::copy_options::recursive);
+    const fs::path root = copy.path / "data";
+    const DataFolder folder = openDataFolder(root);
+    const CameraConf conf = readCameraConf(cameraConfPath(root, folder.scans[0]));
+    const ConfImage& im = conf.images[2];
+    const fs::path depth = depthImagePath(root, folder.scans[0], im.pano, im.camera, im.yaw);
+    writeDepthImage(depth, cv::Mat(16, 16, CV_32FC1, cv::Scalar(1.5)));
+    const CliResult r =
+        runCli("extract --force --encoder synth-dino --data " + quoted(root), copy.path);
+    EXPECT_EQ(r.exitCode, 1);
+    const std::string instance =
+        instanceImagePath(root, folder.scans[0], im.pano, im.camera, im.yaw).filename().string();
+    // The error's file is the depth image; the instance image is only named as the intact one.
+    EXPECT_NE(r.err.find(depth.string() + ": image is 16x16"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("but " + instance + " beside it"), std::string::npos) << r.err;
+}
+
+TEST_F(TinyWorld, ExtractKilledAtRandomMomentsAlwaysLeavesACompleteCloud) {
+    TempDir copy("pipeline_kill");
+    const fs::path root = copy.path / "data";
+    fs::copy(data_, root, fs::copy_options::recursive);
+    const DataFolder folder = openDataFolder(root);
+    // What every cloud holds before the kills (a re-extraction writes the same values).
+    std::vector<fs::path> dirs;
+    std::vector<std::vector<uint16_t>> before;
+    for (const std::string& scan : folder.scans)
+        for (const char* encoder : {"synth-dino", "synth-clip"}) {
+            dirs.push_back(featureDir(root, scan, encoder));
+            const StoredFeatureCloud cloud(dirs.back());
+            before.emplace_back(cloud.embeddings().begin(), cloud.embeddings().end());
+        }
+    const std::string args = "extract --force --data " + quoted(root) + " --grid 8";
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_EQ(runCli(args, copy.path).exitCode, 0);
+    const int ms = int(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> delay(5, std::max(10, ms));
+    const int wanted = killSweepCount(10);
+    int kills = 0, code = -1;
+    for (int attempt = 0; attempt < 4 * wanted && kills < wanted; ++attempt) {
+        if (!killAfter(spawnCli(args, copy.path), delay(rng), &code)) {
+            ASSERT_EQ(code, 0) << slurpFile(copy.path / "spawn_stderr.txt");
+            continue;
+        }
+        ++kills;
+        // Whatever the moment, every scan has its complete previous (or new) cloud.
+        for (size_t k = 0; k < dirs.size(); ++k) {
+            std::vector<uint16_t> now;
+            ASSERT_NO_THROW({
+                const StoredFeatureCloud cloud(dirs[k]);
+                now.assign(cloud.embeddings().begin(), cloud.embeddings().end());
+            }) << dirs[k]
+               << " after kill " << kills;
+            EXPECT_EQ(now, before[k]) << dirs[k] << " after kill " << kills;
+        }
+    }
+    EXPECT_EQ(kills, wanted);
+    // The next run finishes and leaves no staging or .old folder behind.
+    ASSERT_EQ(runCli(args, copy.path).exitCode, 0);
+    for (const fs::path& dir : dirs) {
+        EXPECT_TRUE(fs::exists(dir / "meta.json")) << dir;
+        EXPECT_FALSE(fs::exists(dir.string() + ".partial")) << dir;
+        EXPECT_FALSE(fs::exists(dir.string() + ".old")) << dir;
+    }
 }
 
 TEST(Generate, SameSeedSameWorldOtherSeedOther) {

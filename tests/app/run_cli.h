@@ -93,6 +93,14 @@ inline bool killAfter(pid_t pid, int ms, int* exitCode = nullptr) {
     return true;
 }
 
+/// Kills a kill-sweep test makes: PROREFF_KILLS when set to a positive number (the soak of
+/// scripts/kill_sweep.sh), else `fallback`.
+inline int killSweepCount(int fallback) {
+    const char* env = std::getenv("PROREFF_KILLS");
+    const int n = env ? std::atoi(env) : 0;
+    return n > 0 ? n : fallback;
+}
+
 /// The tiny SynthHouse world the CLI tests share (seed 5, 160 x 128 images, feature clouds at
 /// grid 8), generated into `data`; `extractArgs` is appended to extract (e.g. "--encoder
 /// synth-dino"). Fails the calling test on an error.

@@ -81,6 +81,16 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(": 0 of"), std::string::npos) << r.out;
     EXPECT_EQ(slurpFile(out / "table.md"), table);
+    // Blank lines in an episode file are counted aloud.
+    {
+        const fs::path blank = dir.path / "blank.jsonl";
+        const std::string text = slurpFile(runs / "episodes.jsonl");
+        std::ofstream(blank) << text.substr(0, text.find('\n') + 1) << "\n\n"
+                             << text.substr(text.find('\n') + 1);
+        r = runCli("report " + quoted(blank), dir.path);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_NE(r.err.find("blank.jsonl: 2 blank lines skipped"), std::string::npos) << r.err;
+    }
 
     // Killed at 10 random moments: no episode lost or duplicated, the same table at the end.
     {
@@ -97,8 +107,9 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
             int(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                     .count());
         std::uniform_int_distribution<int> delay(10, std::max(20, ms));
+        const int wanted = killSweepCount(10);
         int kills = 0, code = -1;
-        for (int attempt = 0; attempt < 40 && kills < 10; ++attempt) {
+        for (int attempt = 0; attempt < 4 * wanted && kills < wanted; ++attempt) {
             if (killAfter(spawnCli(args, dir.path), delay(rng), &code)) {
                 ++kills;
                 continue;
@@ -106,7 +117,7 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
             ASSERT_EQ(code, 0) << slurpFile(dir.path / "spawn_stderr.txt");
             fs::remove_all(killed);  // it finished first: start over for another kill
         }
-        EXPECT_EQ(kills, 10);
+        EXPECT_EQ(kills, wanted);
         r = runCli(args, dir.path);
         ASSERT_EQ(r.exitCode, 0) << r.err;
         EXPECT_EQ(slurpFile(killed / "table.md"), table);
@@ -164,6 +175,15 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     EXPECT_NE(r.err.find("WARNING"), std::string::npos) << r.err;
     EXPECT_EQ(readEpisodeFile(dir.path / "foreign" / "episodes.jsonl").episodes.size(),
               set.challenges.size());
+    // report: a tau that no ProReFF episode ran at is refused (not an empty ProReFF row), naming
+    // the taus that ran.
+    r = runCli("report " + quoted(dir.path / "foreign") + " --tau 0.45", dir.path);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("--tau 0.45: no ProReFF episode ran at it (the runs have 0.3)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(runCli("report " + quoted(dir.path / "foreign") + " --tau 0.3", dir.path).exitCode,
+              0);
     // The folder ran with one field: another one is refused (the tables would mix two fields).
     const fs::path other = dir.path / "other.safetensors";
     writeRandomField(other, 4);

@@ -227,6 +227,13 @@ TEST_F(StudioAgents, ARunFolderReplaysAndScrubsWithoutRunningAnAgent) {
     EXPECT_EQ(zero.at("qf-dino"), 1);
     EXPECT_GT(one.at("bfs"), 1) << r.out;
 
+    // A run cut mid-line (still writing, or killed) replays what is complete, and says so.
+    { std::ofstream(runs / "episodes.jsonl", std::ios::app) << "{\"agent\": \"bf"; }
+    r = view("run\n", "--runs " + quoted(runs) + " --challenge " + id);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    EXPECT_NE(r.err.find("episodes.jsonl: line 3"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("left out"), std::string::npos) << r.err;
+
     r = view("challenge nope\n", "--runs " + quoted(runs));
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("unknown challenge 'nope'"), std::string::npos) << r.err;

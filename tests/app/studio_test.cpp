@@ -134,6 +134,10 @@ TEST_F(StudioView, ScriptErrorsNameTheFileAndLine) {
     r = view("query\n");
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("script.txt:1"), std::string::npos) << r.err;
+    // A folder given as the script is refused, not run as an empty script.
+    r = runCli("view --data " + quoted(world_.root) + " --script " + quoted(dir_.path), dir_.path);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("is a folder, not a script"), std::string::npos) << r.err;
 }
 
 TEST_F(StudioView, TwoFieldsShowTheirPredictionSideBySide) {

@@ -203,8 +203,9 @@ TEST_F(TrainCli, KilledAtTenRandomMomentsResumesBitIdentically) {
     const std::string args =
         "train --data " + quoted(data_) + " --val-points 24 --out " + quoted(killed) +
         " --points 24 --max-viewpoints 6 --seed 3 --threads 2 --lr 1e-3 " + opts;
+    const int wanted = killSweepCount(10);
     int kills = 0, exitCode = -1;
-    for (int attempt = 0; attempt < 40 && kills < 10; ++attempt) {
+    for (int attempt = 0; attempt < 4 * wanted && kills < wanted; ++attempt) {
         const bool resume = fs::exists(checkpointPath(killed));
         const pid_t pid = spawnCli(args + (resume ? " --resume" : ""), dir_->path);
         if (!killAfter(pid, delay(rng), &exitCode)) {
@@ -217,11 +218,14 @@ TEST_F(TrainCli, KilledAtTenRandomMomentsResumesBitIdentically) {
         }
         ++kills;
         // Whatever the moment, what is on disk loads.
-        if (fs::exists(killed)) EXPECT_NO_THROW(loadField(killed)) << "kill " << kills;
-        if (fs::exists(checkpointPath(killed)))
+        if (fs::exists(killed)) {
+            EXPECT_NO_THROW(loadField(killed)) << "kill " << kills;
+        }
+        if (fs::exists(checkpointPath(killed))) {
             EXPECT_NO_THROW(loadCheckpoint(checkpointPath(killed))) << "kill " << kills;
+        }
     }
-    EXPECT_EQ(kills, 10);
+    EXPECT_EQ(kills, wanted);
     const bool resume = fs::exists(checkpointPath(killed));
     const CliResult last = runCli(args + (resume ? " --resume" : ""), dir_->path);
     ASSERT_EQ(last.exitCode, 0) << last.err;
@@ -301,6 +305,30 @@ TEST_F(TrainCli, DivergenceStopsWithoutWritingAModel) {
     EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(model));
     EXPECT_FALSE(fs::exists(checkpointPath(model)));
+}
+
+TEST_F(TrainCli, NaNEmbeddingsAreBlamedOnTheirCloudNotOnTheLearningRate) {
+    TempDir copy("train_nan");
+    const fs::path data = copy.path / "data";
+    fs::copy(data_, data, fs::copy_options::recursive);
+    int poisoned = 0;
+    for (const auto& e : fs::directory_iterator(data)) {
+        const fs::path file = e.path() / "features" / "synth-dino" / "embeddings.npy";
+        if (!fs::exists(file)) continue;
+        const NpyArray a = readNpy(file, false);
+        writeNpyF16(file, a.shape(), std::vector<uint16_t>(a.count(), uint16_t(0x7E00)));
+        ++poisoned;
+    }
+    ASSERT_GT(poisoned, 0);
+    const fs::path model = copy.path / "nan.safetensors";
+    const CliResult r = runCli("train --data " + quoted(data) + " --val-points 24 --out " +
+                                   quoted(model) + " --points 24 --max-viewpoints 6 --epochs 1",
+                               copy.path);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("embeddings.npy"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("non-finite embedding"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("diverged"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(model));
 }
 
 TEST_F(TrainCli, BaseModelWithoutAlignment) {
