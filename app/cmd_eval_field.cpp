@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/field_fit.h"
 #include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/eval/field_evaluation.h"
@@ -28,6 +29,7 @@ struct Options {
     float queryRadius = 1.f;
     std::string protocol = "viewpoint";
     int queries = -1;
+    bool allowForeignField = false;
 };
 
 void run(Options o) {
@@ -38,6 +40,9 @@ void run(Options o) {
     refuseOverwritingInputs(o.out, "--out", inputs);
     refuseOverwritingInputs(md, "--markdown", inputs);
     refuseOverwritingInputs(md, "--markdown", {{o.out}, {}});
+    for (const fs::path& field : {o.eval.model, o.eval.base})
+        if (!field.empty())
+            checkFieldFits(loadField(field).info, field, o.eval.data, o.allowForeignField);
     if (o.eval.cluster.k < 1) throw UsageError("--k must be >= 1");
     if (!(o.eval.cluster.radius > 0)) throw UsageError("--radius must be positive");
     o.eval.cluster.gtCap = o.gtCap;
@@ -81,6 +86,8 @@ void setup(CLI::App& root) {
                     "model, without one the base model")
         ->required();
     cmd->add_option("--base", e.base, "The base model (trained with --no-align)");
+    cmd->add_flag("--allow-foreign-field", o->allowForeignField,
+                  "Evaluate fields trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Report (.json)")->required();
     cmd->add_option("--markdown", o->markdown, "Markdown table (default: beside --out, .md)");
     cmd->add_option("--split", e.split, "Split to evaluate on")->capture_default_str();
@@ -98,9 +105,12 @@ void setup(CLI::App& root) {
                     "Queries per scene for the distance (default: 1 for viewpoint scenes, as the "
                     "paper; 50 for building scenes)")
         ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--k", e.cluster.k, "Clusters K")->capture_default_str();
+    cmd->add_option("--k", e.cluster.k, "Clusters K")
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--radius", e.cluster.radius, "GT radius (and sphere radius), metres")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finitePositive());
     cmd->add_option("--gt-cap", o->gtCap, "GT points per query at most (seeded subsample)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
@@ -118,7 +128,9 @@ void setup(CLI::App& root) {
     cmd->add_option("--bins", e.bins, "Histogram bins over [-1, 1]")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", e.threads, "Threads")->capture_default_str();
+    cmd->add_option("--threads", e.threads, "Threads")
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--query-radius", o->queryRadius,
                     "Sphere and neighbourhood radius of the query-dependence probes, metres")
         ->capture_default_str();

@@ -125,14 +125,17 @@ void setup(CLI::App& root) {
         ->delimiter(',');
     cmd->add_option("--encoder-noise", o->knobs.noiseScale,
                     "World knob: scale of the stand-in encoders' per-patch noise (1 = calibrated)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 100));
     cmd->add_option("--prior-strength", o->knobs.priorStrength,
                     "World knob: strength of the language prior's room context in text queries "
                     "(1 = calibrated, 0 = none)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 100));
     cmd->add_option("--distractor-rate", o->knobs.distractorRate,
                     "World knob: share of patches that resemble some target category")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 1));
     cmd->callback([o] { run(*o); });
 }
 

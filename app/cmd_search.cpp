@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/field_fit.h"
 #include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/features/synth_random.h"
@@ -17,7 +18,6 @@
 #include "core/search/benchmark_run.h"
 #include "core/search/benchmark_table.h"
 #include "core/search/challenge_io.h"
-#include "core/synthhouse/field_provenance.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/synthhouse/world_manifest.h"
 #include "core/util/progress.h"
@@ -40,19 +40,11 @@ struct Options {
     bool allowForeignField = false;
 };
 
-/// A field must have been trained on this data's world and encoder (its fingerprints), or the
-/// user says --allow-foreign-field and gets a loud warning.
+/// A field must have been trained on this data's world and encoder (app/field_fit.h).
 void checkFieldFits(const Options& o) {
     if (o.params.model.empty()) return;
-    const std::string mismatch = fieldProvenanceMismatch(loadField(o.params.model).info, o.data);
-    if (mismatch.empty()) return;
-    if (!o.allowForeignField)
-        throw UsageError(o.params.model + " does not fit " + o.data.string() + ": " + mismatch +
-                         " (--allow-foreign-field runs it anyway)");
-    fmt::print(stderr,
-               "WARNING: {} does not fit {}: {}. Running it anyway (--allow-foreign-field): "
-               "ProReFF's results measure a field of another world.\n",
-               o.params.model, o.data.string(), mismatch);
+    app::checkFieldFits(loadField(o.params.model).info, o.params.model, o.data,
+                        o.allowForeignField);
 }
 
 /// The field's identity in run.json: a hash of the file's bytes ("" without --model).

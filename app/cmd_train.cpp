@@ -216,19 +216,20 @@ void setup(CLI::App& root) {
     cmd->add_option("--epochs", o->epochs, "Epochs (each train viewpoint once; default 10)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--points", o->points, "Points sampled per viewpoint, N (default 200)")
-        ->check(CLI::PositiveNumber);
+        ->check(integerAtLeast(2));
     cmd->add_option("--lr", o->lr, "Adam learning rate (default 1e-3, the README's training study)")
-        ->check(CLI::PositiveNumber);
+        ->check(finitePositive());
     cmd->add_flag("--no-align", o->noAlign, "Train the base model (no alignment network)");
     auto* rot = cmd->add_flag("--rotate", o->rotate,
                               "Random rotation per viewpoint (the default, for base and aligned)");
     cmd->add_flag("--no-rotate", o->noRotate, "No random rotation per viewpoint")->excludes(rot);
     cmd->add_option("--jitter", o->jitter, "Sigma of the perturbation of v, metres (default 0.02)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(finiteIn(0, 10));
     cmd->add_option("--seed", o->seed, "Seed (sampling, shuffling, initialisation; default 0)")
         ->check(integerAtLeast(0));
     cmd->add_flag("--resume", o->resume, "Continue from the checkpoint at --out");
-    cmd->add_option("--threads", o->threads, "Threads (default 2; 0: OpenMP default)");
+    cmd->add_option("--threads", o->threads, "Threads (default 2; 0: OpenMP default)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--max-viewpoints", o->maxViewpoints,
                     "Use at most K train and K val viewpoints (a seeded choice; 0: all)")
         ->check(CLI::NonNegativeNumber);
@@ -238,7 +239,7 @@ void setup(CLI::App& root) {
     cmd->add_option("--checkpoint-minutes", o->checkpointMinutes,
                     "Checkpoint at least this often, besides every epoch end (default 5; 0: "
                     "after every step)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(finiteNonNegative());
     cmd->add_option("--max-steps", o->maxSteps,
                     "Stop with a checkpoint once the run has made this many optimiser steps in "
                     "all (0: no limit; --resume continues)")

@@ -1,6 +1,7 @@
-# core: the method, GL-free. Every .cpp under core/ except core/torch/ goes into proreff_core.
+# core: the method, GL-free. Every .cpp under core/ except core/torch/ and core/pcl/ goes into
+# proreff_core.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "/core/torch/")
+list(FILTER CORE_SOURCES EXCLUDE REGEX "/core/(torch|pcl)/")
 add_library(proreff_core STATIC ${CORE_SOURCES})
 target_include_directories(proreff_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(proreff_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
@@ -33,3 +34,10 @@ if(PROREFF_WITH_TORCH AND TORCH_SOURCES)
   target_compile_options(proreff_torch PRIVATE ${TORCH_CXX_FLAGS})
   target_compile_definitions(proreff_torch PUBLIC PROREFF_HAS_TORCH=1)
 endif()
+
+# PCL is confined to core/pcl/ (its io for PCD and PLY files; ~8 s a translation unit).
+file(GLOB PCL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pcl/*.cpp)
+add_library(proreff_pcl STATIC ${PCL_SOURCES})
+target_link_libraries(proreff_pcl PUBLIC proreff_core PRIVATE ${PCL_LIBRARIES})
+target_include_directories(proreff_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(proreff_pcl PRIVATE ${PCL_DEFINITIONS})

@@ -30,12 +30,14 @@ mkdir -p "$OUT"
 MODEL=assets/fields/default.safetensors
 BASE=assets/fields/default_base.safetensors
 if ! "$proreff" field-info "$MODEL" --data "$DATA" || ! "$proreff" field-info "$BASE" --data "$DATA"; then
-  echo "The shipped fields do not fit $DATA: training them here (about 40 minutes on 2 cores)."
+  echo "The shipped fields do not fit $DATA: training them here (about 6 minutes on 2 cores)."
   MODEL=$OUT/fields/default.safetensors
   BASE=$OUT/fields/default_base.safetensors
   mkdir -p "$OUT/fields"
-  [ -f "$MODEL" ] || "$proreff" train --data "$DATA" --out "$MODEL" --epochs 8 --seed 1
-  [ -f "$BASE" ] || "$proreff" train --data "$DATA" --out "$BASE" --epochs 8 --seed 1 --no-align
+  schedule=(--seed 1 --lr 1e-3 --points 32 --batch-viewpoints 4 --val-viewpoints 8 --val-points 100)
+  [ -f "$MODEL" ] || "$proreff" train --data "$DATA" --out "$MODEL" --epochs 40 "${schedule[@]}"
+  [ -f "$BASE" ] || "$proreff" train --data "$DATA" --out "$BASE" --epochs 62 "${schedule[@]}" \
+    --no-align
 fi
 
 test_scan=$(head -n 1 "$DATA/scenes_test.txt")

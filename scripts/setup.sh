@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libopencv-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libstb-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
-  libtorch-dev libopenblas0-openmp
+  libtorch-dev libopenblas0-openmp libpcl-dev
   xvfb xauth xdotool imagemagick
 )
 

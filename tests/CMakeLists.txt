@@ -31,6 +31,9 @@ proreff_test_binary(proreff_app_tests app proreff_core)
 if(TARGET proreff_torch)
   proreff_test_binary(proreff_torch_tests torch WHOLE proreff_torch)
 endif()
+# The PCD / PLY export, read back with PCL's own io (PCL's headers only in tests/pcl/).
+proreff_test_binary(proreff_pcl_tests pcl proreff_pcl ${PCL_LIBRARIES})
+target_include_directories(proreff_pcl_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
 # The fuzz targets in every build, each driven for a few seconds of random mutations of its seed
 # corpus by tests/fuzz/smoke_driver.cpp (PROREFF_FUZZ_SECONDS, default 20): a regression that

@@ -48,6 +48,16 @@ void drawOpenButtons(Studio& s) {
         s.fileDialog().open(OpenKind::BaseField, start(o.base, start(o.model, o.data)));
     ImGui::SameLine();
     if (ImGui::Button("run...")) s.fileDialog().open(OpenKind::Runs, start(o.runs, o.data));
+    // Export what is shown, into the working folder (the status bar names the file).
+    for (const char* ext : {"ply", "pcd"}) {
+        if (ImGui::Button(fmt::format("Export .{}", ext).c_str()) && s.hasData()) {
+            const std::string file =
+                fmt::format("proreff_{}_{}.{}", s.data().scan, s.frameCount(), ext);
+            act(s, [&] { s.exportCloud(file); });
+        }
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
 }
 
 void drawScenePanel(Studio& s) {

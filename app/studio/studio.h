@@ -75,6 +75,9 @@ class Studio {
     void setMode(const std::string& name);
     /// Fits the camera to the visible points (or the building).
     void frameAll();
+    /// Writes the shown points as a .pcd or .ply cloud (core/pcl/cloud_file.h) with their image
+    /// colours and every computed scalar (similarity, predictions, cell D per level).
+    void exportCloud(const std::filesystem::path& file);
     /// The context level the cells colouring shows (0-based into levelRadii()). Throws
     /// UsageError naming the valid range.
     void setLevel(int level);

@@ -102,6 +102,8 @@ ActionRegistry makeActions() {
         for (long i = 0; i < n; ++i) s.frame();
     });
     r.add("screenshot", 1, 1, "FILE.png", [](Studio& s, const Args& a) { s.screenshot(a[0]); });
+    r.add("export-cloud", 1, 1, "FILE.pcd|FILE.ply",
+          [](Studio& s, const Args& a) { s.exportCloud(a[0]); });
     r.add("quit", 0, 0, "", [](Studio& s, const Args&) { s.state().quit = true; });
     addAgentsActions(r);
     return r;

@@ -6,10 +6,9 @@
 
 #include <chrono>
 
+#include "app/studio/scene_export.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
-#include "core/features/feature_store.h"
-#include "core/search/floor_grounds.h"
 
 namespace proreff::app {
 
@@ -81,22 +80,7 @@ void Studio::refreshCellScores() {
     double mapMs = 0;
     try {
         if (!cellMap_) {
-            const StoredFeatureCloud& cloud = *data_.cloud;
-            std::vector<double> cameraZ;
-            std::vector<int> floors;
-            for (size_t v = 0; v < data_.viewpoints.size(); ++v) {
-                if (!data_.viewpoints[v].included) continue;
-                cameraZ.push_back(data_.viewpoints[v].position().z());
-                floors.push_back(data_.floors[v]);
-            }
-            try {
-                cellMap_ = std::make_unique<CellScoreMap>(
-                    cloud.positions().data(), cloud.embeddings().data(), cloud.size(), cloud.dim(),
-                    floorGrounds(cameraZ, floors, cellParams_.cameraHeight), cellParams_);
-            } catch (const UsageError& e) {  // a bad point of the cloud: a data problem
-                throw DataError(featureDir(data_.folder.root, data_.scan, data_.encoder).string(),
-                                std::string("cells: ") + e.what());
-            }
+            cellMap_ = buildCellScoreMap(data_, cellParams_);
             mapMs = msSince(t0);
         }
         cellScores_ = cellMap_->score(fields_[size_t(f)].loaded.field, queryVector_);

@@ -10,6 +10,7 @@
 #include "core/features/pca.h"
 #include "core/features/point_image_colors.h"
 #include "core/geometry/grid_cells.h"
+#include "core/synthhouse/field_provenance.h"
 #include "core/viz/colormap.h"
 #include "core/world/floors.h"
 
@@ -48,6 +49,16 @@ void Studio::loadFields() {
     auto add = [&](const std::filesystem::path& p, const char* fallback) {
         if (p.empty()) return;
         LoadedField loaded = loadField(p, dim, "the feature cloud");
+        // The studio inspects foreign fields too, but says so loudly (search and eval-field
+        // refuse them without --allow-foreign-field).
+        const std::string mismatch =
+            hasData() ? fieldProvenanceMismatch(loaded.info, data_.folder.root) : "";
+        if (!mismatch.empty()) {
+            const std::string warning = fmt::format("WARNING: {} does not fit {}: {}", p.string(),
+                                                    data_.folder.root.string(), mismatch);
+            fmt::print(stderr, "{}\n", warning);
+            notify(warning);
+        }
         std::string label =
             fmt::format("{} ({})", loaded.info.align ? "aligned" : fallback, p.filename().string());
         fields_.push_back({std::move(label), p, std::move(loaded)});

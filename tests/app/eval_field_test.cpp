@@ -164,6 +164,14 @@ TEST_F(EvalFieldCli, BadInputIsNamed) {
     EXPECT_EQ(bigK.exitCode, 1);
     EXPECT_NE(bigK.err.find("--k is too large"), std::string::npos) << bigK.err;
     EXPECT_FALSE(fs::exists(dir_->path / "k.json"));
+    // A field that does not say it was trained on this world is refused before any work.
+    writeRandomField(dir_->path / "foreign.safetensors");
+    const CliResult foreign = evalField("--model " + quoted(dir_->path / "foreign.safetensors") +
+                                        " --out " + quoted(dir_->path / "f.json"));
+    EXPECT_EQ(foreign.exitCode, 1);
+    EXPECT_NE(foreign.err.find("does not fit"), std::string::npos) << foreign.err;
+    EXPECT_NE(foreign.err.find("--allow-foreign-field"), std::string::npos) << foreign.err;
+    EXPECT_FALSE(fs::exists(dir_->path / "f.json"));
     const CliResult report = runCli("figures --eval " + quoted(dir_->path / "nothing.json") +
                                         " --out " + quoted(dir_->path / "f"),
                                     dir_->path);

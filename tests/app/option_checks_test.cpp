@@ -48,10 +48,36 @@ TEST(OptionChecks, BadValuesExitOneNamingTheOptionAndWriteNothing) {
         {challenges + " --seed -1", "--seed: '-1'"},
         {challenges + " --tau-stop 1", "--tau-stop"},
         {train + " --seed -1", "--seed: '-1'"},
+        {train + " --lr nan", "--lr"},
+        {train + " --lr 0", "--lr"},
+        {train + " --jitter -0.1", "--jitter"},
+        {train + " --points 1", "--points"},
+        {train + " --checkpoint-minutes inf", "--checkpoint-minutes"},
+        {train + " --threads -2", "--threads"},
         {"generate --preset tiny --out " + quoted(out) + " --seed -1", "--seed: '-1'"},
+        {"generate --preset tiny --out " + quoted(out) + " --encoder-noise nan", "--encoder-noise"},
+        {"generate --preset tiny --out " + quoted(out) + " --prior-strength -1",
+         "--prior-strength"},
+        {"generate --preset tiny --out " + quoted(out) + " --distractor-rate 2",
+         "--distractor-rate"},
         {"eval-field --data " + quoted(dir.path) + " --model " + quoted(dir.path / "m") +
              " --seed -1",
          "--seed: '-1'"},
+        {"eval-field --data " + quoted(dir.path) + " --model " + quoted(dir.path / "m") +
+             " --out " + quoted(out / "r.json") + " --k 0",
+         "--k"},
+        {"eval-field --data " + quoted(dir.path) + " --model " + quoted(dir.path / "m") +
+             " --out " + quoted(out / "r.json") + " --radius nan",
+         "--radius"},
+        {"eval-field --data " + quoted(dir.path) + " --model " + quoted(dir.path / "m") +
+             " --out " + quoted(out / "r.json") + " --threads 0",
+         "--threads"},
+        {"export-cloud --data " + quoted(dir.path) + " --out " + quoted(out / "c.ply") +
+             " --radius -1",
+         "--radius"},
+        {"export-cloud --data " + quoted(dir.path) + " --out " + quoted(out / "c.ply") +
+             " --pick -3",
+         "--pick"},
         {search + " --bogus", "--bogus"},
     };
     for (const auto& [args, option] : cases) {
