@@ -29,6 +29,7 @@
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
 #include "core/world/floors.h"
+#include "core/world/mesh_floors.h"
 #include "renderer/figure_scenes.h"
 #include "renderer/gl_context.h"
 
@@ -55,10 +56,6 @@ struct FiguresOptions {
     bool umap = false;
 };
 
-int objectLevel(const House& house, const HouseObject& o) {
-    return o.region >= 0 ? house.regions[size_t(o.region)].level : -1;
-}
-
 std::string categoryOf(const House& house, const HouseObject& o) {
     return o.category >= 0 ? house.categories[size_t(o.category)].name : "";
 }
@@ -68,23 +65,11 @@ cv::Mat overviewFigure(const TriangleMesh& mesh, const House& house,
                        const std::string& scan) {
     std::vector<cv::Mat> panels;
     const std::vector<int> order = levelOrder(house);  // floors[] counts levels from the lowest
+    const std::vector<int> labels = meshTriangleFloors(mesh, house);
     for (size_t f = 0; f < order.size(); ++f) {
         const HouseLevel& level = house.levels[size_t(order[f])];
-        TriangleMesh floorMesh;
-        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
-            const uint32_t id = mesh.instances[mesh.indices[3 * t]];
-            if (id == 0 || id > house.objects.size()) continue;
-            const HouseObject& o = house.objects[id - 1];
-            if (objectLevel(house, o) != level.index || categoryOf(house, o) == "ceiling") continue;
-            for (int c = 0; c < 3; ++c) {
-                const uint32_t v = mesh.indices[3 * t + c];
-                floorMesh.indices.push_back(uint32_t(floorMesh.positions.size()));
-                floorMesh.positions.push_back(mesh.positions[v]);
-                floorMesh.normals.push_back(mesh.normals[v]);
-                floorMesh.colors.push_back(mesh.colors[v]);
-                floorMesh.instances.push_back(id);
-            }
-        }
+        const TriangleMesh floorMesh =
+            selectTriangles(mesh, [&](size_t t) { return labels[t] == int(f); });
         const float top = float(level.boxMax.z()) + 0.5f;
         std::vector<LineSegment> edges;
         std::vector<Marker> markers;

@@ -11,6 +11,7 @@
 #include "core/synthhouse/building_mesh.h"
 #include "core/world/connectivity.h"
 #include "core/world/floors.h"
+#include "core/world/mesh_floors.h"
 
 namespace proreff::app {
 
@@ -43,34 +44,12 @@ std::vector<float> medianFloorHeights(const std::vector<Viewpoint>& vps,
 
 /// Drops ceiling triangles (they hide the rooms from above) and labels the others by floor.
 void splitMesh(SceneData& d, const TriangleMesh& full) {
-    const std::vector<int> order = levelOrder(d.house);
-    std::map<int, int> floorOfLevel;
-    for (size_t f = 0; f < order.size(); ++f)
-        floorOfLevel[d.house.levels[size_t(order[f])].index] = int(f);
-    d.mesh = TriangleMesh{};
+    const std::vector<int> labels = meshTriangleFloors(full, d.house);
+    const auto notCeiling = [&](size_t t) { return labels[t] != kCeilingTriangle; };
+    d.mesh = selectTriangles(full, notCeiling);
     d.meshTriangleFloor.clear();
-    for (size_t t = 0; t < full.triangleCount(); ++t) {
-        const uint32_t id = full.instances.empty() ? 0 : full.instances[full.indices[3 * t]];
-        int floor = -1;
-        if (id > 0 && id <= d.house.objects.size()) {
-            const HouseObject& o = d.house.objects[id - 1];
-            if (o.category >= 0 && d.house.categories[size_t(o.category)].name == "ceiling")
-                continue;
-            if (o.region >= 0) {
-                const auto it = floorOfLevel.find(d.house.regions[size_t(o.region)].level);
-                if (it != floorOfLevel.end()) floor = it->second;
-            }
-        }
-        for (int c = 0; c < 3; ++c) {
-            const uint32_t v = full.indices[3 * t + size_t(c)];
-            d.mesh.indices.push_back(uint32_t(d.mesh.positions.size()));
-            d.mesh.positions.push_back(full.positions[v]);
-            d.mesh.normals.push_back(full.normals[v]);
-            d.mesh.colors.push_back(full.colors[v]);
-            d.mesh.instances.push_back(id);
-        }
-        d.meshTriangleFloor.push_back(floor);
-    }
+    for (size_t t = 0; t < labels.size(); ++t)
+        if (notCeiling(t)) d.meshTriangleFloor.push_back(labels[t]);
 }
 
 std::vector<std::string> presentEncoders(const fs::path& root, const std::string& scan) {
@@ -137,19 +116,7 @@ void loadCloud(SceneData& d, const std::string& encoder) {
 
 TriangleMesh floorMesh(const SceneData& d, int floor) {
     if (floor < 0) return d.mesh;
-    TriangleMesh out;
-    for (size_t t = 0; t < d.meshTriangleFloor.size(); ++t) {
-        if (d.meshTriangleFloor[t] != floor) continue;
-        for (int c = 0; c < 3; ++c) {
-            const uint32_t v = d.mesh.indices[3 * t + size_t(c)];
-            out.indices.push_back(uint32_t(out.positions.size()));
-            out.positions.push_back(d.mesh.positions[v]);
-            out.normals.push_back(d.mesh.normals[v]);
-            out.colors.push_back(d.mesh.colors[v]);
-            out.instances.push_back(d.mesh.instances[v]);
-        }
-    }
-    return out;
+    return selectTriangles(d.mesh, [&](size_t t) { return d.meshTriangleFloor[t] == floor; });
 }
 
 }  // namespace proreff::app

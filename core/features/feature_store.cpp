@@ -34,18 +34,26 @@ FeatureCloudWriter::FeatureCloudWriter(const fs::path& dir, FeatureMeta meta)
     fs::remove_all(staging_);
     fs::create_directories(staging_);
     const auto dim = static_cast<size_t>(meta_.dim);
-    positions_ = std::make_unique<NpyStreamWriter>(staging_ / "positions.npy", DType::F32,
-                                                   std::vector<size_t>{3});
-    embeddings_ = std::make_unique<NpyStreamWriter>(staging_ / "embeddings.npy", DType::F16,
-                                                    std::vector<size_t>{dim});
-    viewpoint_ = std::make_unique<NpyStreamWriter>(staging_ / "viewpoint.npy", DType::I32,
-                                                   std::vector<size_t>{});
-    camera_ = std::make_unique<NpyStreamWriter>(staging_ / "camera.npy", DType::U8,
-                                                std::vector<size_t>{});
+    try {  // a full disk can refuse the headers: then no staging folder is left behind
+        positions_ = std::make_unique<NpyStreamWriter>(staging_ / "positions.npy", DType::F32,
+                                                       std::vector<size_t>{3});
+        embeddings_ = std::make_unique<NpyStreamWriter>(staging_ / "embeddings.npy", DType::F16,
+                                                        std::vector<size_t>{dim});
+        viewpoint_ = std::make_unique<NpyStreamWriter>(staging_ / "viewpoint.npy", DType::I32,
+                                                       std::vector<size_t>{});
+        camera_ = std::make_unique<NpyStreamWriter>(staging_ / "camera.npy", DType::U8,
+                                                    std::vector<size_t>{});
+    } catch (...) {
+        discardStaging();
+        throw;
+    }
 }
 
 FeatureCloudWriter::~FeatureCloudWriter() {
-    if (finished_) return;
+    if (!finished_) discardStaging();
+}
+
+void FeatureCloudWriter::discardStaging() noexcept {
     positions_.reset();  // close the streams before removing their folder
     embeddings_.reset();
     viewpoint_.reset();

@@ -47,6 +47,9 @@ class FeatureCloudWriter {
     void finish();
 
   private:
+    /// Closes the streams and removes the staging folder.
+    void discardStaging() noexcept;
+
     std::filesystem::path dir_, staging_;
     FeatureMeta meta_;
     bool finished_ = false;

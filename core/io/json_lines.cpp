@@ -1,6 +1,7 @@
 #include "core/io/json_lines.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -96,7 +97,16 @@ void DurableLineWriter::writeAll(std::string_view bytes) {
 void DurableLineWriter::append(std::string_view line) {
     std::string bytes(line);
     bytes += '\n';
-    writeAll(bytes);
+    // A write cut short (a full disk) is undone, so the file never ends in a partial line.
+    struct stat st {};
+    const off_t before = ::fstat(fd_, &st) == 0 ? st.st_size : off_t(-1);
+    try {
+        writeAll(bytes);
+    } catch (...) {
+        // If even this fails, readers still tolerate a cut last line.
+        if (before >= 0) (void)!::ftruncate(fd_, before);
+        throw;
+    }
     if (::fsync(fd_) != 0)
         throw DataError(path_.string(), std::string("fsync failed: ") + strerror(errno));
 }

@@ -27,14 +27,14 @@ struct FloorOptions {
 std::vector<int> inferFloors(const std::vector<Viewpoint>& viewpoints,
                              const FloorOptions& options = {});
 
-/// Floor index per viewpoint from the house's levels: the index (into the levels sorted by the
-/// bottom of their box, then by position z) of the level whose z range contains the viewpoint's
-/// floor height (the one with the closest bottom if several do), else the nearest level.
-/// Falls back to inferFloors() when the house has no levels.
 /// Indices into house.levels from the lowest level up (by box bottom, then position z): floor k
 /// of floorsFromHouse is house.levels[levelOrder(house)[k]].
 std::vector<int> levelOrder(const House& house);
 
+/// Floor index per viewpoint from the house's levels: the index (into the levels sorted by the
+/// bottom of their box, then by position z) of the level whose z range contains the viewpoint's
+/// floor height (the one with the closest bottom if several do), else the nearest level.
+/// Falls back to inferFloors() when the house has no levels.
 std::vector<int> floorsFromHouse(const std::vector<Viewpoint>& viewpoints, const House& house);
 
 /// Number of floors that `floors` uses (max + 1; 0 when empty).

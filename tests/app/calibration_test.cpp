@@ -162,7 +162,7 @@ TEST_F(CalibrationTest, TheWorldsKnobsComeFromTheManifestAndMoveTheTable) {
     const Result bad = run("generate --preset tiny --no-images --out " + quoted(*dir_ / "bad") +
                            " --distractor-rate 1.5");
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_NE(bad.err.find("distractor rate"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("--distractor-rate"), std::string::npos) << bad.err;
     EXPECT_FALSE(fs::exists(*dir_ / "bad" / "synthhouse.json"));
 }
 
