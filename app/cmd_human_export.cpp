@@ -8,7 +8,11 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "app/commands.h"
+#include "app/run_provenance.h"
+#include "core/io/file_bytes.h"
 #include "core/io/output_guard.h"
 #include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
@@ -30,7 +34,10 @@ struct Options {
 void run(const Options& o) {
     refuseOverwritingInputs(o.out, "--out", {{o.session, o.challenges}, {}});
     refuseOverwritingInputs(o.out, "--out", dataFolderInputs(o.data));
-    const ChallengeSet set = readChallenges(o.challenges);
+    refuseOverwritingInputs(exportRunFile(o.out), "--out (its .run.json)",
+                            {{o.session, o.challenges}, {}});
+    const std::string challengeBytes = readFileBytes(o.challenges);
+    const ChallengeSet set = parseChallenges(challengeBytes, o.challenges.string());
     checkChallenges(o.data, set);
     std::map<std::string, std::unique_ptr<SearchWorld>> worlds;
     SearchWorldOptions worldOptions;
@@ -65,6 +72,11 @@ void run(const Options& o) {
         fs::remove(temp, ec);
         throw;
     }
+    // Which challenge file the episodes were played on: `report` refuses to mix files.
+    const nlohmann::json provenance = {{"challenges_hash", challengeHash(challengeBytes)},
+                                       {"challenges", o.challenges.filename().string()},
+                                       {"session", o.session.filename().string()}};
+    writeFileAtomic(exportRunFile(o.out), provenance.dump(1) + "\n");
     fmt::print("{} episodes ({} successful) -> {}\n", episodes.size(), successes, o.out.string());
 }
 

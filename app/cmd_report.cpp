@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/option_checks.h"
+#include "app/run_provenance.h"
 #include "core/errors.h"
 #include "core/search/benchmark_plan.h"
 #include "core/search/benchmark_table.h"
@@ -84,7 +85,23 @@ void recompute(std::vector<Episode>& episodes, const fs::path& data) {
         mismatches ? " (the tables use the graph's values)" : "");
 }
 
+/// Every episode file must come from one challenge file (their run.json / .run.json say which):
+/// merging two would pair episodes of different challenges that share an id.
+void requireOneChallengeFile(const std::vector<fs::path>& runs) {
+    std::vector<fs::path> files;
+    for (const fs::path& r : runs)
+        for (const fs::path& f : episodeFiles(r)) files.push_back(f);
+    const std::vector<RecordedHash> hashes = recordedChallengeHashes(files);
+    for (const RecordedHash& h : hashes)
+        if (h.hash != hashes.front().hash)
+            throw UsageError(fmt::format(
+                "{} and {} record different challenge files (challenges_hash {} and {}): report "
+                "them separately",
+                hashes.front().file.string(), h.file.string(), hashes.front().hash, h.hash));
+}
+
 void run(const Options& o) {
+    requireOneChallengeFile(o.runs);
     std::vector<Episode> episodes;
     std::set<std::string> seen;
     size_t duplicates = 0, files = 0;

@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/field_fit.h"
 #include "app/option_checks.h"
+#include "app/run_provenance.h"
 #include "core/errors.h"
 #include "core/features/synth_random.h"
 #include "core/field/field_io.h"
@@ -58,7 +59,7 @@ std::string fieldFingerprint(const Options& o) {
 /// ran without one, never changed.
 nlohmann::json settings(const Options& o, const std::string& challengeText) {
     const AgentParams& p = o.params;
-    return {{"challenges_hash", fmt::format("{:016x}", synth::hashString(challengeText))},
+    return {{"challenges_hash", challengeHash(challengeText)},
             {"model_hash", fieldFingerprint(o)},
             {"max_steps", o.episode.maxSteps},
             {"tau_stop", o.episode.tauStop},

@@ -136,6 +136,16 @@ TEST_F(HumanStudio, ScriptedSessionOfThreeChallengesIsScoredByReport) {
     r = runCli("report " + quoted(episodes.parent_path()) + " --data " + quoted(data()), scratch());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("| Human Participants |"), std::string::npos) << r.out;
+    // The export records its challenge file; runs of another challenge file are not merged.
+    const std::string sidecar = slurpFile(episodes.string() + ".run.json");
+    EXPECT_NE(sidecar.find("\"challenges_hash\""), std::string::npos) << sidecar;
+    const fs::path foreign = scratch() / "foreign_run";
+    fs::create_directories(foreign);
+    fs::copy_file(episodes, foreign / "episodes.jsonl");
+    std::ofstream(foreign / "run.json") << "{\"challenges_hash\": \"0123456789abcdef\"}\n";
+    r = runCli("report " + quoted(episodes.parent_path()) + " " + quoted(foreign), scratch());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("record different challenge files"), std::string::npos) << r.err;
 
     // The session is finished: opening it again moves nothing, a move is an error.
     std::ofstream(script) << "move-neighbour 0\n";
