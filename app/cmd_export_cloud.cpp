@@ -47,11 +47,13 @@ void run(const Options& o) {
             fmt::format("{} has no {} feature cloud (proreff extract makes it)", scan, o.encoder));
     const StoredFeatureCloud& cloud = *data.cloud;
     std::vector<std::pair<std::string, LoadedField>> fields;
-    for (const auto& [file, name] : {std::pair{o.model, "aligned"}, std::pair{o.base, "base"}}) {
+    for (const fs::path& file : {o.model, o.base}) {
         if (file.empty()) continue;
         LoadedField f = loadField(file, cloud.dim(), "the feature cloud");
         checkFieldFits(f.info, file, o.data, o.allowForeignField);
-        fields.emplace_back(f.info.align ? "aligned" : name, std::move(f));
+        std::string name = f.info.align ? "aligned" : "base";
+        if (!fields.empty() && fields.front().first == name) name += "_2";  // two of a kind
+        fields.emplace_back(std::move(name), std::move(f));
     }
 
     std::vector<CloudScalar> scalars;

@@ -27,7 +27,7 @@ pcl::PCLPointCloud2 readBack(const fs::path& file) {
     return c;
 }
 
-/// Field `name` of point i as a float (-1e30 when absent).
+/// Field `name` of point i as a float (NaN when absent, so a missing field counts as no value).
 float value(const pcl::PCLPointCloud2& c, const std::string& name, size_t i) {
     for (const pcl::PCLPointField& f : c.fields)
         if (f.name == name) {
@@ -35,7 +35,7 @@ float value(const pcl::PCLPointCloud2& c, const std::string& name, size_t i) {
             std::memcpy(&v, c.data.data() + i * c.point_step + f.offset, 4);
             return v;
         }
-    return -1e30f;
+    return NAN;
 }
 
 bool hasField(const pcl::PCLPointCloud2& c, const std::string& name) {
@@ -158,10 +158,10 @@ TEST_F(ExportCloudCli, AScanWithItsQueryAndCellScoresReadsBackInPcl) {
                dir_->path);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const pcl::PCLPointCloud2 picked = readBack(pcd);
-    EXPECT_TRUE(hasField(picked, "prediction_aligned")) << r.out;
+    EXPECT_TRUE(hasField(picked, "prediction_base")) << r.out;  // a field without alignment
     size_t predicted = 0;
     for (size_t i = 0; i < picked.width; ++i)
-        predicted += std::isfinite(value(picked, "prediction_aligned", i));
+        predicted += std::isfinite(value(picked, "prediction_base", i));
     EXPECT_GT(predicted, 0u) << "points within --radius of the pick have a prediction";
     EXPECT_LT(predicted, picked.width) << "points beyond it have none";
 
