@@ -6,10 +6,8 @@
 #include <map>
 
 #include "core/errors.h"
-#include "core/matterport/house_file.h"
-#include "core/matterport/images.h"
 #include "core/synthhouse/building_mesh.h"
-#include "core/world/connectivity.h"
+#include "core/world/building.h"
 #include "core/world/floors.h"
 #include "core/world/mesh_floors.h"
 
@@ -70,12 +68,10 @@ void loadScan(SceneData& d, const fs::path& root, const std::string& scan,
     SceneData n;
     n.folder = openDataFolder(root);
     n.scan = scan.empty() ? n.folder.scans.front() : scan;
-    requireScan(n.folder, n.scan);
-    n.viewpoints = readConnectivity(connectivityPath(root, n.scan));
-    const fs::path houseFile = houseFilePath(root, n.scan);
-    if (fs::exists(houseFile)) n.house = readHouseFile(houseFile);
-    n.floors =
-        n.house.levels.empty() ? inferFloors(n.viewpoints) : floorsFromHouse(n.viewpoints, n.house);
+    Building building = loadBuilding(root, n.scan);
+    n.viewpoints = std::move(building.viewpoints);
+    n.house = std::move(building.house);
+    n.floors = std::move(building.floors);
     n.floorBase = medianFloorHeights(n.viewpoints, n.floors);
     splitMesh(n, buildingMesh(root, n.scan, n.house));
     n.encoders = presentEncoders(root, n.scan);

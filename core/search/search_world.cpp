@@ -5,13 +5,10 @@
 
 #include "core/errors.h"
 #include "core/features/similarity.h"
-#include "core/matterport/house_file.h"
-#include "core/matterport/images.h"
 #include "core/search/target_categories.h"
 #include "core/synthhouse/synth_encoders.h"
-#include "core/world/connectivity.h"
+#include "core/world/building.h"
 #include "core/world/data_folder.h"
-#include "core/world/floors.h"
 
 namespace proreff {
 
@@ -83,16 +80,12 @@ std::vector<PointRange> pointRanges(const StoredFeatureCloud& cloud, const fs::p
 SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
                          const SearchWorldOptions& options)
     : root_(root), scan_(scan) {
-    requireScan(openDataFolder(root), scan);
-    const std::vector<Viewpoint> viewpoints = readConnectivity(connectivityPath(root, scan));
+    const Building building = loadBuilding(root, scan);
+    const std::vector<Viewpoint>& viewpoints = building.viewpoints;
+    const House& house = building.house;
+    const bool hasHouse = building.hasHouse;
+    const std::vector<int>& fileFloors = building.floors;
     graph_ = NavGraph(viewpoints);
-
-    const fs::path housePath = houseFilePath(root, scan);
-    const bool hasHouse = fs::exists(housePath);
-    House house;
-    if (hasHouse) house = readHouseFile(housePath);
-    const std::vector<int> fileFloors =
-        hasHouse ? floorsFromHouse(viewpoints, house) : inferFloors(viewpoints);
     floors_.resize(size_t(graph_.nodeCount()));
     for (int n = 0; n < graph_.nodeCount(); ++n)
         floors_[size_t(n)] = fileFloors.at(size_t(graph_.fileIndex(n)));
