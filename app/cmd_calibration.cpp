@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/features/calibration_run.h"
 #include "core/features/language_prior.h"
@@ -263,11 +264,14 @@ void setup(CLI::App& root) {
         ->required();
     cmd->add_option("--encoder", o->encoder, "synth-dino | synth-clip | torchscript:PATH")
         ->capture_default_str();
-    cmd->add_option("--grid", o->grid, "Patch grid side (0 = the encoder's default)");
+    cmd->add_option("--grid", o->grid, "Patch grid side (0 = the encoder's default)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--scans", o->scans, "Only these scans (default: all)")->delimiter(',');
-    cmd->add_option("--targets", o->targets, "At most N target categories (0 = all present)");
+    cmd->add_option("--targets", o->targets, "At most N target categories (0 = all present)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--max-images", o->maxImages,
-                    "Encode at most N of the images showing a target, evenly spaced (0 = all)");
+                    "Encode at most N of the images showing a target, evenly spaced (0 = all)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--rooms", o->rooms,
                     "Rooms of the 'same room type' row: data (where the target's instances stand, "
                     "unusual placements included) | prior (the catalogue's room prior)")
@@ -276,12 +280,16 @@ void setup(CLI::App& root) {
     cmd->add_option("--spins", o->spins,
                     "Viewpoints (whole 18-image spins) for the confusion table, evenly spaced "
                     "(0 = all, -1 = no table)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(-1));
     cmd->add_option("--tau", o->tau, "Exploit threshold of the confusion table")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 1, true, true));
     cmd->add_option("--tau-stop", o->tauStop, "Stop threshold of the confusion table")
-        ->capture_default_str();
-    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
+        ->capture_default_str()
+        ->check(finiteIn(0, 1, true, true));
+    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--json", o->json, "Write the tables as JSON");
     cmd->add_option("--markdown", o->markdown, "Write the printed tables as Markdown");
     cmd->callback([o] { run(*o); });

@@ -91,12 +91,13 @@ void setup(CLI::App& root) {
     auto o = std::make_shared<Options>();
     cmd->add_option("a", o->a, "First embeddings .npy")->required();
     cmd->add_option("b", o->b, "Second embeddings .npy")->required();
-    cmd->add_option("--k", o->k, "Clusters per set (default 10)");
+    cmd->add_option("--k", o->k, "Clusters per set (default 10)")->check(integerAtLeast(1));
     cmd->add_option("--seed", o->seed, "Seed of k-means++ and the subsample (default 0)")
         ->check(integerAtLeast(0));
     cmd->add_option("--sample-cap", o->sampleCap,
                     "Cluster at most this many points per set, then assign all; 0 = all "
-                    "(default 4096)");
+                    "(default 4096)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--max-iterations", o->maxIterations, "Lloyd iterations (default 50)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--restarts", o->restarts,

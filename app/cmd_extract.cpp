@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/features/extract_scan.h"
 #include "core/features/feature_store.h"
@@ -93,9 +94,11 @@ void setup(CLI::App& root) {
     cmd->add_option("--encoder", o->encoders,
                     "synth-dino | synth-clip | torchscript:PATH (repeatable; default: both "
                     "stand-ins)");
-    cmd->add_option("--grid", o->grid, "Patch grid side (0 = the encoder's default)");
+    cmd->add_option("--grid", o->grid, "Patch grid side (0 = the encoder's default)")
+        ->check(integerAtLeast(0));
     cmd->add_option("--scans", o->scans, "Only these scans")->delimiter(',');
-    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
+    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
+        ->check(integerAtLeast(0));
     cmd->add_flag("--force", o->force, "Re-extract scans that are up to date");
     cmd->callback([o] { run(*o); });
 }

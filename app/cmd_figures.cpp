@@ -285,8 +285,12 @@ void setup(CLI::App& root) {
     cmd->add_option("--query", o->query, "Object name for the similarity heatmap")
         ->capture_default_str();
     cmd->add_option("--encoder", o->encoder, "Feature cloud to show")->capture_default_str();
-    cmd->add_option("--width", o->width, "Cloud figure width")->capture_default_str();
-    cmd->add_option("--height", o->height, "Cloud figure height")->capture_default_str();
+    cmd->add_option("--width", o->width, "Cloud figure width")
+        ->capture_default_str()
+        ->check(CLI::Range(16, 8192));
+    cmd->add_option("--height", o->height, "Cloud figure height")
+        ->capture_default_str()
+        ->check(CLI::Range(16, 8192));
     cmd->add_option("--eval", o->eval,
                     "An eval-field report: draw eval_cosine_distributions.png and "
                     "eval_distance_bars.png (instead of the building figures)");
@@ -301,7 +305,8 @@ void setup(CLI::App& root) {
                     "--scan)")
         ->capture_default_str();
     cmd->add_option("--radius", o->radius, "Neighbourhood radius of the qualitative figure, m")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finitePositive());
     cmd->add_option("--seed", o->seed,
                     "Seed of the qualitative query choice; the run seed for --challenges")
         ->capture_default_str()
@@ -326,7 +331,8 @@ void setup(CLI::App& root) {
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--max-steps", o->maxSteps, "Decisions per episode of the path figure")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->callback([o] { run(*o); });
 }
 

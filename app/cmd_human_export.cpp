@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "app/run_provenance.h"
 #include "core/io/file_bytes.h"
 #include "core/io/output_guard.h"
@@ -92,9 +93,11 @@ void setup(CLI::App& root) {
         ->required();
     cmd->add_option("--out", o->out, "Episodes file to write (replaced)")->required();
     cmd->add_option("--max-steps", o->episode.maxSteps, "Decisions per episode (T)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integerAtLeast(1));
     cmd->add_option("--tau-stop", o->episode.tauStop, "Similarity of a successful observation")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(finiteIn(0, 1, true, true));
     cmd->callback([o] { run(*o); });
 }
 

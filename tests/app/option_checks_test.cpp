@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,8 @@ TEST(OptionChecks, BadValuesExitOneNamingTheOptionAndWriteNothing) {
         "challenges --data " + quoted(dir.path / "data") + " --out " + quoted(out / "c.json");
     const std::string train =
         "train --data " + quoted(dir.path / "data") + " --out " + quoted(out / "m.safetensors");
+    const fs::path session = dir.path / "s.jsonl";  // human-export checks it exists first
+    std::ofstream(session) << "";
     const std::vector<std::pair<std::string, std::string>> cases = {
         {search + " --tau nan", "--tau"},
         {search + " --tau 2", "--tau"},
@@ -78,6 +81,21 @@ TEST(OptionChecks, BadValuesExitOneNamingTheOptionAndWriteNothing) {
         {"export-cloud --data " + quoted(dir.path) + " --out " + quoted(out / "c.ply") +
              " --pick -3",
          "--pick"},
+        {"extract --data " + quoted(dir.path) + " --grid -2", "--grid"},
+        {"extract --data " + quoted(dir.path) + " --threads -1", "--threads"},
+        {"calibration --data " + quoted(dir.path) + " --tau 1.5", "--tau"},
+        {"calibration --data " + quoted(dir.path) + " --spins -2", "--spins"},
+        {"calibration --data " + quoted(dir.path) + " --max-images -5", "--max-images"},
+        {"cluster-distance a.npy b.npy --k 0", "--k"},
+        {"cluster-distance a.npy b.npy --sample-cap -1", "--sample-cap"},
+        {"figures --data " + quoted(dir.path) + " --out " + quoted(out) + " --width 0", "--width"},
+        {"figures --data " + quoted(dir.path) + " --out " + quoted(out) + " --radius nan",
+         "--radius"},
+        {"figures --data " + quoted(dir.path) + " --out " + quoted(out) + " --max-steps 0",
+         "--max-steps"},
+        {"human-export " + quoted(session) + " --data " + quoted(dir.path) +
+             " --challenges c.json --out " + quoted(out / "e.jsonl") + " --tau-stop 0",
+         "--tau-stop"},
         {search + " --bogus", "--bogus"},
     };
     for (const auto& [args, option] : cases) {
