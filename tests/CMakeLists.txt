@@ -77,6 +77,9 @@ add_executable(proreff_imgui_backend_tests ${IMGUI_TEST_SOURCES})
 target_link_libraries(proreff_imgui_backend_tests PRIVATE proreff_imgui_backend
                       GTest::gtest GTest::gtest_main)
 gtest_discover_tests(proreff_imgui_backend_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_test(NAME Layering.IncludesGoOneWay
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckIncludeDirection.cmake)
 add_test(NAME RendererLinkage.NoDirectGlCalls
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
                  "-DFILES=$<TARGET_FILE:proreff_renderer>;$<TARGET_FILE:proreff_imgui_backend>"

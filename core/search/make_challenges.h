@@ -18,8 +18,8 @@
 #include <functional>
 #include <string>
 
-#include "core/matterport/goal_viewpoints.h"
 #include "core/search/challenge.h"
+#include "core/world/goal_viewpoints.h"
 
 namespace proreff {
 

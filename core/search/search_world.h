@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/features/feature_store.h"
-#include "core/matterport/goal_viewpoints.h"
+#include "core/world/goal_viewpoints.h"
 #include "core/world/nav_graph.h"
 
 namespace proreff {

@@ -12,7 +12,6 @@
 #include "core/features/feature_store.h"
 #include "core/geometry/camera.h"
 #include "core/matterport/camera_conf.h"
-#include "core/matterport/goal_viewpoints.h"
 #include "core/matterport/house_file.h"
 #include "core/matterport/images.h"
 #include "core/synthhouse/generate_building.h"
@@ -21,6 +20,7 @@
 #include "core/synthhouse/visibility.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
+#include "core/world/goal_viewpoints.h"
 
 #include "run_cli.h"
 

@@ -1,4 +1,4 @@
-#include "core/matterport/goal_viewpoints.h"
+#include "core/world/goal_viewpoints.h"
 
 #include <algorithm>
 #include <mutex>
