@@ -45,6 +45,17 @@ class TinyWorld : public ::testing::Test {
     }
     static void TearDownTestSuite() { delete dir_; }
 
+    /// A copy of the shared world in `dir` (for tests that damage it).
+    static fs::path copyOfData(const TempDir& dir) {
+        fs::copy(data_, dir.path / "data", fs::copy_options::recursive);
+        return dir.path / "data";
+    }
+    /// The depth image of rig image `k` of `scan`'s .conf.
+    static fs::path depthImageOf(const fs::path& root, const std::string& scan, size_t k) {
+        const ConfImage im = readCameraConf(cameraConfPath(root, scan)).images[k];
+        return depthImagePath(root, scan, im.pano, im.camera, im.yaw);
+    }
+
     static TempDir* dir_;
     static fs::path data_;
 };
@@ -166,12 +177,9 @@ TEST_F(TinyWorld, FeatureCloudsAreCompleteAndAnswerTextQueries) {
 
 TEST_F(TinyWorld, ExtractReportsABrokenDepthImageByName) {
     TempDir copy("pipeline_broken");
-    fs::copy(data_, copy.path / "data", fs::copy_options::recursive);
-    const fs::path root = copy.path / "data";
+    const fs::path root = copyOfData(copy);
     const DataFolder folder = openDataFolder(root);
-    const CameraConf conf = readCameraConf(cameraConfPath(root, folder.scans[0]));
-    const ConfImage& im = conf.images[3];
-    const fs::path depth = depthImagePath(root, folder.scans[0], im.pano, im.camera, im.yaw);
+    const fs::path depth = depthImageOf(root, folder.scans[0], 3);
     fs::resize_file(depth, fs::file_size(depth) / 2);
     const CliResult r = runCli("extract --force --data " + quoted(root), copy.path);
     EXPECT_NE(r.exitCode, 0);
@@ -182,12 +190,10 @@ TEST_F(TinyWorld, ExtractReportsABrokenDepthImageByName) {
 
 TEST_F(TinyWorld, ExtractBlamesASmallDepthImageNotTheInstanceImageBesideIt) {
     TempDir copy("pipeline_small_depth");
-    fs::copy(data_, copy.path / "data", fs::copy_options::recursive);
-    const fs::path root = copy.path / "data";
+    const fs::path root = copyOfData(copy);
     const DataFolder folder = openDataFolder(root);
-    const CameraConf conf = readCameraConf(cameraConfPath(root, folder.scans[0]));
-    const ConfImage& im = conf.images[2];
-    const fs::path depth = depthImagePath(root, folder.scans[0], im.pano, im.camera, im.yaw);
+    const ConfImage im = readCameraConf(cameraConfPath(root, folder.scans[0])).images[2];
+    const fs::path depth = depthImageOf(root, folder.scans[0], 2);
     writeDepthImage(depth, cv::Mat(16, 16, CV_32FC1, cv::Scalar(1.5)));
     const CliResult r =
         runCli("extract --force --encoder synth-dino --data " + quoted(root), copy.path);
