@@ -13,10 +13,12 @@
 #include "app/option_checks.h"
 #include "app/run_provenance.h"
 #include "core/errors.h"
+#include "core/io/file_bytes.h"
 #include "core/search/benchmark_plan.h"
 #include "core/search/benchmark_table.h"
 #include "core/search/episode_io.h"
 #include "core/search/episode_metrics.h"
+#include "core/search/human_summary.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
 
@@ -142,8 +144,11 @@ void run(const Options& o) {
     const BenchmarkTables tables =
         computeTables(episodes, std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau));
     fmt::print("\n{}", formatTablesMarkdown(tables));
+    const std::string humans = formatParticipantsMarkdown(summariseParticipants(episodes));
+    if (!humans.empty()) fmt::print("\n{}", humans);
     if (!o.out.empty()) {
         writeTables(o.out, tables);
+        if (!humans.empty()) writeFileAtomic(o.out / "humans.md", humans);
         fmt::print("\ntables in {}\n", o.out.string());
     }
 }

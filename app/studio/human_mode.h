@@ -1,9 +1,12 @@
 #pragma once
-// The human-baseline mode (`proreff view --human`): a participant ID, then per challenge only
-// what an agent sees: the current viewpoint's photographs (18: 3 elevations x 6 yaws, looked
-// around by dragging or the arrow keys), the target's name, the neighbouring viewpoints to move
-// to, a step counter and a give-up button. No map. The session (core/search/human_study.h) is
-// written before the view moves on.
+// The human-baseline mode (`proreff view --human`): an ID entry, an instruction screen with an
+// unscored practice challenge, then per challenge only what an agent sees: the current
+// viewpoint as a 360-degree panorama (dragged to look around, wheel to zoom), the target's
+// name, the neighbouring viewpoints as markers in the image at their true direction (click to
+// walk there), "back", "I found it" (click on the object first), give up (confirmed), and at the
+// end a summary of the participant's challenges. No map. Every action is written to the session
+// (core/search/human_study.h) before the view moves on; the study's work (moves, loading a
+// building, stitching a panorama) runs off the UI thread, and clicks while it runs are dropped.
 #include <memory>
 #include <string>
 
@@ -12,29 +15,38 @@
 
 namespace proreff::app {
 
+struct HumanState;
+
 class HumanMode : public StudioMode {
   public:
-    /// Reads the challenge file (DataError naming it); with options.participant, opens the
-    /// session at once.
+    /// Reads the challenge file (DataError naming it) and checks it against the world. With
+    /// options.participant, a new session shows the instructions; an existing one resumes.
     explicit HumanMode(const StudioOptions& options);
     ~HumanMode() override;
 
     const char* name() const override { return "human"; }
     void drawPanels(Studio& studio) override;
     void drawViewport(Studio& studio, int i, const Viewport& vp) override;
+    void settle(Studio& studio) override;
 
-    /// Opens (or resumes) the participant's session. UsageError when one is open already.
+    // The actions (buttons and script lines). UsageError when not possible now.
+    /// Enters the participant ID: resumes an existing session, else shows the instructions.
     void setParticipant(Studio& studio, const std::string& id);
+    /// Starts the practice challenge (from the instructions; not scored, not written).
+    void practice(Studio& studio);
+    /// Opens the session and its first challenge (no-op when it is open already).
+    void beginStudy(Studio& studio);
     void moveTo(Studio& studio, const std::string& viewpoint);
     void moveNeighbour(Studio& studio, int k);
+    void back(Studio& studio);
+    /// Turns the view to (yaw, pitch) degrees (world azimuth, elevation) and logs the look.
+    void look(Studio& studio, double yaw, double pitch);
+    /// "I found it" pointing at (yaw, pitch) degrees.
+    void found(Studio& studio, double yaw, double pitch);
     void giveUp(Studio& studio);
-    /// Turns the view by `yaw` steps of 60 degrees and `elevation` steps (clamped to 0..2).
-    void look(int yaw, int elevation);
 
   private:
-    struct State;
-    void report(Studio& studio);
-    std::unique_ptr<State> s_;
+    std::unique_ptr<HumanState> s_;
 };
 
 /// The studio's human mode; UsageError when the current mode is not it.

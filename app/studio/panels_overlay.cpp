@@ -65,9 +65,15 @@ void drawStatusBar(Studio& s) {
     ImGui::Begin("##status", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                      ImGuiWindowFlags_NoSavedSettings);
-    const size_t shown = s.view().visibleCount() * s.viewports().size();
-    ImGui::Text("%.1f ms | %zu of %zu points drawn | %s | %s", s.lastFrameMs(), shown,
-                s.view().pointCount(), s.rendererName().c_str(), s.state().message.c_str());
+    std::string points;
+    if (s.view().pointCount() > 0)
+        points = fmt::format(
+            " | {} of {} points drawn{}", s.view().visibleCount(), s.view().pointCount(),
+            s.viewports().size() > 1 ? fmt::format(" in each of {} views", s.viewports().size())
+                                     : "");
+    const std::string busy = s.busyWith();
+    ImGui::Text("%.1f ms%s | %s | %s%s", s.lastFrameMs(), points.c_str(), s.rendererName().c_str(),
+                busy.empty() ? "" : (busy + "... | ").c_str(), s.state().message.c_str());
     ImGui::End();
 }
 

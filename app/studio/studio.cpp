@@ -99,6 +99,7 @@ const std::vector<float>& Studio::scalars(size_t slot) const {
 void Studio::frame() {
     context_->makeCurrent();
     context_->pollEvents();
+    finishPrediction(false);
     ImGuiIO& io = ImGui::GetIO();
     const auto now = std::chrono::steady_clock::now();
     const auto t0 = now;
@@ -138,6 +139,7 @@ void Studio::runWindow() {
 }
 
 void Studio::screenshot(const std::filesystem::path& png, int settle) {
+    mode().settle(*this);
     for (int i = 1; i < settle; ++i) frame();
     capture_ = png;
     frame();

@@ -4,6 +4,7 @@
 // UI) and every user or scripted action goes through its methods, so the UI and scripts agree.
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,7 +46,8 @@ class Studio {
     void frame();
     /// Frames until the window closes or quit() (window backends).
     void runWindow();
-    /// Renders `settle` frames and writes the last as a PNG (UI included when it is on).
+    /// Waits for the mode's background work, renders `settle` frames and writes the last as a
+    /// PNG (UI included when it is on).
     void screenshot(const std::filesystem::path& png, int settle = 3);
 
     // Actions (the UI and scripts call these). Each throws UsageError on a bad argument.
@@ -130,6 +132,11 @@ class Studio {
     std::vector<Viewport> viewports() const;
     /// A line for the status bar and stdout ("query kettle: max 0.71 at point 123").
     void notify(const std::string& message);
+    /// Waits for the background work (a pick's field predictions, the mode's jobs) and shows
+    /// its result; a script runs it after every action, so scripts see each action complete.
+    void settle();
+    /// What runs in the background ("" when nothing): the status bar shows it.
+    std::string busyWith() const;
     bool hasData() const { return !data_.scan.empty(); }
 
   private:
@@ -141,7 +148,13 @@ class Studio {
     void refreshOverlays();
     void handleMouse();
     void drawUi();
-    void computePrediction();
+    /// Starts the fields' predictions around the pick off the UI thread (or, while one runs,
+    /// marks it stale: the last pick and radius are computed when it ends, slider drags
+    /// coalesce).
+    void requestPrediction();
+    /// Shows a finished prediction job (or restarts it when the pick or radius moved on); with
+    /// `wait`, blocks until it has finished.
+    void finishPrediction(bool wait);
     /// Computes the cell scores when the query or field changed (a notice says why there are
     /// none, or how long they took).
     void refreshCellScores();
@@ -176,6 +189,12 @@ class Studio {
     std::unique_ptr<CellScoreMap> cellMap_;  ///< of the loaded cloud; built on first use
     std::optional<CellLevelScores> cellScores_;
     std::string cellKey_;  ///< the inputs cellScores_ (or its absence notice) is for
+    struct PredictionJob {
+        std::future<std::vector<std::vector<float>>> result;  ///< per field
+        size_t pick = 0;
+        float radius = 0;
+    };
+    std::optional<PredictionJob> prediction_;
 };
 
 /// The explore mode: the scene with its layers and heatmaps (one viewport, or one per field

@@ -87,8 +87,12 @@ ActionRegistry makeActions() {
           [](Studio& s, const Args& a) {
               s.setLevel(int(std::clamp(scriptInteger(a[0]), -1000000L, 1000000L)));
           });
-    r.add("radius", 1, 1, "METRES",
-          [](Studio& s, const Args& a) { s.setRadius(scriptNumber(a[0])); });
+    r.add("radius", 1, 32,
+          "METRES [METRES...] (several: set one after another without waiting, "
+          "as a slider drag does)",
+          [](Studio& s, const Args& a) {
+              for (const std::string& m : a) s.setRadius(scriptNumber(m));
+          });
     r.add("cut", 1, 2, "on|off [METRES above the floor]", [](Studio& s, const Args& a) {
         s.setCeilingCut(scriptOnOff(a[0]), a.size() > 1 ? scriptNumber(a[1]) : s.state().cutHeight);
     });
@@ -99,6 +103,7 @@ ActionRegistry makeActions() {
     r.add("frames", 1, 1, "N", [](Studio& s, const Args& a) {
         const long n = scriptInteger(a[0]);
         if (n < 0 || n > 100000) throw UsageError("frames takes 0 to 100000");
+        s.mode().settle(s);
         for (long i = 0; i < n; ++i) s.frame();
     });
     r.add("screenshot", 1, 1, "FILE.png", [](Studio& s, const Args& a) { s.screenshot(a[0]); });

@@ -12,6 +12,7 @@ namespace proreff::app {
 
 void Studio::exportCloud(const std::filesystem::path& file) {
     if (!data_.hasCloud()) throw UsageError("no feature cloud loaded: nothing to export");
+    settle();  // what is shown, the predictions included
     if (rgbColors_.empty()) {
         try {
             rgbColors_ = pointColorsFromImages(data_.folder.root, data_.scan, *data_.cloud);

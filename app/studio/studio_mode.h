@@ -23,6 +23,9 @@ class StudioMode {
     virtual std::string viewportTitle(const Studio& studio, int i) const { return ""; }
     /// Draws viewport i (the framebuffer is bound and cleared).
     virtual void drawViewport(Studio& studio, int i, const Viewport& vp) = 0;
+    /// Blocks until the mode's background work (loading, computing) has finished and its result
+    /// is shown; scripts call it before frames and screenshots. Default: nothing to wait for.
+    virtual void settle(Studio& studio) {}
 };
 
 }  // namespace proreff::app

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "app/studio/studio.h"
@@ -88,12 +89,10 @@ void Studio::pickPoint(size_t index) {
     context_->makeCurrent();
     view_->setPickMarker(p.position);
     refreshOverlays();
-    if (!fields_.empty()) {
-        computePrediction();
-        state_.color = ColorMode::Prediction;
-    } else {
-        state_.color = ColorMode::Similarity;
-    }
+    // The similarity now; with fields, their predictions when they are ready (then shown).
+    state_.color = ColorMode::Similarity;
+    scalars_.resize(1);
+    requestPrediction();
     refreshColors();
     std::string pixel = "off screen";
     if (const auto px = pointPixel(index)) pixel = fmt::format("{:.1f} {:.1f}", px->x(), px->y());
@@ -108,16 +107,44 @@ void Studio::clearPick() {
     refreshOverlays();
 }
 
-void Studio::computePrediction() {
-    if (!state_.pick) return;
+void Studio::requestPrediction() {
+    if (!state_.pick || fields_.empty() || prediction_) return;  // a running job restarts itself
     const StoredFeatureCloud& cloud = *data_.cloud;
     Eigen::VectorXf q(cloud.dim());
     cloud.embedding(state_.pick->index, q.data());
+    std::vector<const FieldModel*> fields;
+    for (const StudioField& f : fields_) fields.push_back(&f.loaded.field);
+    // The cloud and the fields stay put while the job runs: whatever replaces them settles first.
+    PredictionJob job;
+    job.pick = state_.pick->index;
+    job.radius = state_.radius;
+    job.result = std::async(
+        std::launch::async, [fields, q, at = state_.pick->position, positions = &data_.positions,
+                             &cloud, radius = state_.radius] {
+            std::vector<std::vector<float>> out;
+            for (const FieldModel* f : fields)
+                out.push_back(
+                    predictionAgreement(*f, q, at, *positions, cloud.embeddings().data(), radius));
+            return out;
+        });
+    prediction_ = std::move(job);
+}
+
+void Studio::finishPrediction(bool wait) {
+    if (!prediction_) return;
+    if (!wait && prediction_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+        return;
+    PredictionJob job = std::move(*prediction_);
+    prediction_.reset();
+    std::vector<std::vector<float>> result = job.result.get();
+    if (!state_.pick || state_.pick->index != job.pick || state_.radius != job.radius) {
+        requestPrediction();  // the pick or the radius moved on meanwhile: the last one counts
+        if (wait) finishPrediction(true);
+        return;
+    }
     scalars_.resize(1 + fields_.size());
     for (size_t f = 0; f < fields_.size(); ++f) {
-        scalars_[1 + f] =
-            predictionAgreement(fields_[f].loaded.field, q, state_.pick->position, data_.positions,
-                                cloud.embeddings().data(), state_.radius);
+        scalars_[1 + f] = std::move(result[f]);
         size_t n = 0;
         double sum = 0;
         for (float v : scalars_[1 + f])
@@ -127,6 +154,17 @@ void Studio::computePrediction() {
                         "{:.1f} m",
                         fields_[f].label, n ? sum / double(n) : 0.0, n, state_.radius));
     }
+    if (state_.color == ColorMode::Similarity) state_.color = ColorMode::Prediction;
+    refreshColors();
+}
+
+std::string Studio::busyWith() const {
+    return prediction_ ? "computing the fields' predictions" : "";
+}
+
+void Studio::settle() {
+    finishPrediction(true);
+    mode().settle(*this);
 }
 
 }  // namespace proreff::app

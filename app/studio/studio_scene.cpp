@@ -44,6 +44,7 @@ void appendOrientedBox(std::vector<LineSegment>& out, const HouseObject& o,
 }  // namespace
 
 void Studio::loadFields() {
+    finishPrediction(true);
     fields_.clear();
     const int dim = data_.hasCloud() ? data_.cloud->dim() : 0;
     auto add = [&](const std::filesystem::path& p, const char* fallback) {
@@ -222,6 +223,7 @@ void Studio::refreshColors() {
 }
 
 void Studio::selectScan(const std::string& scan) {
+    finishPrediction(true);
     requireScan(data_.folder, scan);
     loadScan(data_, data_.folder.root, scan,
              data_.encoder.empty() ? options_.encoder : data_.encoder);
@@ -240,6 +242,7 @@ void Studio::notifyLoaded() {
 }
 
 void Studio::selectEncoder(const std::string& encoder) {
+    finishPrediction(true);
     loadCloud(data_, encoder);
     uploadScene();
     loadFields();
@@ -312,10 +315,7 @@ void Studio::setRange(float lo, float hi) {
 void Studio::setRadius(float metres) {
     if (!(metres > 0.f)) throw UsageError("radius must be positive");
     state_.radius = metres;
-    if (state_.pick && !fields_.empty()) {
-        computePrediction();
-        refreshColors();
-    }
+    requestPrediction();
 }
 
 void Studio::setCeilingCut(bool on, float height) {

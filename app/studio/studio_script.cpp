@@ -145,6 +145,14 @@ void runScript(Studio& studio, const fs::path& file) {
     for (const ScriptLine& line : lines) actions.check(file, line);
     for (const ScriptLine& line : lines) {
         actions.run(studio, file, line);
+        try {
+            studio.settle();
+        } catch (const DataError& e) {
+            throw DataError(fmt::format("{}:{}", file.string(), line.line), e.what());
+        } catch (const std::exception& e) {
+            throw DataError(fmt::format("{}:{}", file.string(), line.line),
+                            fmt::format("{}: {}", line.action, e.what()));
+        }
         if (studio.state().quit) break;
     }
 }

@@ -37,6 +37,33 @@ std::vector<const Episode*> canonical(const std::vector<Episode>& episodes) {
     return out;
 }
 
+/// The mean success and SPL of one challenge's episodes (several seeds or participants).
+struct ChallengeMean {
+    double sr = 0, spl = 0;
+};
+
+/// Per challenge, the means of a list's episodes: the unit the intervals resample and the paired
+/// figures compare. Sums in the list's order (canonical), so bit-identical for the same set.
+std::map<std::string, ChallengeMean> byChallenge(const std::vector<const Episode*>& list) {
+    std::map<std::string, std::pair<ChallengeMean, int>> sums;
+    for (const Episode* e : list) {
+        auto& [m, n] = sums[e->challenge];
+        m.sr += e->success ? 1.0 : 0.0;
+        m.spl += e->spl;
+        ++n;
+    }
+    std::map<std::string, ChallengeMean> out;
+    for (const auto& [c, s] : sums) out[c] = {s.first.sr / s.second, s.first.spl / s.second};
+    return out;
+}
+
+/// The mean of `values`; NaN when empty.
+double meanOfValues(const std::vector<double>& values) {
+    double sum = 0;
+    for (double v : values) sum += v;
+    return values.empty() ? kNaN : sum / double(values.size());
+}
+
 TableRow summarise(const std::string& agent, const std::vector<const Episode*>& list) {
     TableRow r;
     r.agent = agent;
@@ -62,35 +89,15 @@ TableRow summarise(const std::string& agent, const std::vector<const Episode*>& 
     r.splMulti = rate(spl[2], r.multi);
     r.splRegion = withRegion == r.episodes ? rate(splRegion, withRegion) : kNaN;
     // One resampling unit per challenge: the mean over its episodes (several seeds).
-    std::map<std::string, std::pair<double, double>> perChallenge;  // sums of success, SPL
-    std::map<std::string, int> counts;
-    for (const Episode* e : list) {
-        auto& [s, p] = perChallenge[e->challenge];
-        s += e->success ? 1.0 : 0.0;
-        p += e->spl;
-        ++counts[e->challenge];
-    }
     std::vector<double> srs, spls;
-    for (const auto& [c, sums] : perChallenge) {
-        srs.push_back(sums.first / counts[c]);
-        spls.push_back(sums.second / counts[c]);
+    for (const auto& [c, m] : byChallenge(list)) {
+        srs.push_back(m.sr);
+        spls.push_back(m.spl);
     }
     const uint64_t seed = std::hash<std::string>{}(agent);
     r.srCi = bootstrapMean(srs, seed);
     r.splCi = bootstrapMean(spls, seed + 1);
     return r;
-}
-
-/// Per challenge, the mean SPL of an agent's episodes.
-std::map<std::string, double> splByChallenge(const std::vector<const Episode*>& list) {
-    std::map<std::string, std::pair<double, int>> sums;
-    for (const Episode* e : list) {
-        sums[e->challenge].first += e->spl;
-        ++sums[e->challenge].second;
-    }
-    std::map<std::string, double> out;
-    for (const auto& [c, s] : sums) out[c] = s.first / s.second;
-    return out;
 }
 
 double meanOf(const std::vector<TableRow>& rows, double TableRow::*field) {
@@ -103,6 +110,11 @@ double meanOf(const std::vector<TableRow>& rows, double TableRow::*field) {
 
 std::string percent(double v) {
     return std::isfinite(v) ? fmt::format("{:.1f}", 100 * v) : "-";
+}
+
+/// A difference in points with its sign ("+12.5"); "-" for NaN.
+std::string signedPoints(double v) {
+    return std::isfinite(v) ? fmt::format("{:+.1f}", 100 * v) : "-";
 }
 
 std::string interval(const Interval& i) {
@@ -121,8 +133,12 @@ nlohmann::json intervalJson(const Interval& i) {
     return {i.lo, i.hi};
 }
 
+/// A number, or null for NaN.
+nlohmann::json num(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
 nlohmann::json rowJson(const TableRow& r) {
-    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
     return {{"agent", r.agent},
             {"label", r.label},
             {"tau", r.tau},
@@ -211,21 +227,58 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
 
     const auto method = byAgent.find("proreff");
     if (method != byAgent.end()) {
-        const std::map<std::string, double> ours = splByChallenge(method->second);
+        const std::map<std::string, ChallengeMean> ours = byChallenge(method->second);
         for (const TableRow& row : t.table1) {
             if (row.agent == "proreff") continue;
-            const std::map<std::string, double> theirs = splByChallenge(byAgent.at(row.agent));
+            const std::map<std::string, ChallengeMean> theirs = byChallenge(byAgent.at(row.agent));
             std::vector<double> d;
-            for (const auto& [c, spl] : ours)
-                if (theirs.count(c)) d.push_back(spl - theirs.at(c));
+            for (const auto& [c, m] : ours)
+                if (theirs.count(c)) d.push_back(m.spl - theirs.at(c).spl);
             PairedDifference p{row.agent, row.label, int(d.size()), kNaN, {}};
             if (!d.empty()) {
-                double sum = 0;
-                for (double x : d) sum += x;
-                p.splDifference = sum / double(d.size());
+                p.splDifference = meanOfValues(d);
                 p.ci = bootstrapMean(d, std::hash<std::string>{}("paired:" + row.agent));
             }
             t.paired.push_back(p);
+        }
+    }
+
+    // The humans played a subset of the challenges: each agent beside them on those only.
+    const auto humans = byAgent.find("human");
+    if (humans != byAgent.end()) {
+        const std::map<std::string, ChallengeMean> ours = byChallenge(humans->second);
+        for (const TableRow& row : t.table1) {
+            if (row.agent == "human") continue;
+            const std::map<std::string, ChallengeMean> theirs = byChallenge(byAgent.at(row.agent));
+            std::vector<double> humanSr, humanSpl, agentSr, agentSpl, srDiff, splDiff;
+            for (const auto& [c, m] : ours) {
+                const auto it = theirs.find(c);
+                if (it == theirs.end()) continue;
+                humanSr.push_back(m.sr);
+                humanSpl.push_back(m.spl);
+                agentSr.push_back(it->second.sr);
+                agentSpl.push_back(it->second.spl);
+                srDiff.push_back(m.sr - it->second.sr);
+                splDiff.push_back(m.spl - it->second.spl);
+            }
+            HumanPaired h;
+            h.agent = row.agent;
+            h.label = row.label;
+            h.control = row.control;
+            h.challenges = int(humanSr.size());
+            const uint64_t seed = std::hash<std::string>{}("human-paired:" + row.agent);
+            uint64_t k = 0;  // one stream per figure
+            auto fill = [&](const std::vector<double>& values, double& mean, Interval& ci) {
+                mean = meanOfValues(values);
+                ci = bootstrapMean(values, seed + k++);
+            };
+            fill(humanSr, h.humanSr, h.humanSrCi);
+            fill(humanSpl, h.humanSpl, h.humanSplCi);
+            fill(agentSr, h.agentSr, h.agentSrCi);
+            fill(agentSpl, h.agentSpl, h.agentSplCi);
+            fill(srDiff, h.srDifference, h.srDifferenceCi);
+            fill(splDiff, h.splDifference, h.splDifferenceCi);
+            t.humanPaired.push_back(h);
         }
     }
 
@@ -272,10 +325,7 @@ std::string formatTablesMarkdown(const BenchmarkTables& t) {
             "| against | challenges | SPL difference | 95% |\n|---|---|---|---|\n";
         for (const PairedDifference& p : t.paired)
             out += fmt::format("| {} | {} | {} | {} |\n", p.label, p.challenges,
-                               std::isfinite(p.splDifference)
-                                   ? fmt::format("{:+.1f}", 100 * p.splDifference)
-                                   : "-",
-                               interval(p.ci));
+                               signedPoints(p.splDifference), interval(p.ci));
     }
     if (!t.table2.empty()) {
         out +=
@@ -284,6 +334,21 @@ std::string formatTablesMarkdown(const BenchmarkTables& t) {
             "SPL multi-floor | episodes | SR 95% | SPL 95% | SPL (region) |\n"
             "|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const TableRow& r : t.table2) out += markdownRow(r, fmt::format("{}", r.tau));
+    }
+    if (!t.humanPaired.empty()) {
+        out +=
+            "\nHumans beside each agent on the challenges the humans played (paired; 95% "
+            "bootstrap intervals over challenges)\n\n"
+            "| agent | challenges | human SR | agent SR | human SPL | agent SPL | "
+            "human minus agent SPL | 95% |\n|---|---|---|---|---|---|---|---|\n";
+        auto cell = [](double v, const Interval& ci) {
+            return std::isfinite(ci.lo) ? percent(v) + " " + interval(ci) : percent(v);
+        };
+        for (const HumanPaired& h : t.humanPaired)
+            out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", h.label, h.challenges,
+                               cell(h.humanSr, h.humanSrCi), cell(h.agentSr, h.agentSrCi),
+                               cell(h.humanSpl, h.humanSplCi), cell(h.agentSpl, h.agentSplCi),
+                               signedPoints(h.splDifference), interval(h.splDifferenceCi));
     }
     return out;
 }
@@ -294,17 +359,34 @@ std::string formatTablesJson(const BenchmarkTables& t) {
     for (const TableRow& r : t.table2) tau.push_back(rowJson(r));
     nlohmann::json paired = nlohmann::json::array();
     for (const PairedDifference& p : t.paired)
-        paired.push_back(
-            {{"agent", p.agent},
-             {"label", p.label},
-             {"challenges", p.challenges},
-             {"spl_difference",
-              std::isfinite(p.splDifference) ? nlohmann::json(p.splDifference) : nlohmann::json()},
-             {"ci95", intervalJson(p.ci)}});
+        paired.push_back({{"agent", p.agent},
+                          {"label", p.label},
+                          {"challenges", p.challenges},
+                          {"spl_difference", num(p.splDifference)},
+                          {"ci95", intervalJson(p.ci)}});
+    nlohmann::json humans = nlohmann::json::array();
+    for (const HumanPaired& h : t.humanPaired)
+        humans.push_back({{"agent", h.agent},
+                          {"label", h.label},
+                          {"control", h.control},
+                          {"challenges", h.challenges},
+                          {"human_sr", num(h.humanSr)},
+                          {"human_sr_ci95", intervalJson(h.humanSrCi)},
+                          {"agent_sr", num(h.agentSr)},
+                          {"agent_sr_ci95", intervalJson(h.agentSrCi)},
+                          {"human_spl", num(h.humanSpl)},
+                          {"human_spl_ci95", intervalJson(h.humanSplCi)},
+                          {"agent_spl", num(h.agentSpl)},
+                          {"agent_spl_ci95", intervalJson(h.agentSplCi)},
+                          {"sr_difference", num(h.srDifference)},
+                          {"sr_difference_ci95", intervalJson(h.srDifferenceCi)},
+                          {"spl_difference", num(h.splDifference)},
+                          {"spl_difference_ci95", intervalJson(h.splDifferenceCi)}});
     const nlohmann::json j = {
         {"table1", {{"tau", t.table1Tau}, {"rows", rows}, {"mean", rowJson(t.mean)}}},
         {"paired_with_proreff", paired},
-        {"table2", tau}};
+        {"table2", tau},
+        {"human_paired", humans}};
     return j.dump(1) + "\n";
 }
 

@@ -6,6 +6,7 @@
 // and SPL per tau, when its episodes hold several. Rates are fractions in [0, 1]; NaN where a row
 // has no such episode. The result depends only on the set of episodes, not on their order.
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,12 +39,35 @@ struct PairedDifference {
     Interval ci;
 };
 
+/// The humans beside one agent on the challenges the humans played and that agent ran (paired).
+/// Each figure is a mean over those challenges of per-challenge means (the episodes of one
+/// challenge, several participants or seeds, count as one unit), the unit its 95% bootstrap
+/// interval resamples (seeded from the agent's name: the same episodes, the same intervals).
+/// Figures and intervals are NaN when `challenges` is 0.
+struct HumanPaired {
+    std::string agent, label;
+    bool control = false;  ///< proreff-blind / proreff-nofield
+    int challenges = 0;    ///< played by the humans and run by the agent
+    double humanSr = std::numeric_limits<double>::quiet_NaN();
+    double humanSpl = std::numeric_limits<double>::quiet_NaN();
+    double agentSr = std::numeric_limits<double>::quiet_NaN();
+    double agentSpl = std::numeric_limits<double>::quiet_NaN();
+    Interval humanSrCi, humanSplCi, agentSrCi, agentSplCi;
+    /// Human minus agent, per challenge then averaged (positive: the humans better).
+    double srDifference = std::numeric_limits<double>::quiet_NaN();
+    double splDifference = std::numeric_limits<double>::quiet_NaN();
+    Interval srDifferenceCi, splDifferenceCi;
+};
+
 struct BenchmarkTables {
     double table1Tau = 0.3;  ///< the tau of ProReFF's Table I row
     std::vector<TableRow> table1;
     TableRow mean;
     std::vector<TableRow> table2;          ///< empty unless ProReFF ran with several tau values
     std::vector<PairedDifference> paired;  ///< one per Table I row other than ProReFF's
+    /// One per Table I row other than the humans' (controls included, in Table I's order);
+    /// empty when there is no human episode.
+    std::vector<HumanPaired> humanPaired;
 };
 
 /// `tableTau`: ProReFF's tau for Table I; default 0.3 when present, else the smallest present.
@@ -53,10 +77,12 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
 /// The paper's label of an agent name ("qf-dino" -> "Query Follower (DINO)").
 std::string agentLabel(const std::string& agent);
 
-/// Markdown: Table I (with the intervals), the paired differences, then Table II when present.
-/// Percentages with one decimal.
+/// Markdown: Table I (with the intervals), the paired differences, Table II when present, then
+/// the humans beside each agent when there are human episodes. Percentages with one decimal;
+/// "-" for NaN.
 std::string formatTablesMarkdown(const BenchmarkTables& tables);
-/// JSON: {"table1":{"tau","rows":[...],"mean":{...}},"table2":[...]}.
+/// JSON: {"table1":{"tau","rows":[...],"mean":{...}},"paired_with_proreff":[...],
+/// "table2":[...],"human_paired":[...]}; NaN as null, intervals as [lo, hi] or null.
 std::string formatTablesJson(const BenchmarkTables& tables);
 
 }  // namespace proreff

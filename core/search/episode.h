@@ -6,7 +6,9 @@
 //    "multi_floor","seed","run_seed",
 //    "decisions":[{"step","at","to","passed":[ids],"mode","best_similarity","level",
 //                  "level_costs","running_best","chosen_cell","goal_point",
-//                  "cells":[{"center","points","visited","score"}],"ms"}]}
+//                  "cells":[{"center","points","visited","score"}],"ms"}],
+//    "human":{"participant","declared","declared_at","seconds","moves",
+//             "actions":[{"type","s","to","yaw","pitch"}]}}    (human episodes only)
 // `path` is every viewpoint passed, start included; `path_length` metres along graph edges;
 // `shortest` the graph distance from the start to the nearest goal; spl = success * shortest /
 // max(path_length, shortest). The second SPL: `shortest_region` the graph distance to the nearest
@@ -28,6 +30,27 @@ struct StepRecord {
     std::string to;                   ///< chosen viewpoint id ("" on stop)
     std::vector<std::string> passed;  ///< viewpoints moved through, `to` included
     DecisionInfo info;
+};
+
+/// One action of a human participant, timed from the challenge's start ("human"."actions").
+struct HumanStep {
+    std::string type;           ///< "move", "look", "found", "give_up"
+    double seconds = 0;         ///< wall-clock seconds since the challenge began
+    std::string to;             ///< move: the viewpoint moved to
+    double yaw = 0, pitch = 0;  ///< look, found: the view direction in degrees
+};
+
+/// What only a human episode has ("human" in the JSON; absent for agents). The episode itself
+/// is scored by the paper's rule (the first arrival at a goal ends its path); what the
+/// participant declared is reported beside it.
+struct HumanRecord {
+    std::string participant;
+    /// "found" ("I found it"), "gave_up", or "" (the step limit ended the challenge first).
+    std::string declared;
+    std::string declaredAt;  ///< viewpoint of the declaration
+    double seconds = 0;      ///< wall-clock seconds from the challenge's start to its end
+    int moves = 0;           ///< every move, also those after the scored path ended
+    std::vector<HumanStep> actions;
 };
 
 struct Episode {
@@ -52,6 +75,7 @@ struct Episode {
     /// The exploit threshold the agent ran with (ProReFF's Table II ablation; "tau" in the JSON).
     double tau = 0.3;
     std::vector<StepRecord> decisions;
+    std::optional<HumanRecord> human;  ///< human episodes only
 };
 
 }  // namespace proreff

@@ -116,6 +116,44 @@ StepRecord parseStep(const json& j) {
     return s;
 }
 
+json humanJson(const HumanRecord& h) {
+    json actions = json::array();
+    for (const HumanStep& a : h.actions) {
+        json step = {{"type", a.type}, {"s", number(a.seconds)}};
+        if (a.type == "move") step["to"] = a.to;
+        if (a.type == "look" || a.type == "found") {
+            step["yaw"] = number(a.yaw);
+            step["pitch"] = number(a.pitch);
+        }
+        actions.push_back(std::move(step));
+    }
+    return {{"participant", h.participant}, {"declared", h.declared}, {"declared_at", h.declaredAt},
+            {"seconds", number(h.seconds)}, {"moves", h.moves},       {"actions", actions}};
+}
+
+HumanRecord parseHuman(const json& j) {
+    if (!j.is_object()) throw std::invalid_argument("\"human\" is not an object");
+    HumanRecord h;
+    h.participant = jsonText(j, "participant");
+    h.declared = jsonText(j, "declared");
+    h.declaredAt = jsonText(j, "declared_at");
+    h.seconds = real(jsonField(j, "seconds"), "seconds");
+    h.moves = integer(j, "moves", 0);
+    const json& actions = jsonField(j, "actions");
+    if (!actions.is_array()) throw std::invalid_argument("\"human\".\"actions\" is not an array");
+    for (const json& a : actions) {
+        if (!a.is_object()) throw std::invalid_argument("a human action is not an object");
+        HumanStep step;
+        step.type = jsonText(a, "type");
+        step.seconds = real(jsonField(a, "s"), "s");
+        if (a.contains("to")) step.to = jsonText(a, "to");
+        if (a.contains("yaw")) step.yaw = real(a["yaw"], "yaw");
+        if (a.contains("pitch")) step.pitch = real(a["pitch"], "pitch");
+        h.actions.push_back(std::move(step));
+    }
+    return h;
+}
+
 }  // namespace
 
 std::string formatEpisode(const Episode& e) {
@@ -143,27 +181,28 @@ std::string formatEpisode(const Episode& e) {
     // Every wall-clock figure under one key: same-seed runs differ only there.
     json decisionMs = json::array();
     for (const StepRecord& s : e.decisions) decisionMs.push_back(number(s.info.milliseconds));
-    const json j = {{"agent", e.agent},
-                    {"challenge", e.challenge},
-                    {"scan", e.scan},
-                    {"start", e.start},
-                    {"target", e.target},
-                    {"goals", e.goals},
-                    {"path", e.path},
-                    {"path_length", number(e.pathLength)},
-                    {"shortest", number(e.shortest)},
-                    {"steps", e.steps},
-                    {"success", e.success},
-                    {"stop_reason", e.stopReason},
-                    {"spl", number(e.spl)},
-                    {"shortest_region", number(e.shortestRegion)},
-                    {"spl_region", number(e.splRegion)},
-                    {"multi_floor", e.multiFloor},
-                    {"seed", e.seed},
-                    {"run_seed", e.runSeed ? json(*e.runSeed) : json(nullptr)},
-                    {"tau", number(e.tau)},
-                    {"decisions", decisions},
-                    {"timing", {{"decision_ms", decisionMs}}}};
+    json j = {{"agent", e.agent},
+              {"challenge", e.challenge},
+              {"scan", e.scan},
+              {"start", e.start},
+              {"target", e.target},
+              {"goals", e.goals},
+              {"path", e.path},
+              {"path_length", number(e.pathLength)},
+              {"shortest", number(e.shortest)},
+              {"steps", e.steps},
+              {"success", e.success},
+              {"stop_reason", e.stopReason},
+              {"spl", number(e.spl)},
+              {"shortest_region", number(e.shortestRegion)},
+              {"spl_region", number(e.splRegion)},
+              {"multi_floor", e.multiFloor},
+              {"seed", e.seed},
+              {"run_seed", e.runSeed ? json(*e.runSeed) : json(nullptr)},
+              {"tau", number(e.tau)},
+              {"decisions", decisions},
+              {"timing", {{"decision_ms", decisionMs}}}};
+    if (e.human) j["human"] = humanJson(*e.human);
     return j.dump();
 }
 
@@ -218,6 +257,7 @@ Episode parseEpisode(std::string_view line) {
         if (!d.is_array()) throw std::invalid_argument("\"decisions\" is not an array");
         for (const json& s : d) e.decisions.push_back(parseStep(s));
     }
+    if (j.contains("human")) e.human = parseHuman(j["human"]);
     if (j.contains("timing")) {
         const json& t = j["timing"];
         if (!t.is_object()) throw std::invalid_argument("\"timing\" is not an object");

@@ -17,7 +17,8 @@ namespace proreff {
 
 /// One JSON line, without the newline. Non-finite numbers are written as null. Every wall-clock
 /// figure sits under the one key "timing" ({"decision_ms": [per decision]}), so two runs with
-/// the same seed write identical lines once that key is dropped.
+/// the same seed write identical lines once that key is dropped (a human episode's "human" also
+/// holds wall-clock seconds: a participant's episode is not re-run).
 std::string formatEpisode(const Episode& episode);
 
 /// Parses one line. Throws std::invalid_argument saying what is wrong. Required keys: agent, scan,

@@ -16,33 +16,42 @@ std::vector<Episode> exportEpisodes(const std::vector<HumanAction>& actions,
     for (const Challenge& c : challenges.challenges) byId[c.id] = &c;
     std::vector<Episode> out;
     std::unique_ptr<HumanTrial> trial;
-    const SearchWorld* current = nullptr;
+    std::string participant;
+    double begun = 0;
     for (size_t k = 0; k < actions.size(); ++k) {
         const HumanAction& a = actions[k];
         const std::string where = "action " + std::to_string(k + 1) + " (" + a.type + "): ";
         auto fail = [&](const std::string& why) { throw DataError(nameForErrors, where + why); };
+        double at = 0;
+        try {
+            at = isoSeconds(a.time);
+        } catch (const std::invalid_argument& e) {
+            fail(e.what());
+        }
         if (a.type == "start") {
             options.seed = a.seed;
+            participant = a.participant;
         } else if (a.type == "challenge") {
             const auto it = byId.find(a.challenge);
             if (it == byId.end()) fail("challenge '" + a.challenge + "' is not in the challenges");
             if (it->second->start != a.start)
                 fail("start '" + a.start + "' is not the challenge's ('" + it->second->start +
                      "')");
-            current = &world(it->second->scan);
-            trial = std::make_unique<HumanTrial>(*current, *it->second, options);
+            trial = std::make_unique<HumanTrial>(world(it->second->scan), *it->second, options,
+                                                 participant);
+            begun = at;
         } else if (!trial) {
             fail("outside a challenge");
-        } else if (a.type == "move") {
-            const int node = current->graph().nodeOf(a.to);
-            if (node < 0) fail("'" + a.to + "' is not a viewpoint of " + current->scan());
-            if (trial->done()) fail("a move after the episode ended");
-            trial->moveTo(node);
-        } else if (a.type == "give_up") {
-            trial->giveUp();
-        } else if (a.type == "done") {
+        } else if (a.type != "done") {
+            try {
+                trial->apply(a, at - begun);
+            } catch (const std::invalid_argument& e) {
+                fail(e.what());
+            }
+        } else {
             const Episode e = trial->episode();
-            if (!trial->done()) fail("the simulator has not ended the episode");
+            if (!trial->done())
+                fail("the challenge has not ended (no \"found\", give-up or step limit)");
             if (e.success != a.success)
                 fail(std::string("recorded success ") + (a.success ? "true" : "false") +
                      ", the simulator says " + (e.success ? "true" : "false"));

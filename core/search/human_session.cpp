@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <nlohmann/json.hpp>
 
@@ -37,18 +39,28 @@ void apply(HumanProgress& p, const HumanAction& a) {
                  p.challenges[size_t(p.completed)] + "')");
         p.inChallenge = true;
         p.gaveUp = false;
+        p.found = false;
+        p.looked = false;
+        p.yaw = p.pitch = 0;
         p.challenge = a.challenge;
         p.current = a.start;
         p.steps = 0;
     } else if (a.type == "move") {
         if (!p.inChallenge) fail("outside a challenge");
-        if (p.gaveUp) fail("after \"give_up\"");
+        if (p.gaveUp || p.found) fail(p.gaveUp ? "after \"give_up\"" : "after \"found\"");
         if (a.from != p.current) fail("from '" + a.from + "', not the current '" + p.current + "'");
         p.current = a.to;
         ++p.steps;
+    } else if (a.type == "look" || a.type == "found") {
+        if (!p.inChallenge) fail("outside a challenge");
+        if (p.gaveUp || p.found) fail(p.gaveUp ? "after \"give_up\"" : "after \"found\"");
+        p.found = a.type == "found";
+        p.looked = true;
+        p.yaw = a.yaw;
+        p.pitch = a.pitch;
     } else if (a.type == "give_up") {
         if (!p.inChallenge) fail("outside a challenge");
-        if (p.gaveUp) fail("twice");
+        if (p.gaveUp || p.found) fail(p.gaveUp ? "twice" : "after \"found\"");
         p.gaveUp = true;
     } else if (a.type == "done") {
         if (!p.inChallenge) fail("outside a challenge");
@@ -74,6 +86,29 @@ std::string isoTimestampNow() {
     return fmt::format("{}.{:03d}Z", buffer, int(ms));
 }
 
+double isoSeconds(const std::string& t) {
+    std::tm utc{};
+    int consumed = 0;
+    if (std::sscanf(t.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%n", &utc.tm_year, &utc.tm_mon, &utc.tm_mday,
+                    &utc.tm_hour, &utc.tm_min, &utc.tm_sec, &consumed) != 6 ||
+        consumed != 19)
+        throw std::invalid_argument("'" + t + "' is not an ISO 8601 UTC time");
+    double fraction = 0;
+    size_t k = 19;
+    if (k < t.size() && t[k] == '.') {
+        double scale = 0.1;
+        for (++k; k < t.size() && std::isdigit(static_cast<unsigned char>(t[k])); ++k) {
+            fraction += scale * (t[k] - '0');
+            scale /= 10;
+        }
+    }
+    if (k + 1 != t.size() || t[k] != 'Z')
+        throw std::invalid_argument("'" + t + "' is not an ISO 8601 UTC time");
+    utc.tm_year -= 1900;
+    utc.tm_mon -= 1;
+    return double(timegm(&utc)) + fraction;
+}
+
 std::string HumanProgress::nextChallenge() const {
     if (inChallenge) return challenge;
     if (!started() || finished()) return "";
@@ -92,6 +127,9 @@ std::string formatHumanAction(const HumanAction& a) {
     } else if (a.type == "move") {
         j["from"] = a.from;
         j["to"] = a.to;
+    } else if (a.type == "look" || a.type == "found") {
+        j["yaw"] = a.yaw;
+        j["pitch"] = a.pitch;
     } else if (a.type == "done") {
         j["success"] = a.success;
     }
@@ -126,6 +164,13 @@ HumanAction parseHumanAction(std::string_view line) {
     } else if (a.type == "move") {
         a.from = jsonText(j, "from");
         a.to = jsonText(j, "to");
+    } else if (a.type == "look" || a.type == "found") {
+        for (auto [key, field] : {std::pair{"yaw", &a.yaw}, std::pair{"pitch", &a.pitch}}) {
+            const json& v = jsonField(j, key);
+            if (!v.is_number() || !std::isfinite(v.get<double>()))
+                throw std::invalid_argument(std::string("\"") + key + "\" is not a number");
+            *field = v.get<double>();
+        }
     } else if (a.type == "done") {
         const json& s = jsonField(j, "success");
         if (!s.is_boolean()) throw std::invalid_argument("\"success\" is not a boolean");
@@ -222,6 +267,22 @@ void HumanSession::move(const std::string& from, const std::string& to) {
     a.type = "move";
     a.from = from;
     a.to = to;
+    append(std::move(a));
+}
+
+void HumanSession::look(double yaw, double pitch) {
+    appendDirection("look", yaw, pitch);
+}
+
+void HumanSession::found(double yaw, double pitch) {
+    appendDirection("found", yaw, pitch);
+}
+
+void HumanSession::appendDirection(const std::string& type, double yaw, double pitch) {
+    HumanAction a;
+    a.type = type;
+    a.yaw = yaw;
+    a.pitch = pitch;
     append(std::move(a));
 }
 

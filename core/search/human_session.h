@@ -4,8 +4,13 @@
 //   {"type":"start","t",..,"participant":ID,"seed":S,"challenges":[ids]}
 //   {"type":"challenge","t",..,"id":ID,"start":VIEWPOINT}   (a challenge begins)
 //   {"type":"move","t",..,"from":VIEWPOINT,"to":VIEWPOINT}
+//   {"type":"look","t",..,"yaw":DEG,"pitch":DEG}              (the view turned: its centre)
+//   {"type":"found","t",..,"yaw":DEG,"pitch":DEG}             ("I found it", pointing there)
 //   {"type":"give_up","t",..}
 //   {"type":"done","t",..,"success":BOOL}                     (the challenge ended)
+// yaw is the world azimuth in degrees (counter-clockwise from +x, z up), pitch the elevation.
+// A challenge ends ("done") after "found", "give_up" or the step limit; arriving at a goal
+// scores it (the paper's rule) but the participant goes on until declaring.
 // Reading tells a partial or corrupt last line (an interrupted write: reported, cut off, the
 // session resumes) from a corrupt line before it (DataError naming the file and line).
 #include <cstdint>
@@ -28,6 +33,7 @@ struct HumanAction {
     std::vector<std::string> challenges;  ///< start: the assigned challenge ids, in order
     std::string challenge, start;         ///< challenge: its id and start viewpoint
     std::string from, to;                 ///< move
+    double yaw = 0, pitch = 0;            ///< look, found: degrees
     bool success = false;                 ///< done
 };
 
@@ -45,6 +51,9 @@ struct HumanProgress {
     int completed = 0;                    ///< challenges ended ("done")
     bool inChallenge = false;             ///< a challenge has begun and not ended
     bool gaveUp = false;                  ///< in the current challenge, give_up without done yet
+    bool found = false;                   ///< in the current challenge, found without done yet
+    bool looked = false;                  ///< the current challenge has a look: yaw, pitch hold it
+    double yaw = 0, pitch = 0;            ///< the current challenge's last look (or found)
     std::string challenge;                ///< id of the current (or last) challenge
     std::string current;                  ///< current viewpoint in it
     int steps = 0;                        ///< moves made in it
@@ -92,17 +101,21 @@ class HumanSession {
     /// "line N: why" when opening cut a partial or corrupt last line off; else "".
     const std::string& repairedProblem() const { return repaired_; }
 
-    /// The actions; each throws UsageError when out of order (see replayHumanSession) and
-    /// DataError naming the file when the write or fsync fails.
+    /// The actions (the last one's "t" is the time it was written); each throws UsageError when out
+    /// of order (see replayHumanSession) and DataError naming the file when the write or fsync
+    /// fails.
     void start(const std::string& participant, uint64_t seed,
                const std::vector<std::string>& challenges);
     void beginChallenge(const std::string& id, const std::string& startViewpoint);
     void move(const std::string& from, const std::string& to);
+    void look(double yaw, double pitch);
+    void found(double yaw, double pitch);
     void giveUp();
     void done(bool success);
 
   private:
     void append(HumanAction action);
+    void appendDirection(const std::string& type, double yaw, double pitch);
 
     std::filesystem::path path_;
     std::optional<FileLock> lock_;             ///< held while the session is open
@@ -114,5 +127,8 @@ class HumanSession {
 
 /// The current time as ISO 8601 UTC with milliseconds.
 std::string isoTimestampNow();
+/// Seconds since the Unix epoch of "YYYY-MM-DDTHH:MM:SS[.fff]Z" (as isoTimestampNow writes).
+/// Throws std::invalid_argument for any other form.
+double isoSeconds(const std::string& timestamp);
 
 }  // namespace proreff

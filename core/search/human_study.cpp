@@ -4,25 +4,23 @@
 
 #include "core/errors.h"
 #include "core/search/human_assign.h"
+#include "core/search/human_export.h"
 
 namespace proreff {
 
-namespace {
-
-bool validParticipant(const std::string& id) {
+bool validParticipantId(const std::string& id) {
     return !id.empty() && id.size() <= 64 && std::all_of(id.begin(), id.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
     });
 }
 
-}  // namespace
-
 HumanStudy::HumanStudy(const ChallengeSet& challenges, const HumanStudyOptions& options)
     : options_(options) {
-    if (!validParticipant(options.participant))
+    if (!validParticipantId(options.participant))
         throw UsageError("participant ID '" + options.participant +
                          "': use 1 to 64 letters, digits, '-' or '_'");
-    for (const Challenge& c : challenges.challenges) byId_[c.id] = &c;
+    challenges_ = challenges;
+    for (const Challenge& c : challenges_.challenges) byId_[c.id] = &c;
     const auto file = options.sessions / (options.participant + ".jsonl");
     session_ = std::make_unique<HumanSession>(file);
     const HumanProgress& p = session_->progress();
@@ -42,27 +40,24 @@ HumanStudy::HumanStudy(const ChallengeSet& challenges, const HumanStudyOptions& 
             throw UsageError(file.string() + ": challenge '" + id +
                              "' is not in the challenge file");
     if (p.inChallenge) {
-        // Replay the current challenge's moves (after its last "challenge" action).
+        // Replay the current challenge's actions (after its last "challenge" action).
         const auto& actions = session_->actions();
         size_t begin = actions.size();
         while (begin > 0 && actions[begin - 1].type != "challenge") --begin;
         openTrial(*byId_.at(p.challenge));
+        challengeStart_ = isoSeconds(actions[begin - 1].time);
         for (size_t k = begin; k < actions.size(); ++k) {
-            if (actions[k].type == "move") {
-                const int node = world_->graph().nodeOf(actions[k].to);
-                if (node < 0)
-                    throw DataError(file.string(), "'" + actions[k].to +
-                                                       "' is not a viewpoint of " + world_->scan());
-                trial_->moveTo(node);
-            } else if (actions[k].type == "give_up") {
-                trial_->giveUp();
+            try {
+                trial_->apply(actions[k], isoSeconds(actions[k].time) - challengeStart_);
+            } catch (const std::invalid_argument& e) {
+                throw DataError(file.string(), "action " + std::to_string(k + 1) + ": " + e.what());
             }
         }
     }
     settle();
 }
 
-const SearchWorld& HumanStudy::worldOf(const std::string& scan) {
+const SearchWorld& HumanStudy::worldOf(const std::string& scan) const {
     auto& w = worlds_[scan];
     if (!w) {
         SearchWorldOptions o;
@@ -76,7 +71,12 @@ const SearchWorld& HumanStudy::worldOf(const std::string& scan) {
 void HumanStudy::openTrial(const Challenge& challenge) {
     current_ = &challenge;
     world_ = &worldOf(challenge.scan);
-    trial_ = std::make_unique<HumanTrial>(*world_, challenge, options_.episode);
+    trial_ =
+        std::make_unique<HumanTrial>(*world_, challenge, options_.episode, options_.participant);
+}
+
+double HumanStudy::sinceStart() const {
+    return isoSeconds(session_->actions().back().time) - challengeStart_;
 }
 
 void HumanStudy::settle() {
@@ -95,6 +95,7 @@ void HumanStudy::settle() {
         const Challenge& next = *byId_.at(p.nextChallenge());
         openTrial(next);
         session_->beginChallenge(next.id, next.start);
+        challengeStart_ = isoSeconds(session_->actions().back().time);
     }
 }
 
@@ -114,12 +115,23 @@ int HumanStudy::steps() const {
     return trial_ ? trial_->steps() : 0;
 }
 
+std::string HumanStudy::previous() const {
+    if (!trial_ || trial_->previous() < 0) return "";
+    return world_->graph().id(trial_->previous());
+}
+
+std::optional<std::pair<double, double>> HumanStudy::lastLook() const {
+    const HumanProgress& p = session_->progress();
+    if (finished() || !p.looked) return std::nullopt;
+    return std::pair{p.yaw, p.pitch};
+}
+
 void HumanStudy::moveTo(const std::string& viewpoint) {
     if (finished()) throw UsageError("the session is finished");
     const int node = world_->graph().nodeOf(viewpoint);
     if (node < 0) throw UsageError("'" + viewpoint + "' is not a viewpoint of " + world_->scan());
     session_->move(this->viewpoint(), viewpoint);
-    trial_->moveTo(node);
+    trial_->moveTo(node, sinceStart());
     settle();
 }
 
@@ -132,11 +144,38 @@ void HumanStudy::moveNeighbour(int k) {
     moveTo(n[size_t(k)]);
 }
 
+void HumanStudy::back() {
+    const std::string to = previous();
+    if (to.empty()) throw UsageError("at the challenge's start: there is no way back");
+    moveTo(to);
+}
+
+void HumanStudy::look(double yaw, double pitch) {
+    if (finished()) throw UsageError("the session is finished");
+    session_->look(yaw, pitch);
+    trial_->look(yaw, pitch, sinceStart());
+}
+
+void HumanStudy::found(double yaw, double pitch) {
+    if (finished()) throw UsageError("the session is finished");
+    session_->found(yaw, pitch);
+    trial_->declareFound(yaw, pitch, sinceStart());
+    settle();
+}
+
 void HumanStudy::giveUp() {
     if (finished()) throw UsageError("the session is finished");
     session_->giveUp();
-    trial_->giveUp();
+    trial_->giveUp(sinceStart());
     settle();
+}
+
+std::vector<Episode> HumanStudy::episodes() const {
+    const WorldLoader loader = [&](const std::string& scan) -> const SearchWorld& {
+        return worldOf(scan);
+    };
+    return exportEpisodes(session_->actions(), challenges_, loader, session_->path().string(),
+                          options_.episode);
 }
 
 }  // namespace proreff

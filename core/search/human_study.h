@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct HumanStudyOptions {
     EpisodeOptions episode;
 };
 
+/// A participant ID names a session file: 1 to 64 letters, digits, '-' or '_'.
+bool validParticipantId(const std::string& id);
+
 class HumanStudy {
   public:
     /// Opens or creates the participant's session (DataError when another studio holds it or it
@@ -38,10 +42,18 @@ class HumanStudy {
     /// 0-based position of the current challenge among the assigned ones.
     int index() const { return session_->progress().completed; }
     int total() const { return int(session_->progress().challenges.size()); }
-    /// Current viewpoint id, its graph neighbours (ids, graph order), the steps so far.
+    /// Current viewpoint id, its graph neighbours (ids, graph order), the moves so far.
     std::string viewpoint() const;
     std::vector<std::string> neighbours() const;
     int steps() const;
+    /// The viewpoint "back" returns to; "" at the challenge's start or when finished().
+    std::string previous() const;
+    /// The scored episode of the current challenge has ended (a goal reached): the participant
+    /// goes on until "I found it" or give up. False when finished().
+    bool scored() const { return trial_ && trial_->scored(); }
+    /// The current challenge's last look (yaw, pitch in degrees), restored on resume; nullopt
+    /// when it has none.
+    std::optional<std::pair<double, double>> lastLook() const;
     const SearchWorld& world() const { return *world_; }
     /// The episodes ended in this process, in order (the export gives them all).
     const std::vector<Episode>& ended() const { return ended_; }
@@ -53,22 +65,37 @@ class HumanStudy {
     void moveTo(const std::string& viewpoint);
     /// moveTo(neighbours()[k]); UsageError when k is out of range.
     void moveNeighbour(int k);
-    /// Ends the current challenge unsuccessfully, then begins the next one.
+    /// Moves back to previous(); UsageError at the challenge's start.
+    void back();
+    /// Logs a look (the view's centre, degrees). UsageError when finished().
+    void look(double yaw, double pitch);
+    /// "I found it" pointing at (yaw, pitch): ends the current challenge (scored by the paper's
+    /// rule, the declaration kept beside it), then begins the next one.
+    void found(double yaw, double pitch);
+    /// Ends the current challenge as given up, then begins the next one.
     void giveUp();
+    /// Every ended challenge of the session (also those of earlier processes), replayed from
+    /// the session file in order.
+    std::vector<Episode> episodes() const;
 
   private:
-    const SearchWorld& worldOf(const std::string& scan);
+    /// Loads a building once (the cache is not part of the study's state).
+    const SearchWorld& worldOf(const std::string& scan) const;
     /// Writes what is owed after a resume or an ended episode ("done", the next "challenge").
     void settle();
     void openTrial(const Challenge& challenge);
+    /// Seconds from the current challenge's start to the session's last action.
+    double sinceStart() const;
 
     HumanStudyOptions options_;
+    ChallengeSet challenges_;  ///< a copy: byId_ points into it
     std::map<std::string, const Challenge*> byId_;
-    std::map<std::string, std::unique_ptr<SearchWorld>> worlds_;
+    mutable std::map<std::string, std::unique_ptr<SearchWorld>> worlds_;
     std::unique_ptr<HumanSession> session_;
     const Challenge* current_ = nullptr;
     const SearchWorld* world_ = nullptr;
     std::unique_ptr<HumanTrial> trial_;
+    double challengeStart_ = 0;  ///< isoSeconds of the current challenge's "challenge" action
     std::vector<Episode> ended_;
 };
 

@@ -159,7 +159,7 @@ TEST_F(DiskFull, AHumanSessionKeepsEveryWrittenAction) {
                              quoted(scratch() / "h.json") + " --participant p --sessions " +
                              quoted(sessions) + " --count 2 --seed 1 --size 320x240 --script " +
                              quoted(script);
-    std::ofstream(script) << "look 1 0\n";
+    std::ofstream(script) << "begin-study\nlook 60 0\n";
     ASSERT_EQ(runCli(args, scratch()).exitCode, 0);
     const fs::path session = sessions / "p.jsonl";
     const std::string written = slurpFile(session);

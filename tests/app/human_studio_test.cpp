@@ -10,13 +10,19 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <random>
 #include <thread>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
 #include "core/search/human_agent.h"
 #include "core/search/human_assign.h"
+#include "core/search/human_export.h"
 #include "core/search/human_study.h"
 #include "core/search/search_world.h"
 #include "run_cli.h"
@@ -64,7 +70,7 @@ class HumanStudio : public ::testing::Test {
 TempDir* HumanStudio::dir_ = nullptr;
 
 /// The script the studio gets, and the episodes the simulator gives for it: challenge 1 along
-/// the shortest path to a goal, 2 one move then give up, 3 give up at once.
+/// the shortest path to a goal and "I found it", 2 one move then give up, 3 give up at once.
 std::string playScript(const fs::path& data, const std::vector<Challenge>& played,
                        std::vector<Episode>& expected, const fs::path& shot) {
     SearchWorldOptions options;
@@ -72,7 +78,7 @@ std::string playScript(const fs::path& data, const std::vector<Challenge>& playe
     options.goals = false;
     EpisodeOptions episodeOptions;
     episodeOptions.seed = 4;
-    std::string script = "frames 2\nscreenshot " + shot.string() + "\n";
+    std::string script = "begin-study\nframes 2\nscreenshot " + shot.string() + "\n";
     for (size_t k = 0; k < played.size(); ++k) {
         const Challenge& c = played[k];
         const SearchWorld world(data, c.scan, options);
@@ -80,10 +86,12 @@ std::string playScript(const fs::path& data, const std::vector<Challenge>& playe
         HumanTrial trial(world, c, episodeOptions);
         if (k == 0) {
             const std::vector<int> path = g.shortestPath(g.nodeOf(c.start), g.nodeOf(c.goals[0]));
-            for (size_t i = 1; i < path.size() && !trial.done(); ++i) {
+            for (size_t i = 1; i < path.size() && !trial.scored(); ++i) {
                 script += "move-to " + g.id(path[i]) + "\n";
                 trial.moveTo(path[i]);
             }
+            script += "look 120 5\nfound 30 -10\n";  // scored on arrival, then declared
+            trial.declareFound(30, -10);
         } else if (k == 1 && !trial.done()) {
             script += "move-neighbour 0\n";
             trial.moveTo(g.neighbours(trial.current()).front().node);
@@ -170,7 +178,9 @@ TEST_F(HumanStudio, KilledMidSessionResumesWithEveryCompletedAction) {
     const fs::path script = scratch() / "slow.script";
     {
         std::ofstream out(script);
-        for (int i = 0; i < 200; ++i) out << "frames 15\nlook 1 0\nmove-neighbour 0\n";
+        out << "begin-study\n";
+        for (int i = 0; i < 200; ++i)
+            out << "frames 15\nlook " << 30 * i << " 0\nmove-neighbour 0\n";
     }
     const std::string command = "exec " + quoted(PROREFF_BINARY) + " " + viewArgs("p2", sessions) +
                                 " --script " + quoted(script) + " > /dev/null 2>&1";
@@ -242,11 +252,13 @@ TEST_F(HumanStudio, KilledAtThirtyRandomMomentsLosesNoActionAndResumesInPlace) {
     const fs::path script = scratch() / "sweep.script";
     {
         std::ofstream out(script);
-        for (int i = 0; i < 300; ++i) out << "frames 3\nlook 1 0\nmove-neighbour 0\n";
+        out << "begin-study\n";
+        for (int i = 0; i < 300; ++i)
+            out << "frames 3\nlook " << 30 * i << " 0\nmove-neighbour 0\n";
     }
     const ChallengeSet set = readChallenges(challenges());
     std::mt19937 rng(17);
-    std::uniform_int_distribution<int> delay(50, 2500);
+    std::uniform_int_distribution<int> delay(100, 4000);  // start-up opens the study first
     const int wanted = killSweepCount(30);
     int participant = 0, kills = 0, grew = 0, resumedInPlace = 0, code = -1;
     const auto name = [&] { return "s" + std::to_string(participant); };
@@ -302,4 +314,144 @@ TEST_F(HumanStudio, KilledAtThirtyRandomMomentsLosesNoActionAndResumesInPlace) {
     // Most kills land mid-session, after the studio wrote actions (not all during start-up).
     EXPECT_GE(grew, wanted / 2) << grew << " of " << kills << " kills followed new actions";
     EXPECT_GE(resumedInPlace, wanted / 2) << resumedInPlace << " of " << kills;
+}
+
+namespace {
+
+/// xdotool on the test's display; false when it fails.
+bool xdo(const std::string& args) {
+    return std::system(("xdotool " + args + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+/// A key held for 150 ms: ImGui samples keys once a frame, so a press and release between two
+/// frames would be lost (a person's key press lasts longer than a frame).
+void press(const std::string& key) {
+    xdo("keydown " + key);
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    xdo("keyup " + key);
+}
+
+bool waitFor(const std::function<bool()>& done, int seconds = 30) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+    while (!done()) {
+        if (std::chrono::steady_clock::now() > until) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return true;
+}
+
+}  // namespace
+
+// The study in a real window, with the mouse and keyboard only (xdotool): the ID typed, the
+// practice played and given up (nothing written), one move, a double click on "Back" (one move
+// back, not two), a click on the panorama and F ("I found it" with that direction), then G and
+// Enter (a confirmed give-up that is not a step), and the summary.
+TEST_F(HumanStudio, ARealWindowPlaysTheStudyWithMouseAndKeys) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (run under xvfb-run)";
+    if (std::system("command -v xdotool > /dev/null 2>&1") != 0) GTEST_SKIP() << "no xdotool";
+    const fs::path sessions = scratch() / "window_sessions";
+    const fs::path session = sessions / "win1.jsonl";
+    const pid_t studio = spawnCli("view --human --backend glfw --data " + quoted(data()) +
+                                      " --challenges " + quoted(challenges()) + " --sessions " +
+                                      quoted(sessions) + " --count 2 --seed 4 --size 1280x720",
+                                  scratch());
+    struct Closer {
+        pid_t pid;
+        ~Closer() {
+            kill(pid, SIGTERM);
+            int status = 0;
+            waitpid(pid, &status, 0);
+        }
+    } closer{studio};
+    const auto out = [&] { return slurpFile(scratch() / "spawn_stdout.txt"); };
+    const auto lines = [&] { return readHumanSession(session).actions.size(); };
+    ASSERT_TRUE(xdo("search --sync --onlyvisible --name \"ProReFF Studio\" windowfocus --sync"))
+        << slurpFile(scratch() / "spawn_stderr.txt");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    xdo("type --delay 100 win1");
+    press("Return");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    press("p");  // the practice
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    press("1");
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    press("g");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    press("Return");
+    ASSERT_TRUE(waitFor([&] { return out().find("practice: ") != std::string::npos; })) << out();
+    EXPECT_FALSE(fs::exists(session)) << "the practice wrote to the session";
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    press("Return");  // begin the study
+    ASSERT_TRUE(waitFor([&] { return fs::exists(session) && lines() >= 2; })) << out();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    press("1");
+    ASSERT_TRUE(waitFor([&] { return lines() >= 3; })) << out();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    // "Back" sits at the bottom left of a 1280x720 window; two clicks 100 ms apart.
+    xdo("mousemove --sync 30 660 click --repeat 2 --delay 100 1");
+    ASSERT_TRUE(waitFor([&] { return lines() >= 4; })) << out();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    xdo("mousemove --sync 640 350 click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    press("f");
+    ASSERT_TRUE(waitFor([&] { return lines() >= 7; })) << out();  // found, done, challenge
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    press("g");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    press("Return");
+    ASSERT_TRUE(waitFor([&] { return out().find("finished (2 challenges)") != std::string::npos; }))
+        << out();
+
+    const std::vector<HumanAction> a = readHumanSession(session).actions;
+    std::vector<std::string> types;
+    for (const HumanAction& x : a) types.push_back(x.type);
+    EXPECT_EQ(types, (std::vector<std::string>{"start", "challenge", "move", "move", "found",
+                                               "done", "challenge", "give_up", "done"}));
+    ASSERT_EQ(a.size(), 9u);
+    EXPECT_EQ(a[3].to, a[1].start) << "back to the start, once";
+    EXPECT_EQ(a[3].from, a[2].to);
+    EXPECT_LE(std::abs(a[4].yaw), 180.0);
+    EXPECT_LE(std::abs(a[4].pitch), 90.0);
+    const ChallengeSet set = readChallenges(challenges());
+    const std::vector<Episode> played =
+        exportEpisodes(session, set, [&](const std::string& scan) -> const SearchWorld& {
+            static std::map<std::string, std::unique_ptr<SearchWorld>> worlds;
+            SearchWorldOptions o;
+            o.encoders = {"synth-dino"};
+            o.goals = false;
+            auto& w = worlds[scan];
+            if (!w) w = std::make_unique<SearchWorld>(data(), scan, o);
+            return *w;
+        });
+    ASSERT_EQ(played.size(), 2u);
+    EXPECT_EQ(played[0].human->participant, "win1");
+    EXPECT_EQ(played[0].human->declared, "found");
+    EXPECT_EQ(played[1].human->declared, "gave_up");
+    EXPECT_EQ(played[1].steps, 0) << "giving up is not a step";
+    EXPECT_GT(played[0].human->seconds, 1.0);
+}
+
+// A session reopened after the studio closed shows the view it was left at (the last logged
+// look), not the default direction.
+TEST_F(HumanStudio, ResumeRestoresTheViewDirection) {
+    const fs::path sessions = scratch() / "view_sessions";
+    const fs::path script = scratch() / "view.script";
+    const auto shoot = [&](const std::string& lines, const fs::path& png) {
+        std::ofstream(script) << lines << "frames 2\nscreenshot " << png.string() << "\n";
+        const CliResult r =
+            runCli(viewArgs("v1", sessions) + " --script " + quoted(script), scratch());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return cv::imread(png.string(), cv::IMREAD_COLOR);
+    };
+    // The panorama band (below the title lines, above the buttons and the status bar).
+    const auto band = [](const cv::Mat& m) { return m(cv::Rect(0, 70, m.cols, m.rows - 130)); };
+    const cv::Mat turned = shoot("begin-study\nlook 120 0\n", scratch() / "turned.png");
+    const cv::Mat resumed = shoot("", scratch() / "resumed.png");
+    const cv::Mat ahead = shoot("look 0 0\n", scratch() / "ahead.png");
+    ASSERT_FALSE(turned.empty());
+    ASSERT_EQ(turned.size(), resumed.size());
+    const double same = cv::norm(band(turned), band(resumed), cv::NORM_L1) / band(turned).total();
+    const double other = cv::norm(band(turned), band(ahead), cv::NORM_L1) / band(turned).total();
+    EXPECT_LT(same, 1.0) << "the resumed view differs from the one left";
+    EXPECT_GT(other, 10.0) << "turning the view changes nothing: the test cannot tell";
 }

@@ -163,6 +163,21 @@ TEST_F(StudioView, TwoFieldsShowTheirPredictionSideBySide) {
     EXPECT_GT(cv::countNonZero(diff.reshape(1) > 10), 100) << "two fields drew the same";
 }
 
+// The predictions run off the UI thread; a slider drag (several radii before the first result)
+// coalesces: the last radius is the one computed and shown.
+TEST_F(StudioView, ARadiusDragComputesTheLastValue) {
+    FieldFileInfo info;
+    info.encoder = "synth-dino";
+    saveField(out("drag.safetensors"), FieldModel(768, 1), nullptr, info);
+    const CliResult r = view(
+        "ui off\npick-point " + std::to_string(world_.kettleBegin) + "\nradius 1 1.5 2.5 3.5\n",
+        "--model " + quoted(out("drag.safetensors")));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("within 3.5 m"), std::string::npos) << r.out;
+    for (const char* skipped : {"within 1.0 m", "within 1.5 m", "within 2.5 m"})
+        EXPECT_EQ(r.out.find(skipped), std::string::npos) << skipped << " was computed:\n" << r.out;
+}
+
 TEST_F(StudioView, ARealWindowUnderXvfb) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (run under xvfb-run)";
     const CliResult r =

@@ -2,15 +2,19 @@
 // lock, resume), challenge assignment, the HumanAgent in the simulator, and the export.
 #include <gtest/gtest.h>
 
+#include <ctime>
 #include <fstream>
 #include <set>
 
 #include "core/errors.h"
+#include "core/search/episode_io.h"
 #include "core/search/human_agent.h"
 #include "core/search/human_assign.h"
 #include "core/search/human_export.h"
 #include "core/search/human_session.h"
 #include "core/search/human_study.h"
+#include "core/search/human_summary.h"
+#include "core/search/move_gate.h"
 #include "core/search/search_world.h"
 #include "search_test_world.h"
 
@@ -171,6 +175,44 @@ TEST(HumanSession, ActionsOutOfOrderAreRefused) {
     }
 }
 
+TEST(HumanSession, LooksAndFindsCarryTheirDirectionAndCloseTheChallengeToMoves) {
+    TempDir dir;
+    const fs::path file = dir.path() / "p.jsonl";
+    {
+        HumanSession s(file);
+        fourActions(s);
+        s.look(-120.5, 12.25);
+        EXPECT_TRUE(s.progress().looked);
+        s.found(33, -8.5);
+        EXPECT_THROW(s.move("v2", "v3"), UsageError);  // after "found"
+        EXPECT_THROW(s.look(0, 0), UsageError);
+        EXPECT_THROW(s.giveUp(), UsageError);
+        s.done(true);
+        EXPECT_THROW(s.look(0, 0), UsageError);  // outside a challenge
+    }
+    const HumanSessionFile f = readHumanSession(file);
+    ASSERT_EQ(f.actions.size(), 7u);
+    EXPECT_EQ(f.actions[4].type, "look");
+    EXPECT_DOUBLE_EQ(f.actions[4].yaw, -120.5);
+    EXPECT_DOUBLE_EQ(f.actions[4].pitch, 12.25);
+    EXPECT_EQ(f.actions[5].type, "found");
+    EXPECT_DOUBLE_EQ(f.actions[5].yaw, 33);
+    EXPECT_THROW(parseHumanAction(R"({"type":"look","t":"x","yaw":"east","pitch":0})"),
+                 std::invalid_argument);
+    EXPECT_THROW(parseHumanAction(R"({"type":"found","t":"x","yaw":1})"), std::invalid_argument);
+}
+
+TEST(HumanSession, IsoSecondsReadsWhatIsoTimestampNowWrites) {
+    EXPECT_DOUBLE_EQ(isoSeconds("1970-01-01T00:00:01Z"), 1.0);
+    EXPECT_NEAR(isoSeconds("2026-12-13T21:20:05.125Z") - isoSeconds("2026-12-13T21:19:59.000Z"),
+                6.125, 1e-9);
+    const double now = isoSeconds(isoTimestampNow());
+    EXPECT_NEAR(now, double(std::time(nullptr)), 2.0);
+    for (const char* bad :
+         {"", "x", "2026-12-13 21:20:05Z", "2026-12-13T21:20:05", "2026-12-13T21:20:05.1+01"})
+        EXPECT_THROW(isoSeconds(bad), std::invalid_argument) << bad;
+}
+
 TEST(HumanSession, TheLockRefusesASecondWriter) {
     TempDir dir;
     const fs::path file = dir.path() / "p.jsonl";
@@ -261,12 +303,18 @@ class ListAgent : public Agent {
 
 TEST_F(HumanTrialTest, MovesGiveTheSameSuccessAndSplAsRunEpisode) {
     const std::vector<int> moves{1, 5, 1, 2, 4};
-    HumanTrial trial(*search_, challenge_);
+    HumanTrial trial(*search_, challenge_, {}, "ann");
     EXPECT_EQ(trial.current(), 0);
     for (int m : moves) {
-        EXPECT_FALSE(trial.done());
-        trial.moveTo(m);
+        EXPECT_FALSE(trial.scored());
+        trial.moveTo(m, 2.0 * trial.steps());
     }
+    // Scored on arrival (the paper's rule), but the participant walks on until declaring.
+    ASSERT_TRUE(trial.scored());
+    EXPECT_FALSE(trial.done());
+    trial.moveTo(3, 11);
+    trial.look(90, -10, 12);
+    trial.declareFound(45, -20, 14.5);
     ASSERT_TRUE(trial.done());
     ListAgent list(moves);
     const Episode expected = runEpisode(*search_, challenge_, list);
@@ -282,6 +330,46 @@ TEST_F(HumanTrialTest, MovesGiveTheSameSuccessAndSplAsRunEpisode) {
     EXPECT_LT(got.spl, 1.0);
     EXPECT_GT(got.spl, 0.0);
     EXPECT_EQ(got.decisions.front().info.mode, "human");
+    ASSERT_TRUE(got.human);
+    EXPECT_EQ(got.human->participant, "ann");
+    EXPECT_EQ(got.human->declared, "found");
+    EXPECT_EQ(got.human->declaredAt, "v3");  // declared after walking past the goal
+    EXPECT_EQ(got.human->moves, 6);
+    EXPECT_DOUBLE_EQ(got.human->seconds, 14.5);
+    ASSERT_EQ(got.human->actions.size(), 8u);
+    EXPECT_EQ(got.human->actions[5].to, "v3");
+    EXPECT_EQ(got.human->actions[6].type, "look");
+    EXPECT_DOUBLE_EQ(got.human->actions[7].yaw, 45);
+    EXPECT_DOUBLE_EQ(got.human->actions[7].seconds, 14.5);
+    trial.moveTo(2);  // after the challenge: nothing
+    EXPECT_EQ(trial.episode().human->moves, 6);
+}
+
+TEST_F(HumanTrialTest, FoundAwayFromTheGoalFailsAsDeclaredWithoutAStep) {
+    HumanTrial trial(*search_, challenge_);
+    trial.moveTo(1);
+    EXPECT_EQ(trial.previous(), 0);
+    trial.declareFound(10, 0);
+    ASSERT_TRUE(trial.done());
+    const Episode e = trial.episode();
+    EXPECT_FALSE(e.success);
+    EXPECT_EQ(e.stopReason, "declared");
+    EXPECT_EQ(e.steps, 1);
+    EXPECT_EQ(e.human->declared, "found");
+    EXPECT_EQ(e.human->declaredAt, "v1");
+}
+
+TEST_F(HumanTrialTest, TheStepLimitEndsTheChallengeWithoutADeclaration) {
+    EpisodeOptions o;
+    o.maxSteps = 3;
+    HumanTrial trial(*search_, challenge_, o);
+    trial.moveTo(1);
+    trial.moveTo(5);
+    EXPECT_FALSE(trial.done());
+    trial.moveTo(1);
+    ASSERT_TRUE(trial.done());
+    EXPECT_EQ(trial.episode().stopReason, "max_steps");
+    EXPECT_EQ(trial.episode().human->declared, "");
 }
 
 TEST_F(HumanTrialTest, GivingUpFailsWithItsOwnStopReason) {
@@ -292,7 +380,9 @@ TEST_F(HumanTrialTest, GivingUpFailsWithItsOwnStopReason) {
     EXPECT_FALSE(trial.episode().success);
     EXPECT_EQ(trial.episode().stopReason, "gave_up");
     EXPECT_EQ(trial.episode().spl, 0.0);
-    EXPECT_EQ(trial.steps(), 2);
+    EXPECT_EQ(trial.steps(), 1);  // giving up is not a step
+    EXPECT_EQ(trial.episode().steps, 1);
+    EXPECT_EQ(trial.episode().human->declared, "gave_up");
     HumanAgent idle;
     EXPECT_THROW(idle.decide(0), std::logic_error);
 }
@@ -309,6 +399,8 @@ TEST_F(HumanTrialTest, ExportReplaysEndedChallengesThroughTheSimulator) {
         s.beginChallenge("mini-0", "v0");
         s.move("v0", "v1");
         s.move("v1", "v4");  // along the line: reaches the goal
+        s.look(0, 5);
+        s.found(10, -30);
         s.done(true);
         s.beginChallenge("mini-1", "v5");
         s.move("v5", "v1");  // still in progress: not exported
@@ -321,10 +413,23 @@ TEST_F(HumanTrialTest, ExportReplaysEndedChallengesThroughTheSimulator) {
     EXPECT_TRUE(episodes[0].success);
     EXPECT_DOUBLE_EQ(episodes[0].spl, 1.0);
     EXPECT_EQ(episodes[0].seed, episodeSeed(9, "mini-0", "human"));
+    ASSERT_TRUE(episodes[0].human);
+    EXPECT_EQ(episodes[0].human->participant, "p");
+    EXPECT_EQ(episodes[0].human->declared, "found");
+    ASSERT_EQ(episodes[0].human->actions.size(), 4u);  // 2 moves, a look, the find
+    const std::vector<HumanAction> written = readHumanSession(file).actions;
+    for (size_t k = 0; k < 4; ++k)  // wall-clock seconds since the challenge's own line
+        EXPECT_NEAR(episodes[0].human->actions[k].seconds,
+                    isoSeconds(written[k + 2].time) - isoSeconds(written[1].time), 1e-9);
+    const Episode back = parseEpisode(formatEpisode(episodes[0]));
+    ASSERT_TRUE(back.human);
+    EXPECT_EQ(formatEpisode(back), formatEpisode(episodes[0]));
+    ListAgent agent({4});
+    EXPECT_FALSE(parseEpisode(formatEpisode(runEpisode(*search_, challenge_, agent))).human);
 
     // A recorded result the simulator disagrees with is an error naming the session.
     std::vector<HumanAction> actions = readHumanSession(file).actions;
-    actions[4].success = false;
+    actions[6].success = false;
     try {
         exportEpisodes(actions, set_, loader, "sess.jsonl");
         FAIL() << "no error";
@@ -363,7 +468,22 @@ TEST_F(HumanTrialTest, StudyAssignsResumesAndFinishes) {
         HumanStudy study(set_, o);
         EXPECT_EQ(study.viewpoint(), "v1");
         EXPECT_EQ(study.steps(), 1);
+        study.look(-90, 10);
         study.moveTo("v4");
+        EXPECT_TRUE(study.scored());
+        EXPECT_FALSE(study.finished());
+        EXPECT_EQ(study.previous(), "v1");
+        study.back();
+        EXPECT_EQ(study.viewpoint(), "v1");
+        EXPECT_EQ(study.steps(), 3);
+        EXPECT_EQ(study.lastLook(), (std::pair{-90.0, 10.0}));
+    }
+    {
+        HumanStudy study(set_, o);  // resumes the view and the unscored walk
+        EXPECT_EQ(study.viewpoint(), "v1");
+        EXPECT_TRUE(study.scored());
+        EXPECT_EQ(study.lastLook(), (std::pair{-90.0, 10.0}));
+        study.found(0, -20);
         EXPECT_TRUE(study.finished());
         EXPECT_EQ(study.challenge(), nullptr);
         ASSERT_EQ(study.ended().size(), 1u);
@@ -372,6 +492,8 @@ TEST_F(HumanTrialTest, StudyAssignsResumesAndFinishes) {
     }
     HumanStudy again(set_, o);
     EXPECT_TRUE(again.finished());
+    ASSERT_EQ(again.episodes().size(), 1u);  // from the file: ended in an earlier process
+    EXPECT_EQ(again.episodes()[0].human->moves, 3);
     const WorldLoader loader = [&](const std::string&) -> const SearchWorld& { return *search_; };
     const std::vector<Episode> episodes = exportEpisodes(file, set_, loader);
     ASSERT_EQ(episodes.size(), 1u);
@@ -379,4 +501,50 @@ TEST_F(HumanTrialTest, StudyAssignsResumesAndFinishes) {
     EXPECT_EQ(episodes[0].seed, episodeSeed(5, "mini-0", "human"));
     o.participant = "../x";
     EXPECT_THROW(HumanStudy(set_, o), UsageError);
+}
+
+TEST(MoveGate, OneMovePerClickAndNoneWhileOneIsInFlight) {
+    MoveGate gate(0.35);
+    EXPECT_TRUE(gate.accept(10.0, false));
+    EXPECT_FALSE(gate.accept(10.108, false)) << "a double click's second click";
+    EXPECT_FALSE(gate.accept(11.0, true)) << "a move is in flight";
+    EXPECT_TRUE(gate.accept(11.0, false));
+    EXPECT_FALSE(gate.accept(11.2, false));
+    EXPECT_TRUE(gate.accept(11.36, false));
+    MoveGate first;
+    EXPECT_TRUE(first.accept(0.0, false)) << "the first click at time 0 counts";
+}
+
+TEST(HumanSummary, PerParticipantRuleBesideDeclaration) {
+    const auto episode = [](const std::string& agent, const std::string& who, bool success,
+                            const std::string& declared, double spl, double seconds, int moves) {
+        Episode e;
+        e.agent = agent;
+        e.success = success;
+        e.spl = spl;
+        e.steps = moves;
+        if (agent == "human") e.human = HumanRecord{who, declared, "v", seconds, moves, {}};
+        return e;
+    };
+    const std::vector<Episode> episodes{episode("human", "ann", true, "found", 0.8, 30, 4),
+                                        episode("random", "", true, "", 1.0, 0, 1),
+                                        episode("human", "bob", false, "gave_up", 0, 50, 9),
+                                        episode("human", "ann", true, "gave_up", 0.4, 10, 6),
+                                        episode("human", "ann", false, "found", 0, 20, 2)};
+    const std::vector<ParticipantSummary> rows = summariseParticipants(episodes);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].participant, "ann");
+    EXPECT_EQ(rows[0].challenges, 3);
+    EXPECT_EQ(rows[0].reached, 2);
+    EXPECT_EQ(rows[0].declaredFound, 2);
+    EXPECT_EQ(rows[0].declaredAndReached, 1);
+    EXPECT_EQ(rows[0].gaveUp, 1);
+    EXPECT_NEAR(rows[0].spl, 0.4, 1e-12);
+    EXPECT_NEAR(rows[0].meanSeconds, 20, 1e-12);
+    EXPECT_NEAR(rows[0].meanMoves, 4, 1e-12);
+    EXPECT_EQ(rows[1].participant, "bob");
+    EXPECT_EQ(rows[1].gaveUp, 1);
+    const std::string md = formatParticipantsMarkdown(rows);
+    EXPECT_NE(md.find("| ann | 3 | 2 | 2 | 1 | 1 | 40.0 | 20 | 4.0 |"), std::string::npos) << md;
+    EXPECT_EQ(formatParticipantsMarkdown({}), "");
 }
