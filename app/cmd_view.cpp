@@ -83,7 +83,9 @@ void setup(CLI::App& root) {
     cmd->add_option("--count", o.count, "Challenges per participant (--human)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", o.seed, "Assignment seed of a new session (--human)")
+    cmd->add_option("--seed", o.seed,
+                    "Run seed of live agents (as search --seed) and assignment seed of a new "
+                    "human session")
         ->capture_default_str()
         ->check(integerAtLeast(0));
     std::string actions;

@@ -54,6 +54,12 @@ void addAgentsActions(ActionRegistry& r) {
           });
     r.add("play", 1, 1, "on|off (agents mode)",
           [](Studio& s, const Args& a) { active(s).playing = scriptOnOff(a[0]); });
+    r.add("seed", 1, 1, "N (agents mode, live: the run seed of the episodes; restarts them)",
+          [](Studio& s, const Args& a) {
+              active(s).setSeed(s, uint64_t(scriptInteger(a[0], 0, 1000000000L)));
+          });
+    r.add("live", 0, 0, "(agents mode: the replayed agents run live with the run's seed)",
+          [](Studio& s, const Args&) { active(s).live(s); });
     r.add("reset-agents", 0, 0, "(agents mode: restart the episodes / timeline to 0)",
           [](Studio& s, const Args&) { active(s).reset(s); });
 }

@@ -8,7 +8,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <set>
+#include <tuple>
 
 #include "app/studio/studio.h"
 #include "core/errors.h"
@@ -21,7 +23,7 @@ namespace proreff::app {
 
 namespace {
 
-constexpr size_t kMaxAgents = 4;
+constexpr size_t kMaxAgents = AgentsMode::kMaxAgentsShown;
 
 const Eigen::Vector3f kPathColors[kMaxAgents] = {
     {1.f, 0.55f, 0.1f}, {0.2f, 0.9f, 0.4f}, {0.3f, 0.6f, 1.f}, {0.95f, 0.3f, 0.8f}};
@@ -135,6 +137,7 @@ void AgentsMode::open(Studio& s) {
                                          agentNames.size()));
     }
     replay_ = replay;
+    seed_ = o.seed;
     challenges_ = std::move(challenges);
     runEpisodes_ = std::move(runEpisodes);
     agentNames_ = std::move(agentNames);
@@ -195,7 +198,9 @@ void AgentsMode::makeTracks(Studio& s) {
                 continue;
             if (tracks_.size() == kMaxAgents) {
                 s.notify(
-                    fmt::format("challenge {}: showing the first {} episodes", c.id, kMaxAgents));
+                    fmt::format("challenge {}: showing {} of the run's agents ({}); pick others "
+                                "with `agents` or the Agents panel",
+                                c.id, kMaxAgents, fmt::join(runAgents(), ", ")));
                 break;
             }
             AgentTrack t;
@@ -212,20 +217,75 @@ void AgentsMode::makeTracks(Studio& s) {
                             c.id));
         timeline_ = 0;
     } else {
+        // As `search` makes them (benchmark_run.cpp): the same seed gives the same decisions.
         AgentParams params;
         params.model = s.options().model.string();
+        params.seed = seed_;
+        params.tau = tau_;
+        EpisodeOptions options;
+        options.seed = seed_;
         for (const std::string& name : agentNames_) {
             AgentTrack t;
             t.name = name;
             t.agent = createAgent(name, params);
-            t.runner = std::make_unique<EpisodeRunner>(*world_, c, *t.agent);
+            t.runner = std::make_unique<EpisodeRunner>(*world_, c, *t.agent, options);
             tracks_.push_back(std::move(t));
         }
         takeIn();
         timeline_ = 0;
     }
-    s.notify(fmt::format("agents: challenge {} ({} in {}, from {}), {}", c.id, c.target, c.scan,
-                         c.start, summary()));
+    s.notify(fmt::format("agents: challenge {} ({} in {}, from {}){}, {}", c.id, c.target, c.scan,
+                         c.start, replay_ ? "" : fmt::format(", seed {}", seed_), summary()));
+}
+
+std::vector<std::string> AgentsMode::runAgents() const {
+    std::vector<std::string> out;
+    const Challenge* c = challenge();
+    if (!c) return out;
+    for (const Episode& e : runEpisodes_)
+        if (e.challenge == c->id && std::find(out.begin(), out.end(), e.agent) == out.end())
+            out.push_back(e.agent);
+    return out;
+}
+
+void AgentsMode::setSeed(Studio& s, uint64_t seed) {
+    requireOpened();
+    if (replay_) throw UsageError("a replay shows the run's seed: go live first (`live`)");
+    seed_ = seed;
+    makeTracks(s);
+}
+
+void AgentsMode::live(Studio& s) {
+    requireOpened();
+    wait(s);
+    if (!replay_) return;
+    std::vector<std::string> names;
+    std::optional<uint64_t> seed;
+    double tau = tau_;
+    for (const AgentTrack& t : tracks_) {
+        if (std::find(names.begin(), names.end(), t.replay.agent) == names.end())
+            names.push_back(t.replay.agent);
+        if (!seed && t.replay.runSeed) seed = t.replay.runSeed;
+        if (t.replay.agent == "proreff") tau = t.replay.tau;
+    }
+    if (names.size() < 2)
+        throw UsageError("live needs 2 to 4 different agents shown (pick them with `agents`)");
+    const auto saved = std::tuple(agentNames_, seed_, tau_);
+    replay_ = false;
+    agentNames_ = names;
+    seed_ = seed.value_or(0);
+    tau_ = tau;
+    try {
+        openWorld(s, challenges_[challenge_]);
+        makeTracks(s);
+    } catch (...) {
+        replay_ = true;
+        std::tie(agentNames_, seed_, tau_) = saved;
+        openWorld(s, challenges_[challenge_]);
+        makeTracks(s);
+        throw;
+    }
+    if (!seed) s.notify("live: the run's episodes carry no run seed; seed 0");
 }
 
 void AgentsMode::setAgents(Studio& s, const std::vector<std::string>& names) {

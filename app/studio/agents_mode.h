@@ -77,6 +77,17 @@ class AgentsMode : public StudioMode {
     void setTimeline(Studio& s, int step);
     /// Live: restarts the episodes; replay: timeline to 0.
     void reset(Studio& s);
+    /// Live: the run seed of the episodes (as `search --seed`), then restarts them. Default: the
+    /// studio's --seed, or the replayed run's seed after live(). Throws UsageError in replay.
+    void setSeed(Studio& s, uint64_t seed);
+    uint64_t seed() const { return seed_; }
+    /// Replay -> live: the shown agents run live on the current challenge with the run's seed
+    /// and ProReFF's tau of the shown episodes, so their decisions are the replayed ones. Throws
+    /// UsageError when fewer than 2 distinct agents are shown (or the agents cannot be made,
+    /// e.g. ProReFF without --model).
+    void live(Studio& s);
+    /// Replay: every agent (and tau) the run holds for the current challenge, in file order.
+    std::vector<std::string> runAgents() const;
 
     bool opened() const { return world_ != nullptr; }
     bool replaying() const { return replay_; }
@@ -89,6 +100,8 @@ class AgentsMode : public StudioMode {
     /// "step 1 of 3: qf-dino path 2 visited 2 points 340, proreff ..." (stdout and status bar).
     std::string summary() const;
 
+    /// The most agents side by side.
+    static constexpr size_t kMaxAgentsShown = 4;
     /// Point slots of the agents' viewports (explore uses 0..).
     static constexpr size_t kFirstSlot = 8;
 
@@ -112,10 +125,15 @@ class AgentsMode : public StudioMode {
     void uploadColors(Studio& s, size_t i);
     void drawAgentPanel(Studio& s, size_t i);
     void drawControls(Studio& s);
+    /// The agents' checkboxes (known agents live, the run's in a replay), "Show these", the
+    /// live seed and "Run these live".
+    void drawAgentPicker(Studio& s);
     /// The similarity range's colour bar, or the first scored ProReFF viewport's D range.
     void drawAgentsColorBar(Studio& s);
 
     bool replay_ = false;
+    uint64_t seed_ = 0;  ///< live episodes' run seed
+    double tau_ = 0.3;   ///< live ProReFF's exploit threshold
     std::vector<Challenge> challenges_;
     std::vector<Episode> runEpisodes_;  ///< replay: every episode of the run folder
     std::vector<std::string> agentNames_;
@@ -127,7 +145,9 @@ class AgentsMode : public StudioMode {
     std::vector<float> similarity_;  ///< of the drawn cloud to the target
     int timeline_ = 0;
     float playClock_ = 0.f;
-    std::future<void> work_;  ///< the decisions in flight (invalid when none)
+    std::future<void> work_;         ///< the decisions in flight (invalid when none)
+    std::vector<bool> picked_;       ///< the picker's checkboxes
+    size_t pickedFor_ = size_t(-1);  ///< the challenge they were filled for
 };
 
 /// The studio's agents mode. Throws UsageError when it is missing.

@@ -10,6 +10,7 @@
 #include "app/studio/agents_mode.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
+#include "core/search/agent_factory.h"
 #include "core/search/episode_replay.h"
 
 namespace proreff::app {
@@ -91,6 +92,49 @@ void cellTable(const DecisionInfo& info) {
 
 }  // namespace
 
+void AgentsMode::drawAgentPicker(Studio& s) {
+    // Live: any known agent; replay: every agent the run holds for this challenge.
+    const std::vector<std::string> choices = replaying() ? runAgents() : knownAgentNames();
+    if (!ImGui::CollapsingHeader(
+            fmt::format("agents ({} of {})###agentpicker", tracks_.size(), choices.size()).c_str(),
+            ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    if (picked_.size() != choices.size() || pickedFor_ != challenge_) {
+        picked_.assign(choices.size(), false);
+        for (size_t k = 0; k < choices.size(); ++k)
+            for (const AgentTrack& t : tracks_)
+                picked_[k] = picked_[k] || (replaying() ? t.replay.agent : t.name) == choices[k];
+        pickedFor_ = challenge_;
+    }
+    std::vector<std::string> names;
+    for (size_t k = 0; k < choices.size(); ++k) {
+        bool on = picked_[k];
+        if (k % 3) ImGui::SameLine();
+        if (ImGui::Checkbox(choices[k].c_str(), &on)) picked_[k] = on;
+        if (picked_[k]) names.push_back(choices[k]);
+    }
+    const size_t least = replaying() ? 1 : 2;
+    ImGui::BeginDisabled(busy() || names.size() < least || names.size() > kMaxAgentsShown);
+    if (ImGui::Button("Show these")) act(s, [&] { setAgents(s, names); });
+    ImGui::EndDisabled();
+    if (names.size() > kMaxAgentsShown) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("at most %zu side by side", kMaxAgentsShown);
+    }
+    if (replaying()) {
+        ImGui::SameLine();
+        if (ImGui::Button("Run these live")) act(s, [&] { live(s); });
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("the shown agents decide again, live, with the run's seed");
+    } else {
+        int seed = int(seed_);
+        ImGui::SetNextItemWidth(100);
+        if (ImGui::InputInt("seed", &seed, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue) &&
+            seed >= 0)
+            act(s, [&] { setSeed(s, uint64_t(seed)); });
+    }
+}
+
 void AgentsMode::drawControls(Studio& s) {
     ImGui::SetNextWindowPos(ImVec2(8, 30), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
@@ -123,6 +167,7 @@ void AgentsMode::drawControls(Studio& s) {
         ImGui::Text("find %s from %s%s", c->target.c_str(), c->start.c_str(),
                     c->multiFloor ? " (other floor)" : "");
     ImGui::TextUnformatted(replaying() ? "replay of a run (no agent runs)" : "live agents");
+    drawAgentPicker(s);
     if (ImGui::Button("Step")) act(s, [&] { step(s, 1, false); });
     ImGui::SameLine();
     if (ImGui::Button("Run")) act(s, [&] { runAll(s, false); });

@@ -5,6 +5,7 @@
 #include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
+#include "app/studio/studio_keys.h"
 
 namespace proreff::app {
 
@@ -57,7 +58,9 @@ void drawOpenButtons(Studio& s) {
         }
         ImGui::SameLine();
     }
-    ImGui::NewLine();
+    if (ImGui::Button("Screenshot (P)")) s.requestScreenshot(screenshotName());
+    ImGui::SameLine();
+    if (ImGui::Button("Keys (F1)")) s.state().help = !s.state().help;
 }
 
 void drawScenePanel(Studio& s) {

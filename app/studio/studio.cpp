@@ -113,6 +113,7 @@ void Studio::frame() {
     }
     ImGui::NewFrame();
     if (glfwBackend_) handleMouse();
+    if (glfwBackend_ && !mode().ownsKeyboard()) handleKeys();
     if (state_.ui) drawUi();
     ImGui::Render();
 

@@ -49,6 +49,8 @@ class Studio {
     /// Waits for the mode's background work, renders `settle` frames and writes the last as a
     /// PNG (UI included when it is on).
     void screenshot(const std::filesystem::path& png, int settle = 3);
+    /// Writes the next frame drawn as a PNG (the screenshot button and key; nothing waits).
+    void requestScreenshot(const std::filesystem::path& png) { capture_ = png; }
 
     // Actions (the UI and scripts call these). Each throws UsageError on a bad argument.
     void selectScan(const std::string& scan);
@@ -147,6 +149,9 @@ class Studio {
     void refreshColors();
     void refreshOverlays();
     void handleMouse();
+    /// The keyboard shortcuts of studio_keys.h (window backends, when the mode does not own the
+    /// keyboard and no text field has it).
+    void handleKeys();
     void drawUi();
     /// Starts the fields' predictions around the pick off the UI thread (or, while one runs,
     /// marks it stale: the last pick and radius are computed when it ends, slider drags

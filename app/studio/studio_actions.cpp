@@ -9,6 +9,7 @@
 #include "app/studio/agents_mode.h"
 #include "app/studio/file_dialog.h"
 #include "app/studio/studio.h"
+#include "app/studio/studio_keys.h"
 #include "app/studio/studio_script.h"
 #include "core/errors.h"
 
@@ -109,6 +110,12 @@ ActionRegistry makeActions() {
     r.add("screenshot", 1, 1, "FILE.png", [](Studio& s, const Args& a) { s.screenshot(a[0]); });
     r.add("export-cloud", 1, 1, "FILE.pcd|FILE.ply",
           [](Studio& s, const Args& a) { s.exportCloud(a[0]); });
+    r.add("key", 1, 1, "KEY (a keyboard shortcut, as the help overlay lists it: F, P, 4, F1 ...)",
+          [](Studio& s, const Args& a) {
+              const Shortcut* k = findShortcut(a[0]);
+              if (!k) throw UsageError("no shortcut '" + a[0] + "' (press F1 in the studio)");
+              runShortcut(s, k->key);
+          });
     r.add("quit", 0, 0, "", [](Studio& s, const Args&) { s.state().quit = true; });
     addAgentsActions(r);
     return r;

@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "app/studio/panels.h"
 #include "app/studio/studio.h"
+#include "app/studio/studio_keys.h"
 
 namespace proreff::app {
 
@@ -33,6 +35,12 @@ void Studio::handleMouse() {
         }
     }
     if (io.MouseWheel != 0.f) cam.zoom(std::pow(0.88f, io.MouseWheel));
+}
+
+void Studio::handleKeys() {
+    if (ImGui::GetIO().WantTextInput) return;
+    for (const Shortcut& k : studioShortcuts())
+        if (ImGui::IsKeyPressed(k.key, false)) act(*this, [&] { runShortcut(*this, k.key); });
 }
 
 }  // namespace proreff::app

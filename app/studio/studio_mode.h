@@ -26,6 +26,8 @@ class StudioMode {
     /// Blocks until the mode's background work (loading, computing) has finished and its result
     /// is shown; scripts call it before frames and screenshots. Default: nothing to wait for.
     virtual void settle(Studio& studio) {}
+    /// True when the mode reads the keyboard itself (the studio's shortcuts are then off).
+    virtual bool ownsKeyboard() const { return false; }
 };
 
 }  // namespace proreff::app

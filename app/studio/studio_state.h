@@ -51,6 +51,7 @@ struct StudioState {
     int level = 0;          ///< context level of the cells colouring (index into the radii)
     std::optional<PickedPoint> pick;
     bool ui = true;
+    bool help = false;  ///< the keyboard shortcuts overlay (F1, H)
     bool quit = false;
     std::string message;  ///< last notice shown in the status bar
 };

@@ -6,6 +6,7 @@
 #include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
+#include "app/studio/studio_keys.h"
 
 namespace proreff::app {
 
@@ -27,6 +28,7 @@ void Studio::drawUi() {
         fg->AddText(at, IM_COL32(255, 255, 255, 255), title.c_str());
     }
     drawStatusBar(*this);
+    drawHelpOverlay(*this);
     // Last: ImGui 1.86 asserts when a window begins after a modal popup in the same frame.
     try {
         fileDialog_->draw(*this);

@@ -241,3 +241,42 @@ TEST_F(StudioAgents, ARunFolderReplaysAndScrubsWithoutRunningAnAgent) {
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("--challenges"), std::string::npos) << r.err;
 }
+
+// "Run these live" re-runs the replayed agents with the run's seed (and tau): the live decisions
+// are the logged ones, the random agent's included.
+TEST_F(StudioAgents, TheReplayedAgentsRunLiveWithTheRunsSeedAndDecideTheSame) {
+    const fs::path runs = path("runs_live");
+    const std::string id = longChallenge();
+    ChallengeSet single = readChallenges(path("c.json"));
+    std::erase_if(single.challenges, [&](const Challenge& c) { return c.id != id; });
+    writeChallenges(path("one_live.json"), single);
+    CliResult r =
+        runCli("search --data " + data() + " --challenges " + quoted(path("one_live.json")) +
+                   " --agents random,bfs,qf-dino --seed 7 --out " + quoted(runs),
+               dir_->path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::map<std::string, int> logged;
+    for (const Episode& e : readEpisodeFile(runs / "episodes.jsonl").episodes)
+        logged[e.agent] = int(e.path.size());
+    ASSERT_EQ(logged.size(), 3u);
+    // The picker's choice (every agent of the run is offered), then live, then to the end.
+    r = view("agents random,qf-dino\nlive\nrun\n", "--runs " + quoted(runs) + " --challenge " + id);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("seed 7"), std::string::npos) << r.out;
+    const std::regex end("step ([0-9]+) of \\1:");
+    std::string last;
+    for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), end);
+         it != std::sregex_iterator(); ++it)
+        last = (*it)[1];
+    ASSERT_FALSE(last.empty()) << r.out;
+    const std::map<std::string, int> live = pathPoints(r.out, std::stoi(last));
+    EXPECT_EQ(live, (std::map<std::string, int>{{"random", logged.at("random")},
+                                                {"qf-dino", logged.at("qf-dino")}}))
+        << r.out;
+    r = view("seed 3\n", "--runs " + quoted(runs) + " --challenge " + id);
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("go live first"), std::string::npos) << r.err;
+    r = view("agents random\nlive\n", "--runs " + quoted(runs) + " --challenge " + id);
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("2 to 4 different agents"), std::string::npos) << r.err;
+}

@@ -2,12 +2,16 @@
 // heatmap against core similarity, picking, the fields' prediction side by side, script errors
 // with file:line, and a real window under Xvfb.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <regex>
+#include <thread>
 
 #include "core/features/similarity.h"
 #include "core/field/field_io.h"
@@ -192,3 +196,60 @@ TEST_F(StudioView, ARealWindowUnderXvfb) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The file a "wrote FILE" notice names (empty when there is none).
+std::string wroteFile(const std::string& out) {
+    const size_t at = out.rfind("wrote studio-");
+    if (at == std::string::npos) return "";
+    const size_t end = out.find('\n', at);
+    return out.substr(at + 6, end - at - 6);
+}
+
+}  // namespace
+
+// The shortcuts the help overlay lists are the ones the keys run: H shows the overlay (its
+// pixels), P writes a screenshot, 4 colours by similarity, an unknown key is refused.
+TEST_F(StudioView, ShortcutsShowTheHelpAndTakeAScreenshot) {
+    CliResult r = view("query kettle\nscreenshot " + out("plain.png").string() + "\nkey h\n" +
+                       "screenshot " + out("help.png").string() + "\nkey P\nframes 2\nkey 1\n");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const cv::Mat plain = readRgb(out("plain.png")), help = readRgb(out("help.png"));
+    const cv::Rect middle(140, 100, 200, 120);
+    cv::Mat diff;
+    cv::absdiff(plain(middle), help(middle), diff);
+    EXPECT_GT(cv::countNonZero(diff.reshape(1) > 30), 2000) << "no help overlay drawn";
+    const std::string shot = wroteFile(r.out);
+    ASSERT_FALSE(shot.empty()) << r.out;
+    EXPECT_TRUE(fs::exists(shot)) << shot;
+    EXPECT_EQ(readRgb(shot).cols, 480);
+    fs::remove(shot);
+    r = view("key Q\n");
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("no shortcut 'Q'"), std::string::npos) << r.err;
+}
+
+// The P key in a real window (Xvfb, xdotool): the screenshot is written.
+TEST_F(StudioView, ThePKeyInARealWindowWritesAScreenshot) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (run under xvfb-run)";
+    if (std::system("command -v xdotool > /dev/null 2>&1") != 0) GTEST_SKIP() << "no xdotool";
+    const pid_t studio = spawnCli(
+        "view --backend glfw --data " + quoted(world_.root) + " --size 480x320", dir_.path);
+    ASSERT_EQ(std::system("xdotool search --sync --onlyvisible --name \"ProReFF Studio\" "
+                          "windowfocus --sync > /dev/null 2>&1"),
+              0);
+    std::string shot;
+    for (int attempt = 0; attempt < 100 && shot.empty(); ++attempt) {
+        if (attempt % 20 == 0)  // held over a frame: ImGui samples keys once a frame
+            std::system("xdotool keydown p; sleep 0.15; xdotool keyup p");
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        shot = wroteFile(slurpFile(dir_.path / "spawn_stdout.txt"));
+    }
+    kill(studio, SIGTERM);
+    int status = 0;
+    waitpid(studio, &status, 0);
+    ASSERT_FALSE(shot.empty()) << slurpFile(dir_.path / "spawn_stdout.txt");
+    EXPECT_TRUE(fs::exists(shot));
+    fs::remove(shot);
+}
