@@ -18,8 +18,13 @@ class ExploreMode : public StudioMode {
         drawHeatmapPanel(s);
         drawColorBar(s);
         drawCellTable(s);
+        drawPickInspector(s);
         drawObjectLabels(s);
     }
+
+    /// The Scene and Colour panels' column (panels_scene.cpp, panels_heatmap.cpp): the views
+    /// start beside it, so no panel covers a view.
+    int panelColumn(const Studio&) const override { return 316; }
 
     int viewportCount(const Studio& s) const override {
         return sideBySide(s) ? int(s.fields().size()) : 1;
@@ -27,9 +32,14 @@ class ExploreMode : public StudioMode {
 
     std::string viewportTitle(const Studio& s, int i) const override {
         const StudioState& st = s.state();
-        if (st.color == ColorMode::Prediction && size_t(i) < s.fields().size())
-            return fmt::format("{}: predicted vs observed, {:.1f} m", s.fields()[size_t(i)].label,
-                               st.radius);
+        if (st.color == ColorMode::Prediction && size_t(i) < s.fields().size()) {
+            const std::string head = fmt::format("{}: predicted vs observed within {:.1f} m",
+                                                 s.fields()[size_t(i)].label, st.radius);
+            if (size_t(i) >= s.predictionStats().size()) return head + " (computing)";
+            const PredictionStats& p = s.predictionStats()[size_t(i)];
+            return fmt::format("{}: mean cos {:.3f} over {} points; colours {:.2f} to {:.2f}", head,
+                               p.mean, p.points, p.lo, p.hi);
+        }
         if (st.color == ColorMode::Cells && size_t(st.level) < s.levelRadii().size()) {
             const double r = s.levelRadii()[size_t(st.level)];
             if (!s.cellScores()) return fmt::format("cells, r = {:.1f} m: no scores", r);

@@ -1,6 +1,7 @@
 #pragma once
 // The ImGui panels of the studio (each draws one window; call between NewFrame and Render).
 #include <functional>
+#include <string>
 
 namespace proreff::app {
 
@@ -32,6 +33,12 @@ void drawColorBar(Studio& studio, float lo, float hi, const char* caption = null
                   const char* caption2 = nullptr);
 /// Bottom line: frame time, points drawn, GL renderer, last notice.
 void drawStatusBar(Studio& studio);
+/// The pick inspector: position, object and room, viewpoint, prediction per field, cell D per
+/// level (when a point is picked).
+void drawPickInspector(Studio& studio);
+/// "on kettle (object 12), in the kitchen (region 3)" for the pick; "" when the .house says
+/// nothing of its place or there is no pick.
+std::string pickPlace(const Studio& studio);
 /// Object labels over the scene (when the labels layer is on).
 void drawObjectLabels(Studio& studio);
 

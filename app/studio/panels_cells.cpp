@@ -27,16 +27,9 @@ double cellKey(const CellScore& c, int column, int index) {
     return index;
 }
 
-void cellTable(const CellLevelScores& scores, int level) {
-    std::vector<int> order;
-    for (size_t c = 0; c < scores.cells.size(); ++c) {
-        const auto& d = scores.cells[c].score;
-        if (size_t(level) < d.size() && std::isfinite(d[size_t(level)])) order.push_back(int(c));
-    }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return scores.cells[size_t(a)].score[size_t(level)] <
-               scores.cells[size_t(b)].score[size_t(level)];
-    });
+/// The table; a click on a row flies the camera to that cell.
+void cellTable(Studio& s, const CellLevelScores& scores, int level) {
+    std::vector<int> order = cellsByScore(scores, level);
     if (order.size() > size_t(kMaxRows)) order.resize(size_t(kMaxRows));
     ImGui::Text("best %zu of %d scored cells (of %zu)", order.size(), scores.scored,
                 scores.cells.size());
@@ -67,7 +60,9 @@ void cellTable(const CellLevelScores& scores, int level) {
         const CellScore& cell = scores.cells[size_t(c)];
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::Text("%d", rank[size_t(c)]);
+        if (ImGui::Selectable(fmt::format("{}##cell{}", rank[size_t(c)], c).c_str(), false,
+                              ImGuiSelectableFlags_SpanAllColumns))
+            act(s, [&] { s.flyToCell(rank[size_t(c)]); });
         ImGui::TableNextColumn();
         ImGui::Text("%.1f %.1f %.1f", cell.center.x(), cell.center.y(), cell.center.z());
         ImGui::TableNextColumn();
@@ -122,8 +117,8 @@ void drawCellTable(Studio& s) {
     const float w = float(s.context().width()), h = float(s.context().height());
     ImGui::SetNextWindowPos(ImVec2(w - 388, h - 236), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(380, 204), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Best cells (Wasserstein D, low = promising)");
-    cellTable(*scores, s.state().level);
+    ImGui::Begin("Best cells (Wasserstein D, low = promising; click: fly there)");
+    cellTable(s, *scores, s.state().level);
     ImGui::End();
 }
 

@@ -73,10 +73,12 @@ void Studio::notify(const std::string& message) {
 
 std::vector<Viewport> Studio::viewports() const {
     const int n = std::max(1, modes_[size_t(mode_)]->viewportCount(*this));
-    const int w = context_->width(), h = context_->height(), gap = n > 1 ? 4 : 0;
+    const StudioMode& m = *modes_[size_t(mode_)];
+    const int left = state_.ui ? std::clamp(m.panelColumn(*this), 0, context_->width() / 2) : 0;
+    const int w = context_->width() - left, h = context_->height(), gap = n > 1 ? 4 : 0;
     const int each = std::max(1, (w - gap * (n - 1)) / n);
     std::vector<Viewport> out;
-    for (int i = 0; i < n; ++i) out.push_back({i * (each + gap), 0, each, h});
+    for (int i = 0; i < n; ++i) out.push_back({left + i * (each + gap), 0, each, h});
     return out;
 }
 

@@ -24,6 +24,14 @@ struct ImGuiContext;
 
 namespace proreff::app {
 
+/// A field's prediction around the pick: the mean cosine over the points within the radius and
+/// its own colour range (the 2nd to 98th percentile), so a view never saturates on another's.
+struct PredictionStats {
+    size_t points = 0;
+    double mean = 0;
+    float lo = 0, hi = 1;
+};
+
 /// A trained field shown by the studio, with the label of its viewport ("aligned", "base").
 struct StudioField {
     std::string label;
@@ -69,6 +77,9 @@ class Studio {
     void setLayer(const std::string& name, bool on);
     void setCamera(float yaw, float pitch, float distance);
     void flyTo(const std::string& viewpoint);
+    /// Flies the camera to the cell of `rank` (1 = the lowest D at the current level, as the
+    /// cells table numbers them). UsageError without cell scores or for a rank out of range.
+    void flyToCell(int rank);
     void setColormap(const std::string& name);
     void setRange(float lo, float hi);
     void setRadius(float metres);
@@ -110,6 +121,8 @@ class Studio {
     const SceneData& data() const { return data_; }
     SceneView& view() { return *view_; }
     const std::vector<StudioField>& fields() const { return fields_; }
+    /// The shown prediction's figures per field (empty before the first prediction).
+    const std::vector<PredictionStats>& predictionStats() const { return predictionStats_; }
     /// The ProReFF parameters of the cells colouring (the agent's defaults) and its levels' radii.
     const AgentParams& cellParams() const { return cellParams_; }
     const std::vector<double>& levelRadii() const { return cellParams_.radii; }
@@ -187,6 +200,7 @@ class Studio {
     std::chrono::steady_clock::time_point lastFrame_;
     bool dragging_ = false;
     float dragDistance_ = 0;
+    bool secondClick_ = false;  ///< the press was a double click's second
     std::optional<std::filesystem::path> capture_;
     Eigen::VectorXf queryVector_;  ///< the text query's embedding (empty after a pick)
     AgentParams cellParams_;
@@ -200,6 +214,7 @@ class Studio {
         float radius = 0;
     };
     std::optional<PredictionJob> prediction_;
+    std::vector<PredictionStats> predictionStats_;  ///< per field, of the shown prediction
 };
 
 /// The explore mode: the scene with its layers and heatmaps (one viewport, or one per field

@@ -116,6 +116,8 @@ ActionRegistry makeActions() {
               if (!k) throw UsageError("no shortcut '" + a[0] + "' (press F1 in the studio)");
               runShortcut(s, k->key);
           });
+    r.add("fly-to-cell", 1, 1, "RANK (cells colouring: 1 = the lowest D at the level)",
+          [](Studio& s, const Args& a) { s.flyToCell(int(scriptInteger(a[0], 1, 1000000))); });
     r.add("quit", 0, 0, "", [](Studio& s, const Args&) { s.state().quit = true; });
     addAgentsActions(r);
     return r;

@@ -41,6 +41,19 @@ void Studio::setCellField(int index) {
     if (state_.color == ColorMode::Cells) refreshColors();
 }
 
+void Studio::flyToCell(int rank) {
+    if (!cellScores_) throw UsageError("no cell scores: colour by cells with a text query first");
+    const std::vector<int> order = cellsByScore(*cellScores_, state_.level);
+    if (rank < 1 || rank > int(order.size()))
+        throw UsageError(
+            fmt::format("cell rank {}: {} cells are scored at this level", rank, order.size()));
+    const Eigen::Vector3f c = cellScores_->cells[size_t(order[size_t(rank - 1)])].center;
+    state_.camera.target = c;
+    state_.camera.distance = 6.f;
+    state_.camera.pitch = std::max(state_.camera.pitch, 0.8f);
+    notify(fmt::format("flew to cell {} at ({:.2f}, {:.2f}, {:.2f})", rank, c.x(), c.y(), c.z()));
+}
+
 void Studio::setLevel(int level) {
     const auto& radii = levelRadii();
     if (level < 0 || size_t(level) >= radii.size())

@@ -1,5 +1,6 @@
 // Studio: mouse control of the shared camera in a window (left drag orbit, right or middle drag
-// pan, wheel zoom, left click without dragging picks). Scripts call the same Studio methods.
+// pan, wheel zoom, left click without dragging picks; a double click picks once). Scripts call
+// the same Studio methods.
 #include <imgui.h>
 
 #include <cmath>
@@ -17,6 +18,9 @@ void Studio::handleMouse() {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !overUi) {
         dragging_ = true;
         dragDistance_ = 0;
+        // A double click picks once: its first click may split the view (the fields side by
+        // side), so the second would land on another point.
+        secondClick_ = ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
     }
     if (dragging_ && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         const ImVec2 d = io.MouseDelta;
@@ -25,7 +29,7 @@ void Studio::handleMouse() {
     }
     if (dragging_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
         dragging_ = false;
-        if (dragDistance_ < 3.f) pickPixel(io.MousePos.x, io.MousePos.y);
+        if (dragDistance_ < 3.f && !secondClick_) pickPixel(io.MousePos.x, io.MousePos.y);
     }
     if (overUi) return;
     for (ImGuiMouseButton b : {ImGuiMouseButton_Right, ImGuiMouseButton_Middle}) {

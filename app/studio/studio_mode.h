@@ -17,6 +17,8 @@ class StudioMode {
     virtual const char* name() const = 0;
     /// The mode's ImGui panels (called between ImGui::NewFrame and ImGui::Render).
     virtual void drawPanels(Studio& studio) = 0;
+    /// Pixels on the left kept for the mode's panels (the views start after them). Default 0.
+    virtual int panelColumn(const Studio& studio) const { return 0; }
     /// How many viewports side by side. Default 1.
     virtual int viewportCount(const Studio& studio) const { return 1; }
     /// Title drawn over viewport i (empty: none).

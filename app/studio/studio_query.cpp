@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "app/studio/panels.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
 #include "core/features/similarity.h"
@@ -67,6 +68,7 @@ bool Studio::pickPixel(float x, float y) {
         pickPoint(*hit);
         return true;
     }
+    notify(fmt::format("pick {:.0f} {:.0f}: no view there (the panels' column)", x, y));
     return false;
 }
 
@@ -92,12 +94,15 @@ void Studio::pickPoint(size_t index) {
     // The similarity now; with fields, their predictions when they are ready (then shown).
     state_.color = ColorMode::Similarity;
     scalars_.resize(1);
+    predictionStats_.clear();
     requestPrediction();
     refreshColors();
     std::string pixel = "off screen";
     if (const auto px = pointPixel(index)) pixel = fmt::format("{:.1f} {:.1f}", px->x(), px->y());
-    notify(fmt::format("picked point {} ({:.2f}, {:.2f}, {:.2f}) viewpoint {} at pixel {}", index,
-                       p.position.x(), p.position.y(), p.position.z(), p.viewpoint, pixel));
+    const std::string place = pickPlace(*this);
+    notify(fmt::format("picked point {} ({:.2f}, {:.2f}, {:.2f}) viewpoint {} at pixel {}{}", index,
+                       p.position.x(), p.position.y(), p.position.z(), p.viewpoint, pixel,
+                       place.empty() ? "" : " " + place));
 }
 
 void Studio::clearPick() {
@@ -143,16 +148,26 @@ void Studio::finishPrediction(bool wait) {
         return;
     }
     scalars_.resize(1 + fields_.size());
+    predictionStats_.assign(fields_.size(), {});
     for (size_t f = 0; f < fields_.size(); ++f) {
         scalars_[1 + f] = std::move(result[f]);
-        size_t n = 0;
+        PredictionStats& st = predictionStats_[f];
+        std::vector<float> finite;
         double sum = 0;
         for (float v : scalars_[1 + f])
-            if (std::isfinite(v)) ++n, sum += v;
+            if (std::isfinite(v)) finite.push_back(v), sum += v;
+        st.points = finite.size();
+        st.mean = finite.empty() ? 0.0 : sum / double(finite.size());
+        if (!finite.empty()) {
+            std::sort(finite.begin(), finite.end());
+            st.lo = finite[size_t(0.02 * double(finite.size() - 1))];
+            st.hi = finite[size_t(0.98 * double(finite.size() - 1))];
+            if (!(st.hi > st.lo)) st.hi = st.lo + 1e-3f;
+        }
         notify(
             fmt::format("{}: mean predicted-vs-observed cosine {:.4f} over {} points within "
                         "{:.1f} m",
-                        fields_[f].label, n ? sum / double(n) : 0.0, n, state_.radius));
+                        fields_[f].label, st.mean, st.points, state_.radius));
     }
     if (state_.color == ColorMode::Similarity) state_.color = ColorMode::Prediction;
     refreshColors();

@@ -202,7 +202,10 @@ void Studio::refreshColors() {
                 } else {
                     r.setColoring(PointColoring::Uniform);
                 }
-                r.setRange(state_.rangeLo, state_.rangeHi);
+                if (source > 0 && s < predictionStats_.size())  // each field its own range
+                    r.setRange(predictionStats_[s].lo, predictionStats_[s].hi);
+                else
+                    r.setRange(state_.rangeLo, state_.rangeHi);
                 break;
             }
             case ColorMode::Cells: {
@@ -354,7 +357,8 @@ void Studio::frameAll() {
         for (const auto& p : data_.mesh.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     }
     if (!(lo.array() <= hi.array()).all()) return;
-    state_.camera.frame(lo, hi);
+    const Viewport vp = viewports().front();  // every view of a mode has the same size
+    state_.camera.frame(lo, hi, float(vp.width) / float(std::max(1, vp.height)));
     state_.camera.yaw = -1.1f;
     state_.camera.pitch = 1.0f;
 }

@@ -21,7 +21,7 @@ void Studio::drawUi() {
     for (size_t i = 0; i < vps.size(); ++i) {
         const std::string title = mode().viewportTitle(*this, int(i));
         if (title.empty()) continue;
-        const ImVec2 at(float(vps[i].x) + (vps.size() > 1 ? 10.f : 320.f), 8.f);
+        const ImVec2 at(float(vps[i].x) + 10.f, 8.f);
         const ImVec2 size = ImGui::CalcTextSize(title.c_str());
         fg->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
                           IM_COL32(0, 0, 0, 160));

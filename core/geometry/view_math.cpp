@@ -101,10 +101,12 @@ void OrbitCamera::pan(float dx, float dy) {
     target += visible * (dx * right + dy * up);
 }
 
-void OrbitCamera::frame(const Eigen::Vector3f& boxMin, const Eigen::Vector3f& boxMax) {
+void OrbitCamera::frame(const Eigen::Vector3f& boxMin, const Eigen::Vector3f& boxMax,
+                        float aspect) {
     target = 0.5f * (boxMin + boxMax);
     const float radius = std::max(0.5f * (boxMax - boxMin).norm(), 0.01f);
-    distance = radius / std::sin(fovY / 2.f);
+    const float halfX = std::atan(std::max(aspect, 1e-3f) * std::tan(fovY / 2.f));
+    distance = radius / std::sin(std::min(fovY / 2.f, halfX));
     farZ = std::max(farZ, 4.f * distance);
 }
 

@@ -46,8 +46,9 @@ struct OrbitCamera {
     void zoom(float factor);
     /// Moves the target in the view plane by fractions of the visible height.
     void pan(float dx, float dy);
-    /// Centres on an axis-aligned box and backs off until it fits the view.
-    void frame(const Eigen::Vector3f& boxMin, const Eigen::Vector3f& boxMax);
+    /// Centres on an axis-aligned box and backs off until it fits a view of width / height
+    /// `aspect` (default 1): the narrower of the two fields of view decides.
+    void frame(const Eigen::Vector3f& boxMin, const Eigen::Vector3f& boxMax, float aspect = 1.f);
 };
 
 }  // namespace proreff

@@ -56,4 +56,18 @@ CellLevelScores CellScoreMap::score(const FieldModel& field, const Eigen::Vector
     return out;
 }
 
+std::vector<int> cellsByScore(const CellLevelScores& scores, int level) {
+    std::vector<int> order;
+    if (level < 0) return order;
+    const size_t l = size_t(level);
+    for (size_t c = 0; c < scores.cells.size(); ++c) {
+        const auto& d = scores.cells[c].score;
+        if (l < d.size() && std::isfinite(d[l])) order.push_back(int(c));
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return scores.cells[size_t(a)].score[l] < scores.cells[size_t(b)].score[l];
+    });
+    return order;
+}
+
 }  // namespace proreff

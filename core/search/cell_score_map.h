@@ -38,6 +38,10 @@ struct CellLevelScores {
     double milliseconds = 0;
 };
 
+/// The cells scored at `level`, lowest D (most promising) first; ties keep map order. Empty for
+/// a level out of range.
+std::vector<int> cellsByScore(const CellLevelScores& scores, int level);
+
 class CellScoreMap {
   public:
     /// Builds the map of n points (positions: 3n floats; embeddings: n x dim float16 rows) with

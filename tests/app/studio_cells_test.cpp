@@ -184,6 +184,22 @@ TEST_F(StudioCells, ANewQueryKeepsTheCellsColouringAndReusesTheClusters) {
     EXPECT_TRUE(fs::exists(out("ui.png")));
 }
 
+// A row of the cells table flies the camera to its cell (the script action the row click runs).
+TEST_F(StudioCells, TheBestCellsRowFliesTheCameraThere) {
+    CliResult r = view("color cells\nquery kettle\nfly-to-cell 1\n");
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        r.out, m, std::regex(R"(flew to cell 1 at \((-?[0-9.]+), (-?[0-9.]+), (-?[0-9.]+)\))")))
+        << r.out;
+    r = view("color cells\nquery kettle\nfly-to-cell 9999\n");
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("cells are scored at this level"), std::string::npos) << r.err;
+    r = view("fly-to-cell 1\n");
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("no cell scores"), std::string::npos) << r.err;
+}
+
 TEST_F(StudioCells, WithoutAFieldOrWithABadLevelTheScriptFails) {
     CliResult r = view("query kettle\ncolor cells\n", false);
     EXPECT_NE(r.exitCode, 0);

@@ -95,7 +95,8 @@ TEST_F(StudioView, KettleQueryChangesThePixelsAndItsPointsAreTheBrightest) {
     EXPECT_EQ(std::stoul(m[1]), best);
 
     // Every pixel in the top colour of the map lies on the kettle, and the kettle shows it.
-    const CliResult where = view("pick-point " + std::to_string(best) + "\n");
+    // (ui off as the screenshot: with the panels on, the view starts beside their column)
+    const CliResult where = view("ui off\npick-point " + std::to_string(best) + "\n");
     ASSERT_EQ(where.exitCode, 0) << where.err;
     const auto px = pixelOf(where.out);
     ASSERT_TRUE(px) << where.out;
@@ -120,7 +121,9 @@ TEST_F(StudioView, PickingTheProjectedMarkerReturnsIt) {
                              "\n" + "pick 2 2\n");
     ASSERT_EQ(b.exitCode, 0) << b.err;
     EXPECT_EQ(pickedIndex(b.out), long(world_.marker)) << b.out;
-    EXPECT_NE(b.out.find("pick 2 2: no point there"), std::string::npos) << b.out;
+    EXPECT_NE(b.out.find("pick 2 2: no view there"), std::string::npos) << b.out;  // panels
+    const CliResult c = view("ui off\npick 2 2\n");
+    EXPECT_NE(c.out.find("pick 2 2: no point there"), std::string::npos) << c.out;
 }
 
 TEST_F(StudioView, ScriptErrorsNameTheFileAndLine) {

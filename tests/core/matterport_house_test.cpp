@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/matterport/house_file.h"
+#include "core/matterport/house_lookup.h"
 #include "matterport_test_util.h"
 
 using namespace proreff;
@@ -424,4 +425,36 @@ TEST(HouseFile, WriterRejectsWhatTheFormatCannotHold) {
         expectDataError([&] { writeHouseFile(path, b); }, {"'#'"});
     }
     EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(HouseLookup, ObjectAndRegionOfAPoint) {
+    House h;
+    HouseRegion kitchen;
+    kitchen.label = "k";
+    kitchen.boxMin = {0, 0, 0};
+    kitchen.boxMax = {4, 4, 3};
+    HouseRegion house = kitchen;
+    house.label = "z";
+    house.boxMax = {10, 10, 3};
+    h.regions = {house, kitchen};
+    HouseObject table, kettle;
+    table.center = {2, 2, 0.4};
+    table.radii = {0.8, 0.5, 0.4};
+    kettle.center = {2, 2, 0.9};
+    kettle.radii = {0.1, 0.1, 0.12};
+    kettle.axis0 = Eigen::Vector3d(1, 1, 0).normalized();  // turned 45 degrees
+    kettle.axis1 = Eigen::Vector3d(-1, 1, 0).normalized();
+    h.objects = {table, kettle};
+    EXPECT_EQ(objectAt(h, {2, 2, 0.9}), 1) << "the smaller of two boxes holding it";
+    EXPECT_EQ(objectAt(h, {2.5, 2.2, 0.3}), 0);
+    // 0.12 m along y: outside an axis-aligned box of half-width 0.1, inside the turned one.
+    EXPECT_EQ(objectAt(h, {2.0, 2.12, 0.9}, 0.0), 1) << "the box's own axes";
+    EXPECT_EQ(objectAt(h, {2.1, 2.1, 0.9}, 0.0), -1) << "0.14 m along the turned axis";
+    EXPECT_EQ(objectAt(h, {8, 8, 1}), -1);
+    EXPECT_EQ(regionAt(h, {1, 1, 1}), 1);
+    EXPECT_EQ(regionAt(h, {8, 8, 1}), 0);
+    EXPECT_EQ(regionAt(h, {8, 8, 5}), -1);
+    EXPECT_EQ(regionName("k"), "kitchen");
+    EXPECT_EQ(regionName("a"), "bathroom");
+    EXPECT_EQ(regionName("q?"), "q?");
 }

@@ -133,5 +133,28 @@ TEST(OrbitCamera, FrameFitsTheBoxInBothProjections) {
     }
 }
 
+// A half-width view (a field beside another) fits the box only when framing knows its aspect.
+TEST(OrbitCamera, FrameFitsANarrowView) {
+    const Eigen::Vector3f lo(-10, -4, 0), hi(12, 6, 7);
+    const auto worst = [&](const OrbitCamera& c, float aspect) {
+        const Eigen::Matrix4f m = c.projection(aspect) * c.view();
+        float out = 0;
+        for (int k = 0; k < 8; ++k)
+            out = std::max(out, toNdc(m, {k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(),
+                                          k & 4 ? hi.z() : lo.z()})
+                                    .cwiseAbs()
+                                    .maxCoeff());
+        return out;
+    };
+    OrbitCamera square, narrow;
+    square.frame(lo, hi);
+    narrow.frame(lo, hi, 0.45f);
+    EXPECT_GT(worst(square, 0.45f), 1.f) << "framed for a square view, the narrow one cuts it";
+    EXPECT_LE(worst(narrow, 0.45f), 1.f);
+    OrbitCamera wide;
+    wide.frame(lo, hi, 2.f);
+    EXPECT_FLOAT_EQ(wide.distance, square.distance) << "a wide view: the height decides";
+}
+
 }  // namespace
 }  // namespace proreff

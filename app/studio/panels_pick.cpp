@@ -1,0 +1,70 @@
+// The pick inspector: what the studio knows of the picked point (where it is, the object and
+// room it lies in, the viewpoint that saw it, each field's prediction there, its cell's D per
+// level).
+#include <fmt/core.h>
+#include <imgui.h>
+
+#include <cmath>
+
+#include "app/studio/panels.h"
+#include "app/studio/studio.h"
+#include "core/matterport/house_lookup.h"
+
+namespace proreff::app {
+
+std::string pickPlace(const Studio& s) {
+    const auto& pick = s.state().pick;
+    if (!pick) return "";
+    const House& house = s.data().house;
+    const Eigen::Vector3d p = pick->position.cast<double>();
+    std::string out;
+    if (const int o = objectAt(house, p); o >= 0) {
+        const int c = house.objects[size_t(o)].category;
+        out = fmt::format("on {} (object {})",
+                          c >= 0 ? house.categories[size_t(c)].name : std::string("an object"), o);
+    }
+    if (const int r = regionAt(house, p); r >= 0)
+        out += fmt::format("{}in the {} (region {})", out.empty() ? "" : ", ",
+                           regionName(house.regions[size_t(r)].label), r);
+    return out;
+}
+
+void drawPickInspector(Studio& s) {
+    const auto& pick = s.state().pick;
+    if (!pick) return;
+    const float w = float(s.context().width());
+    ImGui::SetNextWindowPos(ImVec2(w - 388, 360), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Picked point");
+    const size_t i = pick->index;
+    ImGui::Text("point %zu at (%.2f, %.2f, %.2f)", i, pick->position.x(), pick->position.y(),
+                pick->position.z());
+    if (const std::string place = pickPlace(s); !place.empty())
+        ImGui::TextUnformatted(place.c_str());
+    ImGui::Text("seen from viewpoint %s", pick->viewpoint.c_str());
+    for (size_t f = 0; f < s.fields().size(); ++f) {
+        const std::vector<float>& pred = s.scalars(1 + f);
+        if (i >= pred.size()) {
+            ImGui::TextDisabled("%s: computing", s.fields()[f].label.c_str());
+            continue;
+        }
+        ImGui::Text("%s: predicted vs observed here %.3f", s.fields()[f].label.c_str(), pred[i]);
+        if (f < s.predictionStats().size())
+            ImGui::TextDisabled("  mean %.3f over %zu points within %.1f m",
+                                s.predictionStats()[f].mean, s.predictionStats()[f].points,
+                                s.state().radius);
+    }
+    if (const CellLevelScores* cells = s.cellScores())
+        for (size_t l = 0; l < cells->points.size(); ++l)
+            if (i < cells->points[l].size()) {
+                const float d = cells->points[l][i];
+                if (std::isfinite(d))
+                    ImGui::Text("cell D at r = %.1f m: %.3f", cells->radii[l], d);
+                else
+                    ImGui::TextDisabled("cell at r = %.1f m: not scored", cells->radii[l]);
+            }
+    if (ImGui::Button("Clear pick (Esc)")) act(s, [&] { s.clearPick(); });
+    ImGui::End();
+}
+
+}  // namespace proreff::app
