@@ -12,6 +12,7 @@ namespace {
 class ExploreMode : public StudioMode {
   public:
     const char* name() const override { return "explore"; }
+    bool scoresCellMap() const override { return true; }
 
     void drawPanels(Studio& s) override {
         drawScenePanel(s);
@@ -42,7 +43,10 @@ class ExploreMode : public StudioMode {
         }
         if (st.color == ColorMode::Cells && size_t(st.level) < s.levelRadii().size()) {
             const double r = s.levelRadii()[size_t(st.level)];
-            if (!s.cellScores()) return fmt::format("cells, r = {:.1f} m: no scores", r);
+            if (!s.cellScores())
+                return fmt::format(
+                    "cells, r = {:.1f} m: {}", r,
+                    s.busyWith().find("cells") != std::string::npos ? "scoring..." : "no scores");
             return fmt::format("Wasserstein D of the cells for \"{}\", r = {:.1f} m", st.queryText,
                                r);
         }

@@ -102,6 +102,7 @@ void Studio::frame() {
     context_->makeCurrent();
     context_->pollEvents();
     finishPrediction(false);
+    finishCells(false);
     ImGuiIO& io = ImGui::GetIO();
     const auto now = std::chrono::steady_clock::now();
     const auto t0 = now;

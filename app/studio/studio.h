@@ -173,6 +173,11 @@ class Studio {
     /// Shows a finished prediction job (or restarts it when the pick or radius moved on); with
     /// `wait`, blocks until it has finished.
     void finishPrediction(bool wait);
+    /// Shows finished cell scores (with `wait`, waits for them).
+    void finishCells(bool wait);
+    /// Waits for every background job of the studio (not the mode's): whatever replaces the
+    /// cloud, the fields or the cell map calls it first.
+    void waitBackground();
     /// Computes the cell scores when the query or field changed (a notice says why there are
     /// none, or how long they took).
     void refreshCellScores();
@@ -214,6 +219,17 @@ class Studio {
         float radius = 0;
     };
     std::optional<PredictionJob> prediction_;
+    struct CellResult {
+        std::unique_ptr<CellScoreMap> map;  ///< the map, handed back (its clusters cached)
+        CellLevelScores scores;
+        double mapMs = 0, ms = 0;
+    };
+    struct CellJob {
+        std::future<CellResult> result;
+        int field = 0;
+        std::string key, query;  ///< cellKey_ and the text query it scores
+    };
+    std::optional<CellJob> cellJob_;                ///< owns the cell map while it runs
     std::vector<PredictionStats> predictionStats_;  ///< per field, of the shown prediction
 };
 

@@ -72,13 +72,13 @@ void Studio::setLevel(int level) {
 }
 
 void Studio::refreshCellScores() {
-    if (std::string(mode().name()) != "explore") return;  // the agents mode colours from its logs
+    if (!mode().scoresCellMap()) return;  // the agents mode colours from its logs
     const int f = cellField();
     const bool query = !state_.queryText.empty() && queryVector_.size() > 0;
     const std::string key = f < 0    ? std::string("no field")
                             : !query ? std::string("no query")
                                      : fmt::format("{}|{}", f, state_.queryText);
-    if (key == cellKey_) return;
+    if (key == cellKey_ || cellJob_) return;  // a running job re-checks the key when it ends
     cellScores_.reset();
     cellKey_ = key;
     if (f < 0) {
@@ -89,24 +89,54 @@ void Studio::refreshCellScores() {
         notify("cells: no text query: type an object name (script: query NAME)");
         return;
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    double mapMs = 0;
+    // Off the UI thread: the first scoring of a building builds its map (seconds). The job owns
+    // the map until finishCells() takes it back; the cloud and fields stay put meanwhile.
+    CellJob job;
+    job.field = f;
+    job.key = key;
+    job.query = state_.queryText;
+    job.result = std::async(std::launch::async,
+                            [map = std::move(cellMap_), data = &data_, params = cellParams_,
+                             field = &fields_[size_t(f)].loaded.field, q = queryVector_]() mutable {
+                                CellResult r;
+                                const auto t0 = std::chrono::steady_clock::now();
+                                if (!map) {
+                                    map = buildCellScoreMap(*data, params);
+                                    r.mapMs = msSince(t0);
+                                }
+                                r.scores = map->score(*field, q);
+                                r.ms = msSince(t0);
+                                r.map = std::move(map);
+                                return r;
+                            });
+    cellJob_ = std::move(job);
+}
+
+void Studio::finishCells(bool wait) {
+    if (!cellJob_) return;
+    if (!wait && cellJob_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+        return;
+    CellJob job = std::move(*cellJob_);
+    cellJob_.reset();
+    CellResult r;
     try {
-        if (!cellMap_) {
-            cellMap_ = buildCellScoreMap(data_, cellParams_);
-            mapMs = msSince(t0);
-        }
-        cellScores_ = cellMap_->score(fields_[size_t(f)].loaded.field, queryVector_);
+        r = job.result.get();
     } catch (...) {
         cellKey_.clear();
         throw;
     }
+    cellMap_ = std::move(r.map);
+    cellScores_ = std::move(r.scores);
     const CellLevelScores& s = *cellScores_;
     notify(
         fmt::format("cells for \"{}\" ({}): {} of {} cells scored, computed in {:.0f} ms "
                     "(map {:.0f} ms, {} cells clustered)",
-                    state_.queryText, fields_[size_t(f)].label, s.scored, s.cells.size(),
-                    msSince(t0), mapMs, s.reclustered));
+                    job.query, fields_[size_t(job.field)].label, s.scored, s.cells.size(), r.ms,
+                    r.mapMs, s.reclustered));
+    // These are the scores of the job's key; when the query or the field moved on meanwhile,
+    // refreshColors() -> refreshCellScores() sees another key and starts the next scoring.
+    cellKey_ = job.key;
+    refreshColors();
 }
 
 }  // namespace proreff::app

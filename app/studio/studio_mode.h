@@ -28,6 +28,9 @@ class StudioMode {
     /// Blocks until the mode's background work (loading, computing) has finished and its result
     /// is shown; scripts call it before frames and screenshots. Default: nothing to wait for.
     virtual void settle(Studio& studio) {}
+    /// True when the cells colouring scores the whole cloud's map for the text query (explore);
+    /// false when the mode colours cells from its own data (the agents' logs).
+    virtual bool scoresCellMap() const { return false; }
     /// True when the mode reads the keyboard itself (the studio's shortcuts are then off).
     virtual bool ownsKeyboard() const { return false; }
 };

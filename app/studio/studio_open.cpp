@@ -11,7 +11,7 @@
 namespace proreff::app {
 
 void Studio::openData(const std::filesystem::path& root) {
-    finishPrediction(true);  // the job reads the cloud and the fields
+    waitBackground();  // the jobs read the cloud and the fields
     SceneData fresh;
     loadScan(fresh, root, "", data_.encoder.empty() ? options_.encoder : data_.encoder);
     data_ = std::move(fresh);
@@ -32,7 +32,7 @@ void Studio::openData(const std::filesystem::path& root) {
 }
 
 void Studio::openField(const std::filesystem::path& file, bool base) {
-    finishPrediction(true);
+    waitBackground();
     std::filesystem::path& slot = base ? options_.base : options_.model;
     const std::filesystem::path old = std::exchange(slot, file);
     try {

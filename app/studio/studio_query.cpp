@@ -174,11 +174,18 @@ void Studio::finishPrediction(bool wait) {
 }
 
 std::string Studio::busyWith() const {
-    return prediction_ ? "computing the fields' predictions" : "";
+    std::string out = prediction_ ? "computing the fields' predictions" : "";
+    if (cellJob_) out += std::string(out.empty() ? "" : ", ") + "scoring the cells";
+    return out;
+}
+
+void Studio::waitBackground() {
+    finishPrediction(true);
+    finishCells(true);
 }
 
 void Studio::settle() {
-    finishPrediction(true);
+    waitBackground();
     mode().settle(*this);
 }
 

@@ -44,7 +44,7 @@ void appendOrientedBox(std::vector<LineSegment>& out, const HouseObject& o,
 }  // namespace
 
 void Studio::loadFields() {
-    finishPrediction(true);
+    waitBackground();
     fields_.clear();
     const int dim = data_.hasCloud() ? data_.cloud->dim() : 0;
     auto add = [&](const std::filesystem::path& p, const char* fallback) {
@@ -226,7 +226,7 @@ void Studio::refreshColors() {
 }
 
 void Studio::selectScan(const std::string& scan) {
-    finishPrediction(true);
+    waitBackground();
     requireScan(data_.folder, scan);
     loadScan(data_, data_.folder.root, scan,
              data_.encoder.empty() ? options_.encoder : data_.encoder);
@@ -245,7 +245,7 @@ void Studio::notifyLoaded() {
 }
 
 void Studio::selectEncoder(const std::string& encoder) {
-    finishPrediction(true);
+    waitBackground();
     loadCloud(data_, encoder);
     uploadScene();
     loadFields();

@@ -351,6 +351,7 @@ TEST_F(HumanStudio, ARealWindowPlaysTheStudyWithMouseAndKeys) {
     if (std::system("command -v xdotool > /dev/null 2>&1") != 0) GTEST_SKIP() << "no xdotool";
     const fs::path sessions = scratch() / "window_sessions";
     const fs::path session = sessions / "win1.jsonl";
+    const DisplayLock display;
     const pid_t studio = spawnCli("view --human --backend glfw --data " + quoted(data()) +
                                       " --challenges " + quoted(challenges()) + " --sessions " +
                                       quoted(sessions) + " --count 2 --seed 4 --size 1280x720",
@@ -365,8 +366,7 @@ TEST_F(HumanStudio, ARealWindowPlaysTheStudyWithMouseAndKeys) {
     } closer{studio};
     const auto out = [&] { return slurpFile(scratch() / "spawn_stdout.txt"); };
     const auto lines = [&] { return readHumanSession(session).actions.size(); };
-    ASSERT_TRUE(xdo("search --sync --onlyvisible --name \"ProReFF Studio\" windowfocus --sync"))
-        << slurpFile(scratch() / "spawn_stderr.txt");
+    ASSERT_TRUE(focusWindowOf(studio)) << slurpFile(scratch() / "spawn_stderr.txt");
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     xdo("type --delay 100 win1");
     press("Return");

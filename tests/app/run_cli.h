@@ -1,6 +1,8 @@
 #pragma once
 // Helpers for tests that run the `proreff` binary: a fresh temporary folder and a command runner.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -70,6 +72,35 @@ inline pid_t spawnCli(const std::string& args, const std::filesystem::path& scra
         _exit(127);
     }
     return pid;
+}
+
+/// Held by a test that drives a window with xdotool: the keyboard focus is one per display, so
+/// two such tests (ctest -j) must not interleave. Blocks until the display is free.
+class DisplayLock {
+  public:
+    DisplayLock() {
+        fd_ = ::open((std::filesystem::temp_directory_path() / "proreff_xdotool.lock").c_str(),
+                     O_CREAT | O_RDWR, 0666);
+        if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+    }
+    ~DisplayLock() {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    DisplayLock(const DisplayLock&) = delete;
+    DisplayLock& operator=(const DisplayLock&) = delete;
+
+  private:
+    int fd_ = -1;
+};
+
+/// Focuses the window of process `pid` (searched by its _NET_WM_PID, so another test's studio
+/// is never the one driven); false when none appears.
+inline bool focusWindowOf(pid_t pid) {
+    // (--all with a name: with --pid alone xdotool reads the next word as the name pattern)
+    const std::string command = "xdotool search --sync --onlyvisible --all --pid " +
+                                std::to_string(pid) +
+                                " --name \"ProReFF Studio\" windowfocus --sync > /dev/null 2>&1";
+    return std::system(command.c_str()) == 0;
 }
 
 /// SIGKILLs `pid` after `ms` milliseconds unless it ended first; true when it was killed

@@ -237,11 +237,10 @@ TEST_F(StudioView, ShortcutsShowTheHelpAndTakeAScreenshot) {
 TEST_F(StudioView, ThePKeyInARealWindowWritesAScreenshot) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (run under xvfb-run)";
     if (std::system("command -v xdotool > /dev/null 2>&1") != 0) GTEST_SKIP() << "no xdotool";
+    const DisplayLock display;
     const pid_t studio = spawnCli(
         "view --backend glfw --data " + quoted(world_.root) + " --size 480x320", dir_.path);
-    ASSERT_EQ(std::system("xdotool search --sync --onlyvisible --name \"ProReFF Studio\" "
-                          "windowfocus --sync > /dev/null 2>&1"),
-              0);
+    ASSERT_TRUE(focusWindowOf(studio));
     std::string shot;
     for (int attempt = 0; attempt < 100 && shot.empty(); ++attempt) {
         if (attempt % 20 == 0)  // held over a frame: ImGui samples keys once a frame
