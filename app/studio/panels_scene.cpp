@@ -58,6 +58,7 @@ void drawOpenButtons(Studio& s) {
         }
         ImGui::SameLine();
     }
+    ImGui::NewLine();
     if (ImGui::Button("Screenshot (P)")) s.requestScreenshot(screenshotName());
     ImGui::SameLine();
     if (ImGui::Button("Keys (F1)")) s.state().help = !s.state().help;
