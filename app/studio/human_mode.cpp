@@ -4,7 +4,6 @@
 #include <imgui.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "app/studio/human_state.h"
 #include "app/studio/panels.h"
@@ -19,7 +18,6 @@ namespace proreff::app {
 
 namespace {
 
-constexpr double kDegrees = 180.0 / std::numbers::pi;
 /// How far below a neighbour's camera its marker sits: on the floor, as in street-view tools.
 constexpr double kMarkerDrop = 1.2;
 

@@ -30,9 +30,11 @@ Eigen::Vector3d directionOf(double yawDegrees, double pitchDegrees) {
     return {std::cos(p) * std::cos(a), std::cos(p) * std::sin(a), std::sin(p)};
 }
 
-void yawPitchOf(const Eigen::Vector3d& d, double& yaw, double& pitch) {
-    yaw = std::atan2(d.y(), d.x()) / kRadians;
-    pitch = std::atan2(d.z(), std::hypot(d.x(), d.y())) / kRadians;
+/// "I found it" pointing at the aimed pixel (button and F key).
+void declareAim(Studio& studio, const HumanState& s) {
+    const Eigen::Vector3d d = s.panorama.directionOf(s.aim->x(), s.aim->y());
+    const double yaw = azimuthOf(d) / kRadians, pitch = pitchOf(d) / kRadians;
+    act(studio, [&] { humanMode(studio).found(studio, yaw, pitch); });
 }
 
 double wrap(double x, double period) {
@@ -194,11 +196,7 @@ void drawActions(Studio& studio, HumanState& s) {
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(!idle || !s.aim);
-    if (ImGui::Button("I found it")) {
-        double yaw = 0, pitch = 0;
-        yawPitchOf(s.panorama.directionOf(s.aim->x(), s.aim->y()), yaw, pitch);
-        act(studio, [&] { mode.found(studio, yaw, pitch); });
-    }
+    if (ImGui::Button("I found it")) declareAim(studio, s);
     ImGui::EndDisabled();
     if (!s.aim) {
         ImGui::SameLine();
@@ -238,11 +236,7 @@ void drawActions(Studio& studio, HumanState& s) {
     }
     if (pressed('B') && !s.view.previous.empty() && s.gate.accept(nowSeconds(), false))
         act(studio, [&] { mode.back(studio); });
-    if (pressed('F') && s.aim) {
-        double yaw = 0, pitch = 0;
-        yawPitchOf(s.panorama.directionOf(s.aim->x(), s.aim->y()), yaw, pitch);
-        act(studio, [&] { mode.found(studio, yaw, pitch); });
-    }
+    if (pressed('F') && s.aim) declareAim(studio, s);
     if (pressed('G')) ImGui::OpenPopup("Give up?");
     for (int k = 0; k < std::min<int>(9, int(s.view.neighbours.size())); ++k)
         if (pressed('1' + k)) clickMove(studio, s, k);

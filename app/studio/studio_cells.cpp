@@ -6,6 +6,7 @@
 
 #include <chrono>
 
+#include "app/studio/background_job.h"
 #include "app/studio/scene_export.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
@@ -113,11 +114,9 @@ void Studio::refreshCellScores() {
 }
 
 void Studio::finishCells(bool wait) {
-    if (!cellJob_) return;
-    if (!wait && cellJob_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
-        return;
-    CellJob job = std::move(*cellJob_);
-    cellJob_.reset();
+    std::optional<CellJob> taken = takeFinished(cellJob_, wait);
+    if (!taken) return;
+    CellJob& job = *taken;
     CellResult r;
     try {
         r = job.result.get();

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "app/studio/background_job.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
@@ -136,13 +137,10 @@ void Studio::requestPrediction() {
 }
 
 void Studio::finishPrediction(bool wait) {
-    if (!prediction_) return;
-    if (!wait && prediction_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
-        return;
-    PredictionJob job = std::move(*prediction_);
-    prediction_.reset();
-    std::vector<std::vector<float>> result = job.result.get();
-    if (!state_.pick || state_.pick->index != job.pick || state_.radius != job.radius) {
+    std::optional<PredictionJob> job = takeFinished(prediction_, wait);
+    if (!job) return;
+    std::vector<std::vector<float>> result = job->result.get();
+    if (!state_.pick || state_.pick->index != job->pick || state_.radius != job->radius) {
         requestPrediction();  // the pick or the radius moved on meanwhile: the last one counts
         if (wait) finishPrediction(true);
         return;
