@@ -127,6 +127,7 @@ void Studio::frame() {
     for (size_t i = 0; i < vps.size(); ++i) mode().drawViewport(*this, int(i), vps[i]);
     bindDefaultFramebuffer(w, h);
     if (state_.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (grab_) *grab_ = readDefaultFramebufferRgb(w, h), grab_ = nullptr;
     if (capture_) {
         writePng(capture_->string(), readDefaultFramebufferRgb(w, h));
         notify(fmt::format("wrote {}", capture_->string()));
@@ -147,6 +148,15 @@ void Studio::screenshot(const std::filesystem::path& png, int settle) {
     for (int i = 1; i < settle; ++i) frame();
     capture_ = png;
     frame();
+}
+
+cv::Mat Studio::render(int settle) {
+    mode().settle(*this);
+    for (int i = 1; i < settle; ++i) frame();
+    cv::Mat pixels;
+    grab_ = &pixels;
+    frame();
+    return pixels;
 }
 
 }  // namespace proreff::app

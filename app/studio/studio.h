@@ -21,6 +21,9 @@
 #include "renderer/gl_context.h"
 
 struct ImGuiContext;
+namespace cv {
+class Mat;
+}
 
 namespace proreff::app {
 
@@ -59,6 +62,9 @@ class Studio {
     void screenshot(const std::filesystem::path& png, int settle = 3);
     /// Writes the next frame drawn as a PNG (the screenshot button and key; nothing waits).
     void requestScreenshot(const std::filesystem::path& png) { capture_ = png; }
+    /// As screenshot(), but returns the last frame's pixels (RGB, 8 bits, rows top-down) for
+    /// in-process tests.
+    cv::Mat render(int settle = 3);
 
     // Actions (the UI and scripts call these). Each throws UsageError on a bad argument.
     void selectScan(const std::string& scan);
@@ -207,6 +213,7 @@ class Studio {
     float dragDistance_ = 0;
     bool secondClick_ = false;  ///< the press was a double click's second
     std::optional<std::filesystem::path> capture_;
+    cv::Mat* grab_ = nullptr;      ///< render(): where the next frame's pixels go
     Eigen::VectorXf queryVector_;  ///< the text query's embedding (empty after a pick)
     AgentParams cellParams_;
     int cellFieldChoice_ = -1;

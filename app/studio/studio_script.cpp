@@ -55,6 +55,33 @@ bool scriptOnOff(const std::string& word) {
     throw UsageError(fmt::format("expected on or off, got '{}'", word));
 }
 
+std::optional<std::vector<std::string>> splitScriptLine(const std::string& text) {
+    std::vector<std::string> words;
+    std::string word;
+    bool quoted = false, inWord = false;
+    for (char c : text) {
+        if (quoted) {
+            if (c == '"') {
+                quoted = false;
+            } else {
+                word += c;
+            }
+        } else if (c == '#') {
+            break;
+        } else if (c == '"') {
+            quoted = inWord = true;
+        } else if (c == ' ' || c == '\t' || c == '\r') {
+            if (inWord) words.push_back(word), word.clear(), inWord = false;
+        } else {
+            word += c;
+            inWord = true;
+        }
+    }
+    if (quoted) return std::nullopt;
+    if (inWord) words.push_back(word);
+    return words;
+}
+
 std::vector<ScriptLine> readScript(const fs::path& file) {
     if (fs::is_directory(file)) throw DataError(file.string(), "is a folder, not a script");
     std::ifstream in(file);
@@ -64,34 +91,13 @@ std::vector<ScriptLine> readScript(const fs::path& file) {
     int number = 0;
     while (std::getline(in, text)) {
         ++number;
-        std::vector<std::string> words;
-        std::string word;
-        bool quoted = false, inWord = false;
-        for (char c : text) {
-            if (quoted) {
-                if (c == '"') {
-                    quoted = false;
-                } else {
-                    word += c;
-                }
-            } else if (c == '#') {
-                break;
-            } else if (c == '"') {
-                quoted = inWord = true;
-            } else if (c == ' ' || c == '\t' || c == '\r') {
-                if (inWord) words.push_back(word), word.clear(), inWord = false;
-            } else {
-                word += c;
-                inWord = true;
-            }
-        }
-        if (quoted) throw DataError(where(file, number), "unterminated quote");
-        if (inWord) words.push_back(word);
-        if (words.empty()) continue;
+        const auto words = splitScriptLine(text);
+        if (!words) throw DataError(where(file, number), "unterminated quote");
+        if (words->empty()) continue;
         ScriptLine line;
         line.line = number;
-        line.action = words.front();
-        line.args.assign(words.begin() + 1, words.end());
+        line.action = words->front();
+        line.args.assign(words->begin() + 1, words->end());
         out.push_back(std::move(line));
     }
     return out;
@@ -139,22 +145,42 @@ std::vector<std::string> ActionRegistry::usages() const {
     return out;
 }
 
+namespace {
+
+/// Runs one checked line and waits for what it started (every line settles before the next).
+void runAndSettle(Studio& studio, const ActionRegistry& actions, const fs::path& file,
+                  const ScriptLine& line) {
+    actions.run(studio, file, line);
+    try {
+        studio.settle();
+    } catch (const DataError& e) {
+        throw DataError(where(file, line.line), e.what());
+    } catch (const std::exception& e) {
+        throw DataError(where(file, line.line), fmt::format("{}: {}", line.action, e.what()));
+    }
+}
+
+}  // namespace
+
 void runScript(Studio& studio, const fs::path& file) {
     const auto lines = readScript(file);
     const ActionRegistry& actions = studioActions();
     for (const ScriptLine& line : lines) actions.check(file, line);
     for (const ScriptLine& line : lines) {
-        actions.run(studio, file, line);
-        try {
-            studio.settle();
-        } catch (const DataError& e) {
-            throw DataError(fmt::format("{}:{}", file.string(), line.line), e.what());
-        } catch (const std::exception& e) {
-            throw DataError(fmt::format("{}:{}", file.string(), line.line),
-                            fmt::format("{}: {}", line.action, e.what()));
-        }
+        runAndSettle(studio, actions, file, line);
         if (studio.state().quit) break;
     }
+}
+
+void runScriptLine(Studio& studio, const std::string& text) {
+    const auto words = splitScriptLine(text);
+    if (!words) throw DataError("<line>", "unterminated quote");
+    if (words->empty()) return;
+    ScriptLine line;
+    line.line = 1;
+    line.action = words->front();
+    line.args.assign(words->begin() + 1, words->end());
+    runAndSettle(studio, studioActions(), "<line>", line);
 }
 
 }  // namespace proreff::app

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct ScriptLine {
 /// spaces). Throws DataError naming the file when it cannot be read, "<file>:<line>" for an
 /// unterminated quote.
 std::vector<ScriptLine> readScript(const std::filesystem::path& file);
+/// The words of one script line ('#' ends it, double quotes group); nullopt for an unterminated
+/// quote.
+std::optional<std::vector<std::string>> splitScriptLine(const std::string& text);
 
 /// An action's integer argument within [lo, hi]. Throws UsageError "'x' is not an integer" or
 /// "expected an integer LO to HI, got 'x'".
@@ -64,5 +68,8 @@ ActionRegistry& studioActions();
 /// Checks every line first (nothing runs when one is wrong), then runs them in order; stops at
 /// `quit`. Throws DataError naming "<file>:<line>".
 void runScript(Studio& studio, const std::filesystem::path& file);
+/// One action as a script line ("query kettle"), run and settled as runScript does (in-process
+/// tests drive the studio this way). Throws DataError naming "<line>:1".
+void runScriptLine(Studio& studio, const std::string& text);
 
 }  // namespace proreff::app
