@@ -53,8 +53,8 @@ void run(const Options& o) {
     for (size_t i = 0; i < scalars.size(); ++i) scalars[i] = positions[i].z() / 6.f;
     SceneView view;
     view.setPoints(positions);
-    view.points(0).setScalars(scalars);
-    view.points(0).setPointSize(2.f);
+    PointQuantity height("height");
+    height.setScalars(scalars);
     std::vector<LineSegment> graph;
     for (int i = 0; i < 60; ++i)
         graph.push_back({{float(i % 12) * 2.f, float(i / 12) * 3.f, 1.5f},
@@ -68,7 +68,7 @@ void run(const Options& o) {
     auto frame = [&] {
         bindDefaultFramebuffer(o.width, o.height);
         clearBound({0.12f, 0.12f, 0.14f});
-        view.draw({0, 0, o.width, o.height}, cam, layers, 0);
+        view.draw({0, 0, o.width, o.height}, cam, layers, &height, {}, 0, 2.f);
         ctx->swapBuffers();
     };
     frame();  // warm-up: shaders, splat buffers
@@ -89,7 +89,7 @@ void run(const Options& o) {
     j["width"] = o.width;
     j["height"] = o.height;
     j["frames"] = o.frames;
-    j["path"] = view.points(0).activePath() == PointPath::CpuSplat ? "cpu-splat" : "gl-points";
+    j["path"] = height.gpu()->activePath() == PointPath::CpuSplat ? "cpu-splat" : "gl-points";
     j["median_ms"] = percentile(ms, 0.5);
     j["p90_ms"] = percentile(ms, 0.9);
     j["cpu_median_ms"] = percentile(cpuMs, 0.5);  // all threads: fair on a busy machine

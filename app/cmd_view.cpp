@@ -49,6 +49,7 @@ void run(ViewArgs& a) {
         if (studio.context().name() == "glfw") {
             studio.runWindow();
         } else {
+            studio.settle();  // a bad building still fails
             fmt::print(stderr, "no display: give --screenshot OUT.png or --script FILE\n");
         }
     }

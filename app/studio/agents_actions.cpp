@@ -23,9 +23,10 @@ std::vector<std::string> splitCommas(const std::string& text) {
     return out;
 }
 
+/// The agents mode, entered.
 AgentsMode& active(Studio& s) {
-    AgentsMode& m = agentsMode(s);
-    s.setMode("agents");
+    AgentsMode& m = s.agents();
+    s.enterMode(m);
     return m;
 }
 

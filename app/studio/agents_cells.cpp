@@ -1,4 +1,4 @@
-// The agents mode's colouring: each agent's observed cloud by the similarity to the target, or,
+// The agents mode's colourings: each agent's observed cloud by the similarity to the target, or,
 // in the cells colouring, a ProReFF agent's cell scores (Wasserstein D of its latest scored
 // decision up to the timeline, at the selected level) mapped onto the points like the path
 // figure does (core/search/cell_points.h). Low D is drawn bright; unscored cells grey.
@@ -13,45 +13,74 @@
 
 namespace proreff::app {
 
+namespace {
+
+class AgentsColoring : public Coloring {
+  public:
+    AgentsColoring(AgentsMode& mode, const char* name) : mode_(mode), name_(name) {}
+    const char* name() const override { return name_; }
+    int views(const Studio&) const override { return std::max<int>(1, int(mode_.tracks().size())); }
+    PointQuantity* quantity(Studio& s, int view) override {
+        return mode_.trackQuantity(s, size_t(view));
+    }
+
+  private:
+    AgentsMode& mode_;
+    const char* name_;
+};
+
+class AgentsCellsColoring : public AgentsColoring {
+  public:
+    explicit AgentsCellsColoring(AgentsMode& mode) : AgentsColoring(mode, "cells") {}
+    std::string caption() const override { return "Wasserstein D"; }
+    std::string caption2() const override { return "(low = promising)"; }
+};
+
+}  // namespace
+
+AgentsMode::AgentsMode()
+    : similarityColoring_(std::make_unique<AgentsColoring>(*this, "similarity")),
+      cellsColoring_(std::make_unique<AgentsCellsColoring>(*this)) {}
+
+std::vector<Coloring*> AgentsMode::colorings() const {
+    return {similarityColoring_.get(), cellsColoring_.get()};
+}
+
 const StepRecord* AgentsMode::cellDecision(const Studio& s, size_t i) const {
-    if (s.state().color != ColorMode::Cells || i >= tracks_.size()) return nullptr;
+    if (s.coloring() != cellsColoring_.get() || i >= tracks_.size()) return nullptr;
     return lastScoredDecision(tracks_[i].episode(), timeline_);
 }
 
-void AgentsMode::uploadColors(Studio& s, size_t i) {
+PointQuantity* AgentsMode::trackQuantity(Studio& s, size_t i) {
+    if (i >= tracks_.size()) return nullptr;
     AgentTrack& t = tracks_[i];
-    PointRenderer& r = s.view().points(kFirstSlot + i);
-    const StepRecord* d = cellDecision(s, i);
+    if (t.similarity.scalars().size() != similarity_.size()) t.similarity.setScalars(similarity_);
+    PointQuantity* q = &t.similarity;
+    if (const StepRecord* d = cellDecision(s, i)) {
+        fillCells(s, t, *d);
+        if (t.cells.hasValues()) q = &t.cells;
+    }
+    q->prepare(t.mask, t.maskKey);
+    return q;
+}
+
+void AgentsMode::fillCells(Studio& s, AgentTrack& t, const StepRecord& d) {
     const size_t level = size_t(std::max(0, s.state().level));
-    const std::string key =
-        d ? fmt::format("cells {} {}", d->step, level) : std::string("similarity");
-    if (key == t.uploadedColor) {
-        if (!d) r.setRange(s.state().rangeLo, s.state().rangeHi);
-        return;
-    }
-    t.uploadedColor = key;
-    const std::vector<Eigen::Vector3f>& positions = s.data().positions;
-    if (!d) {
-        if (similarity_.size() == positions.size()) r.setScalars(similarity_);
-        r.setRange(s.state().rangeLo, s.state().rangeHi);
-        return;
-    }
-    const std::vector<CellScore>& cells = d->info.cells;
+    const std::string key = fmt::format("{} {}", d.step, level);
+    if (key == t.cellsShown) return;
+    t.cellsShown = key;
+    const std::vector<CellScore>& cells = d.info.cells;
     const std::vector<int> owner =
-        cellsOfPoints(cellCentres(cells), positions, s.cellParams().cellSize);
-    const auto scores = pointCellScores(cells, owner, level + 1);
-    float lo = INFINITY, hi = -INFINITY;
+        cellsOfPoints(cellCentres(cells), s.data().positions, s.cellParams().cellSize);
+    auto scores = pointCellScores(cells, owner, level + 1);
+    bool scored = false;
     for (const CellScore& c : cells)
-        if (level < c.score.size() && std::isfinite(c.score[level])) {
-            lo = std::min(lo, float(c.score[level]));
-            hi = std::max(hi, float(c.score[level]));
-        }
-    r.setScalars(scores[level]);
-    if (lo <= hi) {
-        r.setRange(hi > lo ? hi : lo + 1e-3f, lo);  // reversed: the lowest D bright
-    } else {
-        r.setColoring(PointColoring::Uniform);  // nothing scored at this level
-    }
+        scored |= level < c.score.size() && std::isfinite(c.score[level]);
+    t.cells.setReversed(true);  // the lowest D (the most promising cell) bright
+    if (scored)
+        t.cells.setScalars(std::move(scores[level]));
+    else
+        t.cells.clear();  // nothing scored at this level: the similarity
 }
 
 }  // namespace proreff::app

@@ -2,6 +2,8 @@
 // agents, the timeline over the episode logs, and each agent's observed cloud and path on the GPU.
 #include "app/studio/agents_mode.h"
 
+#include "app/studio/background_job.h"
+
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
@@ -77,23 +79,10 @@ void appendArrow(std::vector<LineSegment>& out, const Eigen::Vector3f& a, const 
 
 }  // namespace
 
-AgentsMode& agentsMode(Studio& s) {
-    for (const auto& m : s.modes())
-        if (auto* a = dynamic_cast<AgentsMode*>(m.get())) return *a;
-    throw UsageError("the studio has no agents mode");
-}
-
-void openAgentsMode(Studio& s) {
-    AgentsMode& m = agentsMode(s);
-    m.open(s);
-    s.setMode("agents");
-}
-
-std::unique_ptr<StudioMode> makeAgentsMode() {
-    return std::make_unique<AgentsMode>();
-}
-
 void AgentsMode::requireOpened() const {
+    if (!opening_.empty())
+        throw UsageError(
+            fmt::format("still opening challenge {} (its building is loading)", opening_));
     if (!opened())
         throw UsageError(
             "the agents mode needs `proreff view --data DATA --challenges C.json` or --runs RUNS");
@@ -106,7 +95,7 @@ const Challenge* AgentsMode::challenge() const {
 void AgentsMode::open(Studio& s) {
     wait(s);
     const StudioOptions& o = s.options();
-    if (!s.hasData()) throw UsageError("the agents mode needs --data DATA");
+    if (o.data.empty()) throw UsageError("the agents mode needs --data DATA");
     if (!o.runs.empty() && !o.challenges.empty())
         throw UsageError("give --challenges (live agents) or --runs (replay), not both");
     // Read everything first: a bad file leaves the mode as it was.
@@ -156,13 +145,26 @@ void AgentsMode::selectChallenge(Studio& s, const std::string& id) {
     if (found == challenges_.size())
         throw UsageError(fmt::format("unknown challenge '{}' (known: {}{})", id, known,
                                      challenges_.size() > 20 ? ", ..." : ""));
-    challenge_ = found;
-    openWorld(s, challenges_[found]);
-    makeTracks(s);
+    if (s.data().scan == challenges_[found].scan) {
+        opening_ = id;
+        return startWorld(s, found);
+    }
+    // Another building: it loads off the UI thread (the view keeps drawing), then its world.
+    s.selectScan(challenges_[found].scan, [this, &s, found] { startWorld(s, found); });
+    tracks_.clear();  // they belong to the building shown until then
+    opening_ = id;
 }
 
-void AgentsMode::openWorld(Studio& s, const Challenge& c) {
-    if (s.data().scan != c.scan) s.selectScan(c.scan);
+std::string AgentsMode::busyWith() const {
+    if (!opening_.empty()) return "opening challenge " + opening_;
+    return busy() ? "agents deciding" : "";
+}
+
+std::pair<std::vector<std::string>, std::string> AgentsMode::worldKey(const Studio& s,
+                                                                      const Challenge& c) const {
+    if (s.data().scan != c.scan)
+        throw UsageError(fmt::format("challenge {} is in scan {}, not in the loaded {}", c.id,
+                                     c.scan, s.data().scan));
     if (s.data().encoder.empty())
         throw UsageError(fmt::format("scan {} has no feature cloud to show", c.scan));
     std::vector<std::string> encoders{"synth-dino", s.data().encoder};
@@ -171,7 +173,55 @@ void AgentsMode::openWorld(Studio& s, const Challenge& c) {
             for (const std::string& e : agentEncoders(a)) encoders.push_back(e);
     std::sort(encoders.begin(), encoders.end());
     encoders.erase(std::unique(encoders.begin(), encoders.end()), encoders.end());
-    const std::string key = c.scan + "|" + fmt::format("{}", fmt::join(encoders, ","));
+    return {encoders, c.scan + "|" + fmt::format("{}", fmt::join(encoders, ","))};
+}
+
+void AgentsMode::startWorld(Studio& s, size_t challenge) {
+    const Challenge& c = challenges_[challenge];
+    auto [encoders, key] = worldKey(s, c);
+    if (world_ && worldScan_ == key) return finishOpening(s, challenge);
+    // The world's clouds and index load off the UI thread; poll() or wait() take it in.
+    WorldJob job;
+    job.challenge = challenge;
+    job.key = key;
+    job.result = std::async(std::launch::async,
+                            [data = s.options().data, scan = c.scan, encoders = encoders] {
+                                SearchWorldOptions wo;
+                                wo.encoders = encoders;
+                                wo.goals = false;
+                                return std::make_unique<SearchWorld>(data, scan, wo);
+                            });
+    worldJob_ = std::move(job);
+}
+
+void AgentsMode::finishWorld(Studio& s, bool wait) {
+    if (!opening_.empty() && !worldJob_ && !s.loading()) {
+        opening_.clear();  // its building failed to load (the studio said why)
+        return;
+    }
+    std::optional<WorldJob> job = takeFinished(worldJob_, wait);
+    if (!job) return;
+    try {
+        world_ = job->result.get();
+    } catch (...) {
+        opening_.clear();
+        world_.reset();
+        worldScan_.clear();
+        throw;
+    }
+    worldScan_ = job->key;
+    finishOpening(s, job->challenge);
+}
+
+void AgentsMode::finishOpening(Studio& s, size_t challenge) {
+    opening_.clear();
+    challenge_ = challenge;
+    openWorld(s, challenges_[challenge]);  // the world fits: only the target's similarity
+    makeTracks(s);
+}
+
+void AgentsMode::openWorld(Studio& s, const Challenge& c) {
+    auto [encoders, key] = worldKey(s, c);
     if (!world_ || worldScan_ != key) {
         SearchWorldOptions wo;
         wo.encoders = encoders;
@@ -316,6 +366,11 @@ int AgentsMode::maxStep() const {
 
 AgentsMode::~AgentsMode() {
     if (work_.valid()) work_.wait();
+    if (worldJob_) worldJob_->result.wait();
+}
+
+void AgentsMode::settle(Studio& s) {
+    wait(s);
 }
 
 void AgentsMode::launch(Studio& s, std::function<void()> work, bool wait) {
@@ -336,6 +391,7 @@ void AgentsMode::launch(Studio& s, std::function<void()> work, bool wait) {
 }
 
 void AgentsMode::poll(Studio& s) {
+    finishWorld(s, false);
     if (!busy() || work_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
     auto finished = std::move(work_);
     takeIn();
@@ -345,6 +401,7 @@ void AgentsMode::poll(Studio& s) {
 }
 
 void AgentsMode::wait(Studio& s) {
+    finishWorld(s, true);
     if (!busy()) return;
     work_.wait();
     poll(s);
@@ -435,7 +492,7 @@ std::string AgentsMode::viewportTitle(const Studio& s, int i) const {
         fmt::format("{}: step {}/{}", t.name, clampSteps(e, timeline_), e.decisions.size());
     if (t.done() && timeline_ >= int(e.decisions.size()))
         title += e.success ? " success" : " failed (" + e.stopReason + ")";
-    if (s.state().color == ColorMode::Cells) {
+    if (s.coloring() == cellsColoring_.get()) {
         const StepRecord* d = cellDecision(s, size_t(i));
         const size_t l = size_t(s.state().level);
         if (!d)
@@ -459,12 +516,8 @@ void AgentsMode::upload(Studio& s, size_t i) {
     const std::vector<uint8_t>& shown = s.visibility();  // the floor filter and ceiling cut
     if (shown.size() == mask.size())
         for (size_t k = 0; k < mask.size(); ++k) mask[k] &= shown[k];
-
-    PointRenderer& r = s.view().points(kFirstSlot + i);
-    r.setColormap(s.state().colormap);
-    r.setPointSize(s.state().pointSize);
-    uploadColors(s, i);
-    r.setVisibility(mask);
+    t.mask = std::move(mask);
+    t.maskKey = ++masks_;
 
     const Eigen::Vector3f color = kPathColors[i % kMaxAgents];
     const NavGraph& g = world_->graph();
@@ -487,24 +540,22 @@ void AgentsMode::upload(Studio& s, size_t i) {
     t.path->setSegments(segments);
     t.path->setMarkers(markers);
     t.uploadedStep = timeline_;
-    t.uploadedView = viewKey(s);
-}
-
-std::string AgentsMode::viewKey(const Studio& s) {
-    const StudioState& st = s.state();
-    return fmt::format("{} {} {} {} {} {} {}", s.visibilityVersion(), st.colormap, st.rangeLo,
-                       st.rangeHi, st.pointSize, colorModeName(st.color), st.level);
+    t.uploadedVisibility = s.visibilityVersion();
 }
 
 void AgentsMode::drawViewport(Studio& s, int i, const Viewport& vp) {
     const StudioState& st = s.state();
     if (size_t(i) >= tracks_.size()) {
-        s.view().draw(vp, st.camera, st.layers, 0);
+        s.view().draw(vp, st.camera, st.layers, nullptr, s.visibility(), s.visibilityVersion(),
+                      st.pointSize);
         return;
     }
     const AgentTrack& t = tracks_[size_t(i)];
-    if (t.uploadedStep != timeline_ || t.uploadedView != viewKey(s)) upload(s, size_t(i));
-    s.view().draw(vp, st.camera, st.layers, kFirstSlot + size_t(i));
+    if (t.uploadedStep != timeline_ || t.uploadedVisibility != s.visibilityVersion())
+        upload(s, size_t(i));
+    Coloring* c = s.coloring();
+    s.view().draw(vp, st.camera, st.layers, c ? c->quantity(s, i) : nullptr, t.mask, t.maskKey,
+                  st.pointSize);
     tracks_[size_t(i)].path->draw(
         st.camera.view(), st.camera.projection(float(vp.width) / float(std::max(vp.height, 1))));
 }

@@ -10,9 +10,12 @@
 #include <functional>
 #include <future>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/studio/coloring.h"
+#include "app/studio/point_quantity.h"
 #include "app/studio/studio_mode.h"
 #include "core/search/agent.h"
 #include "core/search/challenge.h"
@@ -35,9 +38,13 @@ struct AgentTrack {
     Episode shown;
     bool shownDone = false;
     std::unique_ptr<LineRenderer> path;
-    int uploadedStep = -1;      ///< the timeline step whose mask and path are on the GPU
-    std::string uploadedView;   ///< the view settings (floor mask, colours) uploaded with it
-    std::string uploadedColor;  ///< what its scalars show ("similarity", "cells STEP LEVEL")
+    int uploadedStep = -1;          ///< the timeline step of the mask and path
+    size_t uploadedVisibility = 0;  ///< the studio's floor mask version they were made with
+    std::vector<uint8_t> mask;      ///< the points observed up to the step (and shown)
+    uint64_t maskKey = 0;           ///< changes with the mask
+    PointQuantity similarity{"similarity to the target", RangeFit::Manual, {0.f, 0.7f}};
+    PointQuantity cells{"cell D"};  ///< of cellsShown (reversed: the lowest D bright)
+    std::string cellsShown;         ///< "STEP LEVEL" of the cell scores in `cells`
     size_t observedPoints = 0;
 
     const Episode& episode() const { return runner ? shown : replay; }
@@ -52,11 +59,19 @@ class AgentsMode : public StudioMode {
     int viewportCount(const Studio& s) const override;
     std::string viewportTitle(const Studio& s, int i) const override;
     void drawViewport(Studio& s, int i, const Viewport& vp) override;
+    /// "similarity" (to the target, each agent's observed cloud) and "cells" (a ProReFF agent's
+    /// logged cell scores; the similarity for the others).
+    std::vector<Coloring*> colorings() const override;
+    std::string busyWith() const override;
+    /// Waits for the challenge being opened and the decisions in flight.
+    void settle(Studio& s) override;
+    AgentsMode();
 
     /// Reads the options' challenges or runs and opens the first (or --challenge) challenge.
     /// Throws UsageError / DataError on bad input.
     void open(Studio& s);
-    /// Opens challenge `id` (loading its scan). Throws UsageError listing the known ids.
+    /// Opens challenge `id`; in another building, once its scan has loaded off the UI thread
+    /// (Studio::selectScan; scripts settle). Throws UsageError listing the known ids.
     void selectChallenge(Studio& s, const std::string& id);
     /// Live: 2-4 agent names; replay: the run's agents to show. Throws UsageError.
     void setAgents(Studio& s, const std::vector<std::string>& names);
@@ -102,8 +117,9 @@ class AgentsMode : public StudioMode {
 
     /// The most agents side by side.
     static constexpr size_t kMaxAgentsShown = 4;
-    /// Point slots of the agents' viewports (explore uses 0..).
-    static constexpr size_t kFirstSlot = 8;
+    /// Track i's quantity in the shown colouring (its cell D when colouring by cells and it has
+    /// scored a decision up to the timeline, else its similarity); null past the tracks.
+    PointQuantity* trackQuantity(Studio& s, size_t i);
 
     bool playing = false;
     float speed = 2.f;  ///< steps per second while playing. Default 2.
@@ -114,22 +130,30 @@ class AgentsMode : public StudioMode {
     void launch(Studio& s, std::function<void()> work, bool wait);
     /// Copies every live runner's log into its track (UI thread, no decision in flight).
     void takeIn();
+    /// The encoders of the world challenge c needs (the shown cloud's, the agents') and its key.
+    /// UsageError when c is not in the shown building or it has no cloud.
+    std::pair<std::vector<std::string>, std::string> worldKey(const Studio& s,
+                                                              const Challenge& c) const;
+    /// Builds the world of challenge i off the UI thread (or, when it is built, opens it now).
+    void startWorld(Studio& s, size_t challenge);
+    /// Takes in a built world (with `wait`, waits for it) and opens its challenge.
+    void finishWorld(Studio& s, bool wait);
+    void finishOpening(Studio& s, size_t challenge);
+    /// Builds the world of c here when it is not the one built; the target's similarity.
     void openWorld(Studio& s, const Challenge& c);
     void makeTracks(Studio& s);
+    /// Track i's mask (observed and shown) and path for the timeline.
     void upload(Studio& s, size_t i);
-    static std::string viewKey(const Studio& s);
     /// The decision whose cell scores colour track i in the cells colouring: the latest scored
     /// one up to the timeline (null when not colouring by cells or the agent logs none).
     const StepRecord* cellDecision(const Studio& s, size_t i) const;
-    /// Uploads track i's scalars: its cell scores at the level, else the similarity.
-    void uploadColors(Studio& s, size_t i);
+    /// Track i's cell D at the level from decision d, recomputed when d or the level changed.
+    void fillCells(Studio& s, AgentTrack& t, const StepRecord& d);
     void drawAgentPanel(Studio& s, size_t i);
     void drawControls(Studio& s);
     /// The agents' checkboxes (known agents live, the run's in a replay), "Show these", the
     /// live seed and "Run these live".
     void drawAgentPicker(Studio& s);
-    /// The similarity range's colour bar, or the first scored ProReFF viewport's D range.
-    void drawAgentsColorBar(Studio& s);
 
     bool replay_ = false;
     uint64_t seed_ = 0;  ///< live episodes' run seed
@@ -145,15 +169,20 @@ class AgentsMode : public StudioMode {
     std::vector<float> similarity_;  ///< of the drawn cloud to the target
     int timeline_ = 0;
     float playClock_ = 0.f;
+    uint64_t masks_ = 0;   ///< the last mask key handed out
+    std::string opening_;  ///< the challenge whose building or world loads ("" when none)
+    struct WorldJob {
+        std::future<std::unique_ptr<SearchWorld>> result;
+        size_t challenge = 0;
+        std::string key;
+    };
+    std::optional<WorldJob> worldJob_;
+    std::unique_ptr<Coloring> similarityColoring_, cellsColoring_;
     std::future<void> work_;         ///< the decisions in flight (invalid when none)
     std::vector<bool> picked_;       ///< the picker's checkboxes
     size_t pickedFor_ = size_t(-1);  ///< the challenge they were filled for
 };
 
-/// The studio's agents mode. Throws UsageError when it is missing.
-AgentsMode& agentsMode(Studio& s);
-/// Switches to the agents mode and opens it from the studio's options.
-void openAgentsMode(Studio& s);
 /// Adds `challenge`, `agents`, `step`, `wait`, `run`, `timeline`, `play`, `reset-agents` to the
 /// registry.
 void addAgentsActions(ActionRegistry& r);

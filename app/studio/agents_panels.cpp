@@ -181,13 +181,14 @@ void AgentsMode::drawControls(Studio& s) {
         act(s, [&] { setTimeline(s, t); });
     ImGui::Separator();
     drawFloorSelector(s);
-    const bool cells = s.state().color == ColorMode::Cells;
+    const bool cells = s.coloring() == cellsColoring_.get();
     ImGui::TextUnformatted("colour");
-    ImGui::SameLine();
-    if (ImGui::RadioButton("similarity", !cells))
-        act(s, [&] { s.setColorMode(ColorMode::Similarity); });
-    ImGui::SameLine();
-    if (ImGui::RadioButton("cells", cells)) act(s, [&] { s.setColorMode(ColorMode::Cells); });
+    for (Coloring* c : colorings()) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(c->name(), s.coloring() == c))
+            act(s, [&] { s.setColoring(c->name()); });
+    }
+    drawQuantityControls(s);
     if (cells) {
         drawLevelSelector(s);
         ImGui::TextDisabled("Wasserstein D: low (bright) = promising");
@@ -250,26 +251,10 @@ void AgentsMode::drawAgentPanel(Studio& s, size_t i) {
     ImGui::End();
 }
 
-void AgentsMode::drawAgentsColorBar(Studio& s) {
-    if (!opened()) return;
-    if (s.state().color != ColorMode::Cells) {
-        drawColorBar(s, s.state().rangeLo, s.state().rangeHi);
-        return;
-    }
-    // Each ProReFF viewport has its own D range: the bar shows the first one's.
-    for (size_t i = 0; i < tracks_.size(); ++i) {
-        if (!cellDecision(s, i)) continue;
-        const PointRenderer& r = s.view().points(kFirstSlot + i);
-        const std::string caption = "D of " + tracks_[i].name;
-        drawColorBar(s, r.rangeMin(), r.rangeMax(), caption.c_str(), "(low = promising)");
-        return;
-    }
-}
-
 void AgentsMode::drawPanels(Studio& s) {
     act(s, [&] { poll(s); });
     drawControls(s);
-    drawAgentsColorBar(s);
+    if (opened()) drawColorBar(s);
     for (size_t i = 0; i < tracks_.size(); ++i) drawAgentPanel(s, i);
 }
 

@@ -110,12 +110,6 @@ HumanMode::~HumanMode() {
     if (s_->job.valid()) s_->job.wait();
 }
 
-HumanMode& humanMode(Studio& studio) {
-    auto* mode = dynamic_cast<HumanMode*>(&studio.mode());
-    if (!mode) throw UsageError("not in the human mode (proreff view --human)");
-    return *mode;
-}
-
 namespace {
 
 /// Starts `action` and, after it, the stitching of the panorama where it leaves the
@@ -355,37 +349,42 @@ namespace {
 
 using Args = std::vector<std::string>;
 
-[[maybe_unused]] const bool registered = [] {
-    ActionRegistry& r = studioActions();
+/// The human mode, entered (UsageError without --human).
+HumanMode& active(Studio& s) {
+    HumanMode& m = s.human();
+    s.enterMode(m);
+    return m;
+}
+
+}  // namespace
+
+void addHumanActions(ActionRegistry& r) {
     r.add("participant", 1, 1, "ID (human mode: resume that session, or show the instructions)",
-          [](Studio& s, const Args& a) { humanMode(s).setParticipant(s, a[0]); });
+          [](Studio& s, const Args& a) { active(s).setParticipant(s, a[0]); });
     r.add("practice", 0, 0, "(human mode: the unscored practice challenge)",
-          [](Studio& s, const Args&) { humanMode(s).practice(s); });
+          [](Studio& s, const Args&) { active(s).practice(s); });
     r.add("begin-study", 0, 0, "(human mode: open the session; no-op when open)",
-          [](Studio& s, const Args&) { humanMode(s).beginStudy(s); });
+          [](Studio& s, const Args&) { active(s).beginStudy(s); });
     r.add("move-to", 1, 1, "VIEWPOINT (human mode)",
-          [](Studio& s, const Args& a) { humanMode(s).moveTo(s, a[0]); });
+          [](Studio& s, const Args& a) { active(s).moveTo(s, a[0]); });
     r.add("move-neighbour", 1, 1, "K (human mode: the K-th neighbour, 0-based)",
           [](Studio& s, const Args& a) {
               const int k = int(scriptInteger(a[0]));
-              humanMode(s).moveNeighbour(s, k);
+              active(s).moveNeighbour(s, k);
           });
     r.add("back", 0, 0, "(human mode: to the previous viewpoint)",
-          [](Studio& s, const Args&) { humanMode(s).back(s); });
-    r.add("give-up", 0, 0, "(human mode)", [](Studio& s, const Args&) { humanMode(s).giveUp(s); });
+          [](Studio& s, const Args&) { active(s).back(s); });
+    r.add("give-up", 0, 0, "(human mode)", [](Studio& s, const Args&) { active(s).giveUp(s); });
     r.add("look", 2, 2, "YAW PITCH (human mode: view centre, degrees)",
           [](Studio& s, const Args& a) {
               const double yaw = scriptNumber(a[0]), pitch = scriptNumber(a[1]);
-              humanMode(s).look(s, yaw, pitch);
+              active(s).look(s, yaw, pitch);
           });
     r.add("found", 2, 2, "YAW PITCH (human mode: I found it, pointing there, degrees)",
           [](Studio& s, const Args& a) {
               const double yaw = scriptNumber(a[0]), pitch = scriptNumber(a[1]);
-              humanMode(s).found(s, yaw, pitch);
+              active(s).found(s, yaw, pitch);
           });
-    return true;
-}();
-
-}  // namespace
+}
 
 }  // namespace proreff::app

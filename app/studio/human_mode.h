@@ -15,6 +15,7 @@
 
 namespace proreff::app {
 
+class ActionRegistry;
 struct HumanState;
 
 class HumanMode : public StudioMode {
@@ -50,7 +51,8 @@ class HumanMode : public StudioMode {
     std::unique_ptr<HumanState> s_;
 };
 
-/// The studio's human mode; UsageError when the current mode is not it.
-HumanMode& humanMode(Studio& studio);
+/// Adds participant, practice, begin-study, move-to, move-neighbour, back, give-up, look and found
+/// to the registry (each enters the human mode; UsageError without --human).
+void addHumanActions(ActionRegistry& r);
 
 }  // namespace proreff::app

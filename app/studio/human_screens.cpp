@@ -34,7 +34,7 @@ Eigen::Vector3d directionOf(double yawDegrees, double pitchDegrees) {
 void declareAim(Studio& studio, const HumanState& s) {
     const Eigen::Vector3d d = s.panorama.directionOf(s.aim->x(), s.aim->y());
     const double yaw = azimuthOf(d) / kRadians, pitch = pitchOf(d) / kRadians;
-    act(studio, [&] { humanMode(studio).found(studio, yaw, pitch); });
+    act(studio, [&] { studio.human().found(studio, yaw, pitch); });
 }
 
 double wrap(double x, double period) {
@@ -93,12 +93,12 @@ void drawImage(const HumanState& s, const PanoramaWindow& w) {
 
 void clickMove(Studio& studio, HumanState& s, int k) {
     if (!s.gate.accept(nowSeconds(), s.busy())) return;
-    act(studio, [&] { humanMode(studio).moveNeighbour(studio, k); });
+    act(studio, [&] { studio.human().moveNeighbour(studio, k); });
 }
 
 void logLook(Studio& studio, HumanState& s) {
     if (s.busy()) return;  // the next look logs where the view is then
-    act(studio, [&] { humanMode(studio).look(studio, s.yaw, s.pitch); });
+    act(studio, [&] { studio.human().look(studio, s.yaw, s.pitch); });
 }
 
 /// The panorama with its markers; handles dragging, zoom, marker clicks and the aim click.
@@ -188,7 +188,7 @@ void drawPanorama(Studio& studio, HumanState& s, ImVec2 size) {
 }
 
 void drawActions(Studio& studio, HumanState& s) {
-    HumanMode& mode = humanMode(studio);
+    HumanMode& mode = studio.human();
     const bool idle = !s.busy();
     ImGui::BeginDisabled(!idle || s.view.previous.empty());
     if (ImGui::Button("Back") && s.gate.accept(nowSeconds(), s.busy()))
@@ -255,7 +255,7 @@ void drawIdScreen(Studio& studio, HumanState& s) {
                                         ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if ((ImGui::Button("Start") || enter) && !s.busy())
-        act(studio, [&] { humanMode(studio).setParticipant(studio, s.idBuffer.data()); });
+        act(studio, [&] { studio.human().setParticipant(studio, s.idBuffer.data()); });
 }
 
 void drawInstructionScreen(Studio& studio, HumanState& s) {
@@ -272,12 +272,12 @@ void drawInstructionScreen(Studio& studio, HumanState& s) {
     const auto key = [](int k) { return ImGui::IsKeyPressed(k, false); };
     if (ImGui::Button(s.practised ? "Practise again (P)" : "Practice challenge, not scored (P)") ||
         (!s.busy() && key('P')))
-        act(studio, [&] { humanMode(studio).practice(studio); });
+        act(studio, [&] { studio.human().practice(studio); });
     ImGui::SameLine(0, 40);
     if (ImGui::Button(
             fmt::format("Begin the study: {} challenges (Enter)", s.options.count).c_str()) ||
         (!s.busy() && key(ImGui::GetKeyIndex(ImGuiKey_Enter))))
-        act(studio, [&] { humanMode(studio).beginStudy(studio); });
+        act(studio, [&] { studio.human().beginStudy(studio); });
     ImGui::EndDisabled();
     if (s.busy()) ImGui::Text("%s...", s.jobLabel.c_str());
 }

@@ -25,12 +25,12 @@ void drawCellControls(Studio& studio);
 void drawCellTable(Studio& studio);
 /// Buttons that open the file dialog: a data folder, a field, a base field, a run folder.
 void drawOpenButtons(Studio& studio);
-/// The colour bar of the scalar colouring (when one is shown).
+/// The colour bar of the shown colouring (its first view's quantity with values, when it shows
+/// scalars), captioned by the colouring.
 void drawColorBar(Studio& studio);
-/// A colour bar of the studio's colour map from lo (bottom) to hi (top), with up to two lines of
-/// caption under it.
-void drawColorBar(Studio& studio, float lo, float hi, const char* caption = nullptr,
-                  const char* caption2 = nullptr);
+/// The shown quantity's colour map, range fit (auto, percentile, manual), range and histogram,
+/// for every view of the colouring.
+void drawQuantityControls(Studio& studio);
 /// Bottom line: frame time, points drawn, GL renderer, last notice.
 void drawStatusBar(Studio& studio);
 /// The pick inspector: position, object and room, viewpoint, prediction per field, cell D per

@@ -93,7 +93,6 @@ void drawLevelSelector(Studio& s) {
 }
 
 void drawCellControls(Studio& s) {
-    if (s.state().color != ColorMode::Cells) return;
     if (s.fields().size() > 1) {
         const int current = s.cellField();
         if (ImGui::BeginCombo("cell field", s.fields()[size_t(current)].label.c_str())) {
@@ -113,7 +112,7 @@ void drawCellControls(Studio& s) {
 
 void drawCellTable(Studio& s) {
     const CellLevelScores* scores = s.cellScores();
-    if (s.state().color != ColorMode::Cells || !scores) return;
+    if (!scores) return;
     const float w = float(s.context().width()), h = float(s.context().height());
     ImGui::SetNextWindowPos(ImVec2(w - 388, h - 236), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(380, 204), ImGuiCond_FirstUseEver);

@@ -1,9 +1,11 @@
-// The colour panel: colouring, colour map and range, the text query, the pick, the fields, the
-// cells colouring (panels_cells.cpp).
+// The colour panel: the colouring, its controls (the cells': panels_cells.cpp), the shown
+// quantity's colour map, range and histogram, the text query, the pick, the fields.
 #include <fmt/core.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cstring>
 
 #include "app/studio/panels.h"
@@ -18,23 +20,15 @@ void drawHeatmapPanel(Studio& s) {
     ImGui::SetNextWindowSize(ImVec2(300, 250), ImGuiCond_FirstUseEver);
     ImGui::Begin("Colour");
     const StudioState& st = s.state();
-    const char* current = colorModeName(st.color);
-    if (ImGui::BeginCombo("colour by", current)) {
-        for (const auto& n : colorModeNames()) {
-            if (ImGui::Selectable(n.c_str(), n == current))
-                act(s, [&] { s.setColorMode(*parseColorMode(n)); });
+    Coloring* shown = s.coloring();
+    if (ImGui::BeginCombo("colour by", shown ? shown->name() : "")) {
+        for (Coloring* c : s.mode().colorings()) {
+            if (ImGui::Selectable(c->name(), c == shown)) act(s, [&] { s.setColoring(c->name()); });
         }
         ImGui::EndCombo();
     }
-    drawCellControls(s);
-    if (ImGui::BeginCombo("colour map", st.colormap.c_str())) {
-        for (const auto& n : knownColormaps())
-            if (ImGui::Selectable(n.c_str(), n == st.colormap)) act(s, [&] { s.setColormap(n); });
-        ImGui::EndCombo();
-    }
-    float lo = st.rangeLo, hi = st.rangeHi;
-    if (ImGui::DragFloatRange2("range", &lo, &hi, 0.005f, -1.f, 1.f, "%.3f", "%.3f") && lo < hi)
-        act(s, [&] { s.setRange(lo, hi); });
+    if (shown) shown->drawControls(s);
+    drawQuantityControls(s);
     float size = st.pointSize;
     if (ImGui::SliderFloat("point size", &size, 1.f, 8.f, "%.0f"))
         act(s, [&] { s.setPointSize(size); });
@@ -65,6 +59,39 @@ void drawHeatmapPanel(Studio& s) {
             act(s, [&] { s.setRadius(r); });
     }
     ImGui::End();
+}
+
+void drawQuantityControls(Studio& s) {
+    const std::vector<PointQuantity*> qs = s.shownQuantities();
+    if (qs.empty() || qs.front()->isColor()) return;
+    const PointQuantity& q = *qs.front();
+    if (ImGui::BeginCombo("colour map", q.colormap().c_str())) {
+        for (const auto& n : knownColormaps())
+            if (ImGui::Selectable(n.c_str(), n == q.colormap())) act(s, [&] { s.setColormap(n); });
+        ImGui::EndCombo();
+    }
+    ImGui::TextUnformatted("range");
+    for (RangeFit fit : {RangeFit::Auto, RangeFit::Percentile, RangeFit::Manual}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(rangeFitName(fit), q.fit() == fit))
+            act(s, [&] {
+                if (fit == RangeFit::Manual)
+                    s.setRange(q.range().lo, q.range().hi);
+                else
+                    s.setRangeFit(fit);
+            });
+    }
+    float lo = q.range().lo, hi = q.range().hi;
+    const float speed = std::max(1e-4f, 0.005f * (hi - lo));
+    if (ImGui::DragFloatRange2("##range", &lo, &hi, speed, 0.f, 0.f, "%.3f", "%.3f") && lo < hi)
+        act(s, [&] { s.setRange(lo, hi); });
+    const std::vector<uint32_t>& h = q.histogram();
+    if (!h.empty()) {
+        std::vector<float> bins(h.begin(), h.end());
+        if (q.reversed()) std::reverse(bins.begin(), bins.end());  // as the colours run
+        ImGui::PlotHistogram("##histogram", bins.data(), int(bins.size()), 0, q.name().c_str(), 0.f,
+                             FLT_MAX, ImVec2(0, 56));
+    }
 }
 
 }  // namespace proreff::app

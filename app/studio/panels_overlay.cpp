@@ -11,9 +11,13 @@
 
 namespace proreff::app {
 
-void drawColorBar(Studio& s, float lo, float hi, const char* caption, const char* caption2) {
-    const StudioState& st = s.state();
-    const bool wide = caption != nullptr;
+namespace {
+
+/// A colour bar of `map` from the value at the bottom to the one at the top, with up to two
+/// lines of caption under it.
+void drawBar(Studio& s, const std::string& map, float bottom, float top, const std::string& caption,
+             const std::string& caption2) {
+    const bool wide = !caption.empty();
     const float w = float(s.context().width()), width = wide ? 130.f : 88.f;
     ImGui::SetNextWindowPos(ImVec2(w - width - 8, 40), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(width, wide ? 330.f : 300.f), ImGuiCond_Always);
@@ -26,36 +30,40 @@ void drawColorBar(Studio& s, float lo, float hi, const char* caption, const char
     constexpr int kSteps = 64;
     for (int i = 0; i < kSteps; ++i) {
         const float t0 = float(i) / kSteps, t1 = float(i + 1) / kSteps;
-        const Eigen::Vector3f c0 = colormap(st.colormap, t0), c1 = colormap(st.colormap, t1);
+        const Eigen::Vector3f c0 = colormap(map, t0), c1 = colormap(map, t1);
         const ImU32 a = ImGui::ColorConvertFloat4ToU32(ImVec4(c0.x(), c0.y(), c0.z(), 1));
         const ImU32 b = ImGui::ColorConvertFloat4ToU32(ImVec4(c1.x(), c1.y(), c1.z(), 1));
         const float y0 = o.y + barH * (1 - t1), y1 = o.y + barH * (1 - t0);
         dl->AddRectFilledMultiColor(ImVec2(o.x, y0), ImVec2(o.x + barW, y1), b, b, a, a);
     }
-    const bool fine = std::abs(hi - lo) < 1.f;
+    const bool fine = std::abs(top - bottom) < 1.f;
     for (int k = 0; k <= 4; ++k) {
         const float t = float(k) / 4.f;
-        const float v = lo + t * (hi - lo);
+        const float v = bottom + t * (top - bottom);
         const float y = o.y + barH * (1 - t) - 6;
         dl->AddText(ImVec2(o.x + barW + 4, y), IM_COL32(255, 255, 255, 255),
                     (fine && wide ? fmt::format("{:.3f}", v) : fmt::format("{:.2f}", v)).c_str());
     }
-    if (caption) dl->AddText(ImVec2(o.x, o.y + barH + 6), IM_COL32(255, 255, 255, 255), caption);
-    if (caption2) dl->AddText(ImVec2(o.x, o.y + barH + 22), IM_COL32(255, 255, 255, 255), caption2);
+    const ImU32 white = IM_COL32(255, 255, 255, 255);
+    if (wide) dl->AddText(ImVec2(o.x, o.y + barH + 6), white, caption.c_str());
+    if (!caption2.empty()) dl->AddText(ImVec2(o.x, o.y + barH + 22), white, caption2.c_str());
     ImGui::End();
 }
 
+}  // namespace
+
 void drawColorBar(Studio& s) {
-    const StudioState& st = s.state();
-    if (!s.hasData() || st.color == ColorMode::Rgb || st.color == ColorMode::Pca) return;
-    const PointRenderer& r = s.view().points(0);
-    if (st.color != ColorMode::Cells) {
-        drawColorBar(s, r.rangeMin(), r.rangeMax());
+    Coloring* c = s.coloring();
+    if (!s.hasData() || !c) return;
+    for (int i = 0; i < c->views(s); ++i) {
+        const PointQuantity* q = c->quantity(s, i);
+        if (!q || q->isColor() || !q->hasValues()) continue;
+        const ValueRange r = q->range();
+        // Reversed (the cells' D): the lowest value at the bright top.
+        drawBar(s, q->colormap(), q->reversed() ? r.hi : r.lo, q->reversed() ? r.lo : r.hi,
+                c->caption(), c->caption2());
         return;
     }
-    // The range is reversed: the lowest D is drawn at the bright top.
-    if (s.cellScores())
-        drawColorBar(s, r.rangeMin(), r.rangeMax(), "Wasserstein D", "(low = promising)");
 }
 
 void drawStatusBar(Studio& s) {

@@ -43,7 +43,9 @@ void drawPickInspector(Studio& s) {
         ImGui::TextUnformatted(place.c_str());
     ImGui::Text("seen from viewpoint %s", pick->viewpoint.c_str());
     for (size_t f = 0; f < s.fields().size(); ++f) {
-        const std::vector<float>& pred = s.scalars(1 + f);
+        static const std::vector<float> none;
+        const auto& prediction = s.quantities().prediction;
+        const std::vector<float>& pred = f < prediction.size() ? prediction[f].scalars() : none;
         if (i >= pred.size()) {
             ImGui::TextDisabled("%s: computing", s.fields()[f].label.c_str());
             continue;

@@ -18,32 +18,13 @@ void SceneView::setMesh(const TriangleMesh& mesh) {
 
 void SceneView::setPoints(const std::vector<Eigen::Vector3f>& positions) {
     positions_ = positions;
-    visible_.clear();
     visibleCount_ = positions_.size();
-    for (auto& s : slots_) s->setPositions(positions_);
-}
-
-PointRenderer& SceneView::points(size_t slot) {
-    while (slots_.size() <= slot) {
-        auto r = std::make_unique<PointRenderer>();
-        r->setPositions(positions_);
-        if (!visible_.empty()) r->setVisibility(visible_);
-        slots_.push_back(std::move(r));
-    }
-    return *slots_[slot];
+    ++positionsKey_;
 }
 
 void SceneView::setVisibility(const std::vector<uint8_t>& visible) {
-    visible_ = visible;
-    visibleCount_ = visible_.empty() ? positions_.size()
-                                     : size_t(std::count(visible_.begin(), visible_.end(), 1));
-    for (auto& s : slots_) {
-        if (visible_.empty()) {
-            s->clearVisibility();
-        } else {
-            s->setVisibility(visible_);
-        }
-    }
+    visibleCount_ =
+        visible.empty() ? positions_.size() : size_t(std::count(visible.begin(), visible.end(), 1));
 }
 
 void SceneView::setGraph(const std::vector<LineSegment>& edges,
@@ -72,12 +53,15 @@ void SceneView::setPickMarker(const std::optional<Eigen::Vector3f>& position) {
 }
 
 void SceneView::draw(const Viewport& vp, const OrbitCamera& camera, const Layers& layers,
-                     size_t slot) {
+                     PointQuantity* points, const std::vector<uint8_t>& mask, uint64_t maskKey,
+                     float pointSize) {
     setBoundViewport(vp.x, vp.y, vp.width, vp.height);
     const Eigen::Matrix4f view = camera.view();
     const Eigen::Matrix4f proj = camera.projection(float(vp.width) / float(std::max(vp.height, 1)));
     if (layers.mesh && hasMesh_) mesh_.draw(view, proj);
-    if (layers.points && !positions_.empty()) points(slot).draw(view, proj);
+    if (layers.points && !positions_.empty())
+        (points ? *points : grey_)
+            .draw(positions_, positionsKey_, mask, maskKey, pointSize, view, proj);
     if (layers.cells) cells_.draw(view, proj);
     if (layers.objects) objects_.draw(view, proj);
     if (layers.graph) graph_.draw(view, proj);

@@ -1,13 +1,13 @@
 #pragma once
 // SceneView: what the studio draws, on the renderer classes: the building mesh, the point cloud
-// (one PointRenderer per viewport slot, positions uploaded once each; colours and scalars are
-// per slot), the navigation graph, the 3 m cells, object boxes and the pick marker.
-// A current GlContext must outlive it.
+// (through the point quantity a view shows: app/studio/point_quantity.h), the navigation graph,
+// the 3 m cells, object boxes and the pick marker. A current GlContext must outlive it.
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "app/studio/point_quantity.h"
 #include "app/studio/studio_state.h"
 #include "core/geometry/mesh.h"
 #include "core/geometry/view_math.h"
@@ -27,11 +27,9 @@ class SceneView {
     SceneView();
 
     void setMesh(const TriangleMesh& mesh);
-    /// Uploads the positions to every slot (and to slots made later).
+    /// The cloud's positions (the quantities drawn send them to the GPU once each).
     void setPoints(const std::vector<Eigen::Vector3f>& positions);
-    /// Slot i's renderer (created on first use with the current positions and mask).
-    PointRenderer& points(size_t slot);
-    /// The same mask in every slot; empty: all drawn.
+    /// The floor / ceiling-cut mask, counted for the status bar; empty: all shown.
     void setVisibility(const std::vector<uint8_t>& visible);
     void setGraph(const std::vector<LineSegment>& edges, const std::vector<Marker>& markers);
     void setCells(const std::vector<LineSegment>& edges);
@@ -39,8 +37,14 @@ class SceneView {
     /// nullopt hides the marker.
     void setPickMarker(const std::optional<Eigen::Vector3f>& position);
 
-    /// Draws the enabled layers into viewport vp of the bound default framebuffer.
-    void draw(const Viewport& vp, const OrbitCamera& camera, const Layers& layers, size_t slot);
+    /// Draws the enabled layers into viewport vp of the bound default framebuffer, the points
+    /// as `points` shows them (null: one grey) where `mask` (told apart by maskKey) is nonzero.
+    void draw(const Viewport& vp, const OrbitCamera& camera, const Layers& layers,
+              PointQuantity* points, const std::vector<uint8_t>& mask, uint64_t maskKey,
+              float pointSize);
+    const std::vector<Eigen::Vector3f>& positions() const { return positions_; }
+    /// Bumped by every setPoints().
+    uint64_t positionsKey() const { return positionsKey_; }
 
     size_t pointCount() const { return positions_.size(); }
     size_t visibleCount() const { return visibleCount_; }
@@ -48,10 +52,10 @@ class SceneView {
   private:
     SceneRenderer mesh_;
     bool hasMesh_ = false;
-    std::vector<std::unique_ptr<PointRenderer>> slots_;
+    PointQuantity grey_{"none"};  ///< what a view without a quantity draws
     std::vector<Eigen::Vector3f> positions_;
-    std::vector<uint8_t> visible_;
     size_t visibleCount_ = 0;
+    uint64_t positionsKey_ = 0;
     LineRenderer graph_, cells_, objects_, pick_;
 };
 

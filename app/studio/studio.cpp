@@ -23,22 +23,31 @@ Studio::Studio(const StudioOptions& options, bool headless) : options_(options) 
     view_ = std::make_unique<SceneView>();
     fileDialog_ = std::make_unique<FileDialog>();
     modes_.push_back(makeExploreMode());
-    modes_.push_back(makeAgentsMode());
+    auto agents = std::make_unique<AgentsMode>();
+    agents_ = agents.get();
+    modes_.push_back(std::move(agents));
     initImGui();
     if (options.human) {  // only what an agent sees: no scene is loaded
-        modes_.push_back(std::make_unique<HumanMode>(options));
+        auto human = std::make_unique<HumanMode>(options);
+        human_ = human.get();
+        modes_.push_back(std::move(human));
         mode_ = int(modes_.size()) - 1;
-        if (!options.participant.empty())
-            static_cast<HumanMode&>(*modes_.back()).setParticipant(*this, options.participant);
-    } else if (!options.data.empty()) {
-        loadScan(data_, options.data, options.scan, options.encoder);
-        uploadScene();
-        loadFields();
-        frameAll();
-        notifyLoaded();
+        if (!options.participant.empty()) human_->setParticipant(*this, options.participant);
     }
-    if (!options.human && (!options.runs.empty() || !options.challenges.empty()))
-        openAgentsMode(*this);
+    const bool withAgents =
+        !options.human && (!options.runs.empty() || !options.challenges.empty());
+    if (!options.human && !options.data.empty()) {
+        // The window opens at once; the building loads off the UI thread (the agents mode
+        // loads its challenge's building instead of the folder's first).
+        data_.folder = openDataFolder(options.data);
+        if (!options.scan.empty()) requireScan(data_.folder, options.scan);
+        if (!withAgents)
+            selectScan(options.scan.empty() ? data_.folder.scans.front() : options.scan);
+    }
+    if (withAgents) {
+        agents_->open(*this);
+        enterMode(*agents_);
+    }
     lastFrame_ = std::chrono::steady_clock::now();
 }
 
@@ -93,14 +102,15 @@ std::optional<Eigen::Vector2f> Studio::pointPixel(size_t index) const {
     return Eigen::Vector2f(w->x + float(vp.x), w->y);
 }
 
-const std::vector<float>& Studio::scalars(size_t slot) const {
-    static const std::vector<float> none;
-    return slot < scalars_.size() ? scalars_[slot] : none;
+HumanMode& Studio::human() {
+    if (!human_) throw UsageError("not in the human mode (proreff view --human)");
+    return *human_;
 }
 
 void Studio::frame() {
     context_->makeCurrent();
     context_->pollEvents();
+    finishLoad(false);
     finishPrediction(false);
     finishCells(false);
     ImGuiIO& io = ImGui::GetIO();
@@ -144,14 +154,14 @@ void Studio::runWindow() {
 }
 
 void Studio::screenshot(const std::filesystem::path& png, int settle) {
-    mode().settle(*this);
+    this->settle();
     for (int i = 1; i < settle; ++i) frame();
     capture_ = png;
     frame();
 }
 
 cv::Mat Studio::render(int settle) {
-    mode().settle(*this);
+    this->settle();
     for (int i = 1; i < settle; ++i) frame();
     cv::Mat pixels;
     grab_ = &pixels;

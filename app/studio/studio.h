@@ -4,12 +4,15 @@
 // UI) and every user or scripted action goes through its methods, so the UI and scripts agree.
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/studio/coloring.h"
+#include "app/studio/point_quantity.h"
 #include "app/studio/scene_data.h"
 #include "app/studio/scene_view.h"
 #include "app/studio/studio_mode.h"
@@ -27,12 +30,23 @@ class Mat;
 
 namespace proreff::app {
 
-/// A field's prediction around the pick: the mean cosine over the points within the radius and
-/// its own colour range (the 2nd to 98th percentile), so a view never saturates on another's.
+/// A field's prediction around the pick: the mean cosine over the points within the radius (its
+/// quantity has its own colour range, so a view never saturates on another's).
 struct PredictionStats {
     size_t points = 0;
     double mean = 0;
-    float lo = 0, hi = 1;
+};
+
+/// The point quantities the studio computes over the loaded cloud: the explore colourings show
+/// them, the pick inspector reads them, the cloud export writes every scalar one.
+struct StudioQuantities {
+    PointQuantity rgb{"rgb"}, pca{"pca"}, height{"height"};
+    /// To the text query or the picked point. Manual range [0, 0.7] (cosine).
+    PointQuantity similarity{"similarity", RangeFit::Manual, {0.f, 0.7f}};
+    /// Per field: predicted vs observed around the pick (2nd to 98th percentile range).
+    std::vector<PointQuantity> prediction;
+    /// Per context level: the Wasserstein D of each point's cell (auto range, low D bright).
+    std::vector<PointQuantity> cells;
 };
 
 /// A trained field shown by the studio, with the label of its viewport ("aligned", "base").
@@ -42,7 +56,9 @@ struct StudioField {
     LoadedField loaded;
 };
 
+class AgentsMode;
 class FileDialog;
+class HumanMode;
 
 class Studio {
   public:
@@ -57,8 +73,8 @@ class Studio {
     void frame();
     /// Frames until the window closes or quit() (window backends).
     void runWindow();
-    /// Waits for the mode's background work, renders `settle` frames and writes the last as a
-    /// PNG (UI included when it is on).
+    /// Waits for the background work (settle()), renders `settle` frames and writes the last as
+    /// a PNG (UI included when it is on).
     void screenshot(const std::filesystem::path& png, int settle = 3);
     /// Writes the next frame drawn as a PNG (the screenshot button and key; nothing waits).
     void requestScreenshot(const std::filesystem::path& png) { capture_ = png; }
@@ -67,9 +83,27 @@ class Studio {
     cv::Mat render(int settle = 3);
 
     // Actions (the UI and scripts call these). Each throws UsageError on a bad argument.
-    void selectScan(const std::string& scan);
+    /// Loads `scan` of the open data folder off the UI thread: the current scene stays (the
+    /// status bar says "loading scan S") until the new one is shown, on a later frame or by
+    /// settle(); `then` runs after it (UI thread). UsageError for a scan the folder does not
+    /// list (at once); a load's error goes to the status bar (frames) or is rethrown by
+    /// settle(). A request while another loads waits for that one first.
+    void selectScan(const std::string& scan, std::function<void()> then = {});
+    /// Shows a loaded scene (UI thread): uploads it, loads the fields for it (a field that does
+    /// not fit it is an error, or with dropBadFields dropped with a notice), frames it.
+    /// pcaColors: the pca colouring's colours when computed with the scene (else computed when
+    /// first shown).
+    void showScene(SceneData&& scene, bool dropBadFields = false,
+                   std::vector<Eigen::Vector3f> pcaColors = {});
     void selectEncoder(const std::string& encoder);
-    void setColorMode(ColorMode mode);
+    /// Shows the mode's colouring `name`. Throws UsageError for a name the mode does not list,
+    /// or with the colouring's reason when it cannot be shown now.
+    void setColoring(const std::string& name);
+    /// The shown colouring: the mode's one named state().color, else its first; null for a mode
+    /// without colourings.
+    Coloring* coloring() const;
+    /// The quantities the shown colouring's views show (nulls left out).
+    std::vector<PointQuantity*> shownQuantities();
     /// Text query through the world encoder; switches to similarity colouring.
     void setQuery(const std::string& text);
     /// Picks at a pixel of the window (y down); returns false when no point is there.
@@ -86,14 +120,22 @@ class Studio {
     /// Flies the camera to the cell of `rank` (1 = the lowest D at the current level, as the
     /// cells table numbers them). UsageError without cell scores or for a rank out of range.
     void flyToCell(int rank);
+    // The shown colouring's quantities (every view of it). UsageError for a colouring of
+    // colours (rgb, pca: no map, no range).
     void setColormap(const std::string& name);
+    /// A manual range.
     void setRange(float lo, float hi);
+    /// The range fitted again: Auto, or Percentile between low and high (0-100).
+    void setRangeFit(RangeFit fit, float low = 2.f, float high = 98.f);
     void setRadius(float metres);
     /// Hides points higher than `height` above their floor (on) or shows them all (off).
     void setCeilingCut(bool on, float height);
     /// Pixel size of the points (>= 1).
     void setPointSize(float pixels);
+    /// Leaves the current mode and enters `name` (what the user picks). UsageError when unknown.
     void setMode(const std::string& name);
+    /// Makes `mode` (one of modes()) the current one; its actions do this before they run.
+    void enterMode(StudioMode& mode);
     /// Fits the camera to the visible points (or the building).
     void frameAll();
     /// Writes the shown points as a .pcd or .ply cloud (core/pcl/cloud_file.h) with their image
@@ -139,12 +181,17 @@ class Studio {
     const CellLevelScores* cellScores() const { return cellScores_ ? &*cellScores_ : nullptr; }
     const std::vector<std::unique_ptr<StudioMode>>& modes() const { return modes_; }
     StudioMode& mode() { return *modes_[size_t(mode_)]; }
+    const StudioMode& mode() const { return *modes_[size_t(mode_)]; }
+    /// The agents mode (every studio has one).
+    AgentsMode& agents() { return *agents_; }
+    /// The human mode. Throws UsageError when the studio was not started with --human.
+    HumanMode& human();
     GlContext& context() { return *context_; }
     const std::string& rendererName() const { return renderer_; }
     double lastFrameMs() const { return frameMs_; }
     size_t frameCount() const { return frames_; }
-    /// The similarity scalars currently shown in slot 0 (empty when none).
-    const std::vector<float>& scalars(size_t slot = 0) const;
+    const StudioQuantities& quantities() const { return quantities_; }
+    StudioQuantities& quantities() { return quantities_; }
     /// The floor / ceiling-cut mask of the points (empty: all shown) and a counter bumped on
     /// every change of it.
     const std::vector<uint8_t>& visibility() const { return visible_; }
@@ -159,13 +206,17 @@ class Studio {
     /// What runs in the background ("" when nothing): the status bar shows it.
     std::string busyWith() const;
     bool hasData() const { return !data_.scan.empty(); }
+    /// True while a building loads (selectScan, openData).
+    bool loading() const { return loadJob_.has_value(); }
 
   private:
     void initImGui();
     void loadFields();
     void uploadScene();
     void refreshVisibility();
-    void refreshColors();
+    /// Brings the shown colouring's first quantity up to date (computes it on first use; the
+    /// cells colouring starts its scoring).
+    void refreshColoring();
     void refreshOverlays();
     void handleMouse();
     /// The keyboard shortcuts of studio_keys.h (window backends, when the mode does not own the
@@ -181,14 +232,23 @@ class Studio {
     void finishPrediction(bool wait);
     /// Shows finished cell scores (with `wait`, waits for them).
     void finishCells(bool wait);
+    /// Shows a loaded scene (with `wait`, waits for it; then a load error is rethrown, else it
+    /// goes to the status bar).
+    void finishLoad(bool wait);
+    /// Starts loading `scan` of the data folder `root` (selectScan, openData).
+    void loadScene(const std::filesystem::path& root, const std::string& scan, bool dropBadFields,
+                   std::function<void()> then);
     /// Waits for every background job of the studio (not the mode's): whatever replaces the
     /// cloud, the fields or the cell map calls it first.
     void waitBackground();
-    /// Computes the cell scores when the query or field changed (a notice says why there are
-    /// none, or how long they took).
-    void refreshCellScores();
     void notifyLoaded();
 
+  public:
+    /// Starts scoring the cells when the query or field changed (a notice says why there are
+    /// none, or how long they took); the explore cells colouring calls it.
+    void refreshCellScores();
+
+  private:
     std::unique_ptr<FileDialog> fileDialog_;
     StudioOptions options_;
     std::unique_ptr<GlContext> context_;
@@ -202,8 +262,9 @@ class Studio {
     StudioState state_;
     std::vector<std::unique_ptr<StudioMode>> modes_;
     int mode_ = 0;
-    std::vector<std::vector<float>> scalars_;  ///< per slot
-    std::vector<Eigen::Vector3f> pcaColors_, rgbColors_;
+    AgentsMode* agents_ = nullptr;  ///< in modes_
+    HumanMode* human_ = nullptr;    ///< in modes_ with --human
+    StudioQuantities quantities_;
     std::vector<uint8_t> visible_;
     size_t visibilityVersion_ = 0;
     double frameMs_ = 0;
@@ -236,15 +297,23 @@ class Studio {
         int field = 0;
         std::string key, query;  ///< cellKey_ and the text query it scores
     };
-    std::optional<CellJob> cellJob_;                ///< owns the cell map while it runs
+    std::optional<CellJob> cellJob_;  ///< owns the cell map while it runs
+    struct LoadedScene {
+        SceneData data;
+        std::vector<Eigen::Vector3f> pca;  ///< computed with it when pca is the colouring shown
+    };
+    struct LoadJob {
+        std::future<LoadedScene> result;
+        std::string scan;
+        bool dropBadFields = false;
+        std::function<void()> then;
+    };
+    std::optional<LoadJob> loadJob_;
     std::vector<PredictionStats> predictionStats_;  ///< per field, of the shown prediction
 };
 
 /// The explore mode: the scene with its layers and heatmaps (one viewport, or one per field
 /// when colouring by the fields' prediction).
 std::unique_ptr<StudioMode> makeExploreMode();
-
-/// The agents mode (agents_mode.h).
-std::unique_ptr<StudioMode> makeAgentsMode();
 
 }  // namespace proreff::app

@@ -8,6 +8,7 @@
 
 #include "app/studio/agents_mode.h"
 #include "app/studio/file_dialog.h"
+#include "app/studio/human_mode.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_keys.h"
 #include "app/studio/studio_script.h"
@@ -49,12 +50,9 @@ ActionRegistry makeActions() {
               throw UsageError(fmt::format("expected data, field, base or runs, got '{}'", a[0]));
           });
     r.add("encoder", 1, 1, "NAME", [](Studio& s, const Args& a) { s.selectEncoder(a[0]); });
-    r.add("color", 1, 1, "rgb|pca|height|similarity|prediction|cells",
-          [](Studio& s, const Args& a) {
-              const auto mode = parseColorMode(a[0]);
-              if (!mode) throw UsageError(fmt::format("unknown colouring '{}'", a[0]));
-              s.setColorMode(*mode);
-          });
+    r.add("color", 1, 1,
+          "NAME (explore: rgb|pca|height|similarity|prediction|cells; agents: similarity|cells)",
+          [](Studio& s, const Args& a) { s.setColoring(a[0]); });
     r.add("query", 1, 8, "OBJECT NAME", [](Studio& s, const Args& a) {
         std::string text;
         for (const auto& w : a) text += (text.empty() ? "" : " ") + w;
@@ -82,8 +80,19 @@ ActionRegistry makeActions() {
     r.add("fly-to", 1, 1, "VIEWPOINT", [](Studio& s, const Args& a) { s.flyTo(a[0]); });
     r.add("colormap", 1, 1, "viridis|magma|turbo|coolwarm",
           [](Studio& s, const Args& a) { s.setColormap(a[0]); });
-    r.add("range", 2, 2, "LO HI",
-          [](Studio& s, const Args& a) { s.setRange(scriptNumber(a[0]), scriptNumber(a[1])); });
+    r.add("range", 1, 3,
+          "LO HI | auto | percentile [LOW HIGH] (the shown quantity's colour range: manual, the "
+          "shown points' min to max, or between two percentiles, default 2 98)",
+          [](Studio& s, const Args& a) {
+              if (a[0] == "auto" && a.size() == 1) return s.setRangeFit(RangeFit::Auto);
+              if (a[0] == "percentile" && a.size() != 2)
+                  return a.size() == 1 ? s.setRangeFit(RangeFit::Percentile)
+                                       : s.setRangeFit(RangeFit::Percentile, scriptNumber(a[1]),
+                                                       scriptNumber(a[2]));
+              if (a.size() != 2)
+                  throw UsageError("range takes LO HI, auto or percentile [LOW HIGH]");
+              s.setRange(scriptNumber(a[0]), scriptNumber(a[1]));
+          });
     r.add("level", 1, 1, "N (cells colouring: context level, 0-based)",
           [](Studio& s, const Args& a) {
               s.setLevel(int(std::clamp(scriptInteger(a[0]), -1000000L, 1000000L)));
@@ -120,6 +129,7 @@ ActionRegistry makeActions() {
           [](Studio& s, const Args& a) { s.flyToCell(int(scriptInteger(a[0], 1, 1000000))); });
     r.add("quit", 0, 0, "", [](Studio& s, const Args&) { s.state().quit = true; });
     addAgentsActions(r);
+    addHumanActions(r);
     return r;
 }
 

@@ -39,7 +39,7 @@ void Studio::setCellField(int index) {
     if (index < -1 || index >= int(fields_.size()))
         throw UsageError(fmt::format("field {} out of range: {} loaded", index, fields_.size()));
     cellFieldChoice_ = index;
-    if (state_.color == ColorMode::Cells) refreshColors();
+    refreshColoring();
 }
 
 void Studio::flyToCell(int rank) {
@@ -61,8 +61,7 @@ void Studio::setLevel(int level) {
         throw UsageError(fmt::format("level {} out of range: the levels are 0..{} ({})", level,
                                      radii.size() - 1, levelList(radii)));
     state_.level = level;
-    if (state_.color != ColorMode::Cells) return;
-    refreshColors();
+    refreshColoring();
     const CellLevelScores* s = cellScores();
     if (s && size_t(level) < s->lo.size())
         notify(fmt::format("level {}: r = {:.1f} m, Wasserstein D {:.3f} .. {:.3f} over {} cells",
@@ -73,7 +72,6 @@ void Studio::setLevel(int level) {
 }
 
 void Studio::refreshCellScores() {
-    if (!mode().scoresCellMap()) return;  // the agents mode colours from its logs
     const int f = cellField();
     const bool query = !state_.queryText.empty() && queryVector_.size() > 0;
     const std::string key = f < 0    ? std::string("no field")
@@ -81,6 +79,7 @@ void Studio::refreshCellScores() {
                                      : fmt::format("{}|{}", f, state_.queryText);
     if (key == cellKey_ || cellJob_) return;  // a running job re-checks the key when it ends
     cellScores_.reset();
+    for (PointQuantity& q : quantities_.cells) q.clear();
     cellKey_ = key;
     if (f < 0) {
         notify("cells: no field loaded: start the studio with --model FIELD.safetensors");
@@ -127,15 +126,24 @@ void Studio::finishCells(bool wait) {
     cellMap_ = std::move(r.map);
     cellScores_ = std::move(r.scores);
     const CellLevelScores& s = *cellScores_;
+    auto& quantities = quantities_.cells;
+    if (quantities.size() != s.points.size()) {  // one per level, kept: a user's range stays
+        quantities.clear();
+        for (double r : s.radii) {
+            quantities.emplace_back(fmt::format("cell D r = {:.1f} m", r));
+            quantities.back().setReversed(true);  // the lowest D (most promising) bright
+        }
+    }
+    for (size_t l = 0; l < s.points.size(); ++l) quantities[l].setScalars(s.points[l]);
     notify(
         fmt::format("cells for \"{}\" ({}): {} of {} cells scored, computed in {:.0f} ms "
                     "(map {:.0f} ms, {} cells clustered)",
                     job.query, fields_[size_t(job.field)].label, s.scored, s.cells.size(), r.ms,
                     r.mapMs, s.reclustered));
     // These are the scores of the job's key; when the query or the field moved on meanwhile,
-    // refreshColors() -> refreshCellScores() sees another key and starts the next scoring.
+    // refreshColoring() -> refreshCellScores() sees another key and starts the next scoring.
     cellKey_ = job.key;
-    refreshColors();
+    refreshColoring();
 }
 
 }  // namespace proreff::app

@@ -13,26 +13,29 @@ namespace proreff::app {
 void Studio::exportCloud(const std::filesystem::path& file) {
     if (!data_.hasCloud()) throw UsageError("no feature cloud loaded: nothing to export");
     settle();  // what is shown, the predictions included
-    if (rgbColors_.empty()) {
+    PointQuantity& rgb = quantities_.rgb;
+    if (!rgb.hasValues()) {
         try {
-            rgbColors_ = pointColorsFromImages(data_.folder.root, data_.scan, *data_.cloud);
+            rgb.setColors(pointColorsFromImages(data_.folder.root, data_.scan, *data_.cloud));
         } catch (const DataError& e) {  // no colour images: the file has no colour field
             notify(fmt::format("export: no colours ({})", e.what()));
         }
     }
     std::vector<CloudScalar> scalars;
-    if (!scalars_.empty() && !scalars_[0].empty()) scalars.push_back({"similarity", scalars_[0]});
-    for (size_t f = 0; f < fields_.size() && 1 + f < scalars_.size(); ++f) {
-        if (scalars_[1 + f].empty()) continue;
+    if (quantities_.similarity.hasValues())
+        scalars.push_back({"similarity", quantities_.similarity.scalars()});
+    const auto& prediction = quantities_.prediction;
+    for (size_t f = 0; f < fields_.size() && f < prediction.size(); ++f) {
+        if (!prediction[f].hasValues()) continue;
         std::string name = fields_[f].loaded.info.align ? "prediction_aligned" : "prediction_base";
         for (const CloudScalar& s : scalars)
             if (s.name == name) name += "_" + std::to_string(f);
-        scalars.push_back({name, scalars_[1 + f]});
+        scalars.push_back({name, prediction[f].scalars()});
     }
     if (cellScores_)
         for (size_t l = 0; l < cellScores_->points.size(); ++l)
             scalars.push_back({cellScalarName(cellScores_->radii[l]), cellScores_->points[l]});
-    const CloudExport cloud = sceneCloudExport(data_, visible_, rgbColors_, scalars);
+    const CloudExport cloud = sceneCloudExport(data_, visible_, rgb.colors(), scalars);
     writeCloudFile(file, cloud);
     std::string names = "height, floor";
     for (const CloudScalar& s : scalars) names += ", " + s.name;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <ctime>
 #include <filesystem>
 
@@ -16,8 +17,13 @@ namespace proreff::app {
 
 namespace {
 
-void colour(Studio& s, ColorMode m) {
-    s.setColorMode(m);
+/// The mode's k-th colouring (1-based); UsageError when it has fewer.
+void colour(Studio& s, int k) {
+    const auto list = s.mode().colorings();
+    if (k < 1 || size_t(k) > list.size())
+        throw UsageError(
+            fmt::format("the {} mode has {} colourings", s.mode().name(), list.size()));
+    s.setColoring(list[size_t(k - 1)]->name());
 }
 
 }  // namespace
@@ -30,12 +36,12 @@ const std::vector<Shortcut>& studioShortcuts() {
         {'P', "P", "screenshot (studio-DATE-TIME.png in the working folder)"},
         {'U', "U", "hide / show the panels"},
         {GLFW_KEY_ESCAPE, "Esc", "clear the pick"},
-        {'1', "1", "colour by rgb"},
-        {'2', "2", "colour by pca"},
-        {'3', "3", "colour by height"},
-        {'4', "4", "colour by similarity"},
-        {'5', "5", "colour by prediction"},
-        {'6', "6", "colour by cells"},
+        {'1', "1", "colour by the mode's 1st colouring (explore: rgb; agents: similarity)"},
+        {'2', "2", "colour by the 2nd (explore: pca; agents: cells)"},
+        {'3', "3", "colour by the 3rd (explore: height)"},
+        {'4', "4", "colour by the 4th (explore: similarity)"},
+        {'5', "5", "colour by the 5th (explore: prediction)"},
+        {'6', "6", "colour by the 6th (explore: cells)"},
         {GLFW_KEY_EQUAL, "+", "larger points"},
         {GLFW_KEY_MINUS, "-", "smaller points"},
     };
@@ -54,12 +60,21 @@ const Shortcut* findShortcut(const std::string& label) {
 }
 
 std::string screenshotName(const std::string& folder) {
-    const std::time_t now = std::time(nullptr);
+    const auto now = std::chrono::system_clock::now();
+    const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+    const long ms =
+        long(std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() %
+             1000);
     std::tm utc{};
-    gmtime_r(&now, &utc);
+    gmtime_r(&seconds, &utc);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &utc);
-    return (std::filesystem::path(folder) / fmt::format("studio-{}.png", stamp)).string();
+    // Never over another's: two studios in one folder within a millisecond get -2, -3 ...
+    const std::filesystem::path dir(folder);
+    std::filesystem::path out = dir / fmt::format("studio-{}-{:03d}.png", stamp, ms);
+    for (int k = 2; std::filesystem::exists(out); ++k)
+        out = dir / fmt::format("studio-{}-{:03d}-{}.png", stamp, ms, k);
+    return out.string();
 }
 
 void runShortcut(Studio& s, int key) {
@@ -82,22 +97,12 @@ void runShortcut(Studio& s, int key) {
             s.clearPick();
             break;
         case '1':
-            colour(s, ColorMode::Rgb);
-            break;
         case '2':
-            colour(s, ColorMode::Pca);
-            break;
         case '3':
-            colour(s, ColorMode::Height);
-            break;
         case '4':
-            colour(s, ColorMode::Similarity);
-            break;
         case '5':
-            colour(s, ColorMode::Prediction);
-            break;
         case '6':
-            colour(s, ColorMode::Cells);
+            colour(s, key - '0');
             break;
         case GLFW_KEY_EQUAL:
             s.setPointSize(st.pointSize + 1);

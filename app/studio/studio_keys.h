@@ -22,8 +22,8 @@ const Shortcut* findShortcut(const std::string& label);
 void runShortcut(Studio& studio, int key);
 /// The help overlay (when the state asks for it).
 void drawHelpOverlay(Studio& studio);
-/// A file name for a screenshot taken now: "studio-YYYYmmdd-HHMMSS.png" (UTC) in `folder` (default:
-/// the working folder).
+/// A file name for a screenshot taken now: "studio-YYYYmmdd-HHMMSS-mmm.png" (UTC, milliseconds)
+/// in `folder` (default: the working folder); a name taken gets "-2", "-3" ...
 std::string screenshotName(const std::string& folder = "");
 
 }  // namespace proreff::app

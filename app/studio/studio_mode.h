@@ -1,13 +1,16 @@
 #pragma once
-// A studio mode: its panels and its viewports over the shared camera. Explore (scene + heatmaps)
-// is the first; the agents side-by-side view, run replay and the human mode join as further
-// modes (each adds its panels, its viewports and, through the action registry, its actions).
+// A studio mode: its panels, its viewports over the shared camera, its colourings and its state.
+// Explore (scene + heatmaps) is the first; the agents side by side (live or a run's replay) and
+// the human study are the others. Each mode's script actions are declared with it
+// (addAgentsActions, addHumanActions) and enter the mode before they run.
 #include <string>
+#include <vector>
 
 #include "app/studio/scene_view.h"
 
 namespace proreff::app {
 
+class Coloring;
 class Studio;
 
 class StudioMode {
@@ -28,9 +31,14 @@ class StudioMode {
     /// Blocks until the mode's background work (loading, computing) has finished and its result
     /// is shown; scripts call it before frames and screenshots. Default: nothing to wait for.
     virtual void settle(Studio& studio) {}
-    /// True when the cells colouring scores the whole cloud's map for the text query (explore);
-    /// false when the mode colours cells from its own data (the agents' logs).
-    virtual bool scoresCellMap() const { return false; }
+    /// What the mode runs in the background ("" when nothing); the status bar shows it.
+    virtual std::string busyWith() const { return ""; }
+    /// The "colour by" list, in order (empty: the mode colours nothing). The colourings belong
+    /// to the mode.
+    virtual std::vector<Coloring*> colorings() const { return {}; }
+    /// Called when the studio switches to this mode and away from it. Default: nothing.
+    virtual void enter(Studio& studio) {}
+    virtual void leave(Studio& studio) {}
     /// True when the mode reads the keyboard itself (the studio's shortcuts are then off).
     virtual bool ownsKeyboard() const { return false; }
 };

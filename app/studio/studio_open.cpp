@@ -11,24 +11,8 @@
 namespace proreff::app {
 
 void Studio::openData(const std::filesystem::path& root) {
-    waitBackground();  // the jobs read the cloud and the fields
-    SceneData fresh;
-    loadScan(fresh, root, "", data_.encoder.empty() ? options_.encoder : data_.encoder);
-    data_ = std::move(fresh);
-    options_.data = root;
-    options_.scan = data_.scan;
-    state_.floor = -1;
-    uploadScene();
-    try {
-        loadFields();
-    } catch (const std::exception& e) {  // a field of another width: the data still opens
-        fields_.clear();
-        options_.model.clear();
-        options_.base.clear();
-        notify(fmt::format("fields dropped: {}", e.what()));
-    }
-    frameAll();
-    notifyLoaded();
+    const DataFolder folder = openDataFolder(root);  // a folder that is not one fails at once
+    loadScene(root, folder.scans.front(), true, {});
 }
 
 void Studio::openField(const std::filesystem::path& file, bool base) {
@@ -42,7 +26,7 @@ void Studio::openField(const std::filesystem::path& file, bool base) {
         loadFields();
         throw;
     }
-    refreshColors();
+    refreshColoring();
     for (const StudioField& f : fields_)
         if (f.path == file)
             notify(fmt::format("field {}: {}, E = {}", file.string(), f.label,
@@ -56,7 +40,8 @@ void Studio::openRuns(const std::filesystem::path& runs) {
     options_.challenges.clear();
     options_.challenge.clear();
     try {
-        openAgentsMode(*this);
+        agents_->open(*this);
+        enterMode(*agents_);
     } catch (...) {
         options_ = old;
         throw;

@@ -41,17 +41,17 @@ void Studio::setQuery(const std::string& text) {
             createDataEncoder(data_.folder.root, spec, learned ? 0 : data_.cloud->meta().gridRows);
     }
     const Eigen::VectorXf q = encoder_->encodeText(text);
-    scalars_.resize(std::max<size_t>(scalars_.size(), 1));
-    scalars_[0] = cosineToQueryHalf(data_.cloud->embeddings().data(), data_.cloud->size(), q);
+    quantities_.similarity.setScalars(
+        cosineToQueryHalf(data_.cloud->embeddings().data(), data_.cloud->size(), q));
     state_.queryText = text;
     queryVector_ = q;
     // In the cells colouring a new query re-scores the cells (its notice comes last).
-    if (state_.color != ColorMode::Cells) state_.color = ColorMode::Similarity;
-    const auto [at, v] = best(scalars_[0]);
+    if (state_.color != "cells") state_.color = "similarity";
+    const auto [at, v] = best(quantities_.similarity.scalars());
     const Eigen::Vector3f& p = data_.positions[at];
     notify(fmt::format("query {}: max similarity {:.4f} at point {} ({:.2f}, {:.2f}, {:.2f})", text,
                        v, at, p.x(), p.y(), p.z()));
-    refreshColors();
+    refreshColoring();
 }
 
 bool Studio::pickPixel(float x, float y) {
@@ -87,17 +87,16 @@ void Studio::pickPoint(size_t index) {
     queryVector_.resize(0);
     Eigen::VectorXf q(cloud.dim());
     cloud.embedding(index, q.data());
-    scalars_.resize(std::max<size_t>(scalars_.size(), 1));
-    scalars_[0] = cosineToQueryHalf(cloud.embeddings().data(), cloud.size(), q);
+    quantities_.similarity.setScalars(
+        cosineToQueryHalf(cloud.embeddings().data(), cloud.size(), q));
     context_->makeCurrent();
     view_->setPickMarker(p.position);
     refreshOverlays();
     // The similarity now; with fields, their predictions when they are ready (then shown).
-    state_.color = ColorMode::Similarity;
-    scalars_.resize(1);
+    state_.color = "similarity";
+    for (PointQuantity& pq : quantities_.prediction) pq.clear();
     predictionStats_.clear();
     requestPrediction();
-    refreshColors();
     std::string pixel = "off screen";
     if (const auto px = pointPixel(index)) pixel = fmt::format("{:.1f} {:.1f}", px->x(), px->y());
     const std::string place = pickPlace(*this);
@@ -145,35 +144,35 @@ void Studio::finishPrediction(bool wait) {
         if (wait) finishPrediction(true);
         return;
     }
-    scalars_.resize(1 + fields_.size());
+    auto& quantities = quantities_.prediction;
+    if (quantities.size() != fields_.size()) {  // made once per fields: a user's range stays
+        quantities.clear();
+        for (const StudioField& f : fields_)
+            quantities.emplace_back("prediction " + f.label, RangeFit::Percentile);
+    }
     predictionStats_.assign(fields_.size(), {});
     for (size_t f = 0; f < fields_.size(); ++f) {
-        scalars_[1 + f] = std::move(result[f]);
         PredictionStats& st = predictionStats_[f];
-        std::vector<float> finite;
         double sum = 0;
-        for (float v : scalars_[1 + f])
-            if (std::isfinite(v)) finite.push_back(v), sum += v;
-        st.points = finite.size();
-        st.mean = finite.empty() ? 0.0 : sum / double(finite.size());
-        if (!finite.empty()) {
-            std::sort(finite.begin(), finite.end());
-            st.lo = finite[size_t(0.02 * double(finite.size() - 1))];
-            st.hi = finite[size_t(0.98 * double(finite.size() - 1))];
-            if (!(st.hi > st.lo)) st.hi = st.lo + 1e-3f;
-        }
+        for (float v : result[f])
+            if (std::isfinite(v)) ++st.points, sum += v;
+        st.mean = st.points == 0 ? 0.0 : sum / double(st.points);
+        quantities[f].setScalars(std::move(result[f]));
         notify(
             fmt::format("{}: mean predicted-vs-observed cosine {:.4f} over {} points within "
                         "{:.1f} m",
                         fields_[f].label, st.mean, st.points, state_.radius));
     }
-    if (state_.color == ColorMode::Similarity) state_.color = ColorMode::Prediction;
-    refreshColors();
+    if (state_.color == "similarity") state_.color = "prediction";
+    refreshColoring();
 }
 
 std::string Studio::busyWith() const {
     std::string out = prediction_ ? "computing the fields' predictions" : "";
     if (cellJob_) out += std::string(out.empty() ? "" : ", ") + "scoring the cells";
+    if (loadJob_) out += std::string(out.empty() ? "" : ", ") + "loading scan " + loadJob_->scan;
+    const std::string mode = this->mode().busyWith();
+    if (!mode.empty()) out += std::string(out.empty() ? "" : ", ") + mode;
     return out;
 }
 
@@ -183,6 +182,7 @@ void Studio::waitBackground() {
 }
 
 void Studio::settle() {
+    finishLoad(true);
     waitBackground();
     mode().settle(*this);
 }

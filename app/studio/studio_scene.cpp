@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/studio/background_job.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
 #include "core/features/pca.h"
-#include "core/features/point_image_colors.h"
 #include "core/geometry/grid_cells.h"
 #include "core/synthhouse/field_provenance.h"
 #include "core/viz/colormap.h"
@@ -69,15 +69,20 @@ void Studio::loadFields() {
     cellFieldChoice_ = -1;
     cellKey_.clear();
     cellScores_.reset();
+    quantities_.prediction.clear();
+    quantities_.cells.clear();
+    predictionStats_.clear();
 }
 
 void Studio::uploadScene() {
     context_->makeCurrent();
     view_->setMesh(floorMesh(data_, state_.floor));
     view_->setPoints(data_.positions);
-    pcaColors_.clear();
-    rgbColors_.clear();
-    scalars_.clear();
+    // New values, the same maps and ranges (each quantity keeps what the user set); the
+    // fields' quantities go with the fields (loadFields).
+    for (PointQuantity* q :
+         {&quantities_.rgb, &quantities_.pca, &quantities_.height, &quantities_.similarity})
+        q->clear();
     encoder_.reset();
     queryVector_.resize(0);
     state_.queryText.clear();
@@ -87,7 +92,6 @@ void Studio::uploadScene() {
     state_.pick.reset();
     view_->setPickMarker(std::nullopt);
     refreshVisibility();
-    refreshColors();
 }
 
 void Studio::refreshVisibility() {
@@ -148,91 +152,99 @@ void Studio::refreshOverlays() {
     view_->setObjects(boxes);
 }
 
-void Studio::refreshColors() {
+void Studio::refreshColoring() {
     if (!data_.hasCloud()) return;
-    context_->makeCurrent();
-    const StoredFeatureCloud& cloud = *data_.cloud;
-    const size_t slots = std::max<size_t>(1, fields_.size());
-    if (state_.color == ColorMode::Cells) refreshCellScores();
-    auto pcaColors = [&]() -> const std::vector<Eigen::Vector3f>& {
-        if (pcaColors_.empty()) {
-            pcaColors_ =
-                pcaColorsHalf(fitPcaHalf(cloud.embeddings().data(), cloud.size(), cloud.dim()),
-                              cloud.embeddings().data(), cloud.size(), cloud.dim());
-        }
-        return pcaColors_;
-    };
-    for (size_t s = 0; s < slots; ++s) {
-        PointRenderer& r = view_->points(s);
-        r.setColormap(state_.colormap);
-        r.setPointSize(state_.pointSize);
-        switch (state_.color) {
-            case ColorMode::Rgb:
-                if (rgbColors_.empty()) {
-                    try {
-                        rgbColors_ = pointColorsFromImages(data_.folder.root, data_.scan, cloud);
-                    } catch (const DataError& e) {
-                        notify(fmt::format("no RGB colours ({}); showing PCA", e.what()));
-                        state_.color = ColorMode::Pca;
-                        refreshColors();
-                        return;
-                    }
-                }
-                r.setColors(rgbColors_);
-                break;
-            case ColorMode::Pca:
-                r.setColors(pcaColors());
-                break;
-            case ColorMode::Height: {
-                std::vector<float> z(data_.positions.size());
-                for (size_t i = 0; i < z.size(); ++i) z[i] = data_.positions[i].z();
-                r.setScalars(z);
-                float lo = INFINITY, hi = -INFINITY;
-                for (size_t i = 0; i < z.size(); ++i)
-                    if (visible_.empty() || visible_[i])
-                        lo = std::min(lo, z[i]), hi = std::max(hi, z[i]);
-                if (lo <= hi) r.setRange(lo, hi);
-                break;
+    if (Coloring* c = coloring()) c->quantity(*this, 0);
+}
+
+Coloring* Studio::coloring() const {
+    const std::vector<Coloring*> list = mode().colorings();
+    for (Coloring* c : list)
+        if (state_.color == c->name()) return c;
+    return list.empty() ? nullptr : list.front();
+}
+
+std::vector<PointQuantity*> Studio::shownQuantities() {
+    std::vector<PointQuantity*> out;
+    if (Coloring* c = coloring())
+        for (int i = 0; i < c->views(*this); ++i)
+            if (PointQuantity* q = c->quantity(*this, i)) out.push_back(q);
+    return out;
+}
+
+void Studio::setColoring(const std::string& name) {
+    std::string known;
+    for (Coloring* c : mode().colorings()) {
+        known += fmt::format("{}{}", known.empty() ? "" : ", ", c->name());
+        if (name != c->name()) continue;
+        if (const std::string why = c->unavailable(*this); !why.empty()) throw UsageError(why);
+        state_.color = name;
+        refreshColoring();
+        return;
+    }
+    throw UsageError(fmt::format("unknown colouring '{}' (the {} mode colours by {})", name,
+                                 mode().name(), known.empty() ? "nothing" : known));
+}
+
+void Studio::selectScan(const std::string& scan, std::function<void()> then) {
+    requireScan(data_.folder, scan);
+    loadScene(data_.folder.root, scan, false, std::move(then));
+}
+
+void Studio::loadScene(const std::filesystem::path& root, const std::string& scan,
+                       bool dropBadFields, std::function<void()> then) {
+    finishLoad(true);
+    LoadJob job;
+    job.scan = scan;
+    job.dropBadFields = dropBadFields;
+    job.then = std::move(then);
+    job.result = std::async(
+        std::launch::async, [root, scan, pca = state_.color == "pca",
+                             encoder = data_.encoder.empty() ? options_.encoder : data_.encoder] {
+            LoadedScene out;
+            loadScan(out.data, root, scan, encoder);
+            if (pca && out.data.hasCloud()) {  // the first colouring shown: not on the UI thread
+                const StoredFeatureCloud& c = *out.data.cloud;
+                out.pca = pcaColorsHalf(fitPcaHalf(c.embeddings().data(), c.size(), c.dim()),
+                                        c.embeddings().data(), c.size(), c.dim());
             }
-            case ColorMode::Similarity:
-            case ColorMode::Prediction: {
-                const size_t source = state_.color == ColorMode::Similarity ? 0 : s + 1;
-                if (source < scalars_.size() && !scalars_[source].empty()) {
-                    r.setScalars(scalars_[source]);
-                } else {
-                    r.setColoring(PointColoring::Uniform);
-                }
-                if (source > 0 && s < predictionStats_.size())  // each field its own range
-                    r.setRange(predictionStats_[s].lo, predictionStats_[s].hi);
-                else
-                    r.setRange(state_.rangeLo, state_.rangeHi);
-                break;
-            }
-            case ColorMode::Cells: {
-                const CellLevelScores* cells = cellScores();
-                const size_t l = size_t(state_.level);
-                if (cells && l < cells->points.size() && !std::isnan(cells->lo[l])) {
-                    r.setScalars(cells->points[l]);
-                    // Reversed: the lowest D (the most promising cell) at the bright end.
-                    const float lo = cells->lo[l], hi = cells->hi[l];
-                    r.setRange(hi > lo ? hi : lo + 1e-3f, lo);
-                } else {
-                    r.setColoring(PointColoring::Uniform);
-                }
-                break;
-            }
-        }
+            return out;
+        });
+    loadJob_ = std::move(job);
+}
+
+void Studio::finishLoad(bool wait) {
+    std::optional<LoadJob> job = takeFinished(loadJob_, wait);
+    if (!job) return;
+    try {
+        LoadedScene loaded = job->result.get();
+        showScene(std::move(loaded.data), job->dropBadFields, std::move(loaded.pca));
+        if (job->then) job->then();
+    } catch (const std::exception& e) {
+        if (wait) throw;
+        notify(fmt::format("scan {}: {}", job->scan, e.what()));
     }
 }
 
-void Studio::selectScan(const std::string& scan) {
-    waitBackground();
-    requireScan(data_.folder, scan);
-    loadScan(data_, data_.folder.root, scan,
-             data_.encoder.empty() ? options_.encoder : data_.encoder);
+void Studio::showScene(SceneData&& scene, bool dropBadFields,
+                       std::vector<Eigen::Vector3f> pcaColors) {
+    waitBackground();  // the jobs read the cloud and the fields
+    data_ = std::move(scene);
+    options_.data = data_.folder.root;
+    options_.scan = data_.scan;
     state_.floor = -1;
     uploadScene();
-    loadFields();
+    if (!pcaColors.empty()) quantities_.pca.setColors(std::move(pcaColors));
+    try {
+        loadFields();
+    } catch (const std::exception& e) {  // a field of another width: the data still opens
+        if (!dropBadFields) throw;
+        fields_.clear();
+        options_.model.clear();
+        options_.base.clear();
+        notify(fmt::format("fields dropped: {}", e.what()));
+    }
+    refreshColoring();
     frameAll();
     notifyLoaded();
 }
@@ -249,17 +261,8 @@ void Studio::selectEncoder(const std::string& encoder) {
     loadCloud(data_, encoder);
     uploadScene();
     loadFields();
+    refreshColoring();
     notify(fmt::format("encoder {}: {} points", encoder, data_.positions.size()));
-}
-
-void Studio::setColorMode(ColorMode mode) {
-    if (mode == ColorMode::Prediction && fields_.empty())
-        throw UsageError("colouring by prediction needs a field (--model)");
-    if (mode == ColorMode::Cells && fields_.empty() && std::string(this->mode().name()) != "agents")
-        throw UsageError(
-            "colouring by cells needs a field (--model FIELD.safetensors) and a text query");
-    state_.color = mode;
-    refreshColors();
 }
 
 void Studio::setFloor(int floor) {
@@ -270,7 +273,6 @@ void Studio::setFloor(int floor) {
     context_->makeCurrent();
     view_->setMesh(floorMesh(data_, floor));
     refreshVisibility();
-    if (state_.color == ColorMode::Height) refreshColors();
 }
 
 void Studio::setLayer(const std::string& name, bool on) {
@@ -301,18 +303,44 @@ void Studio::flyTo(const std::string& viewpoint) {
     state_.camera.pitch = std::max(state_.camera.pitch, 0.7f);
 }
 
+namespace {
+
+/// The shown colouring's quantities, refused for colours (no map, no range).
+std::vector<PointQuantity*> scalarQuantities(Studio& s, const char* what) {
+    const std::vector<PointQuantity*> qs = s.shownQuantities();
+    for (const PointQuantity* q : qs)
+        if (q->isColor())
+            throw UsageError(
+                fmt::format("the {} colouring shows colours: it has no {}", q->name(), what));
+    return qs;
+}
+
+}  // namespace
+
 void Studio::setColormap(const std::string& name) {
     colormapLut(name);  // throws UsageError listing the maps
-    state_.colormap = name;
-    refreshColors();
+    for (PointQuantity* q : scalarQuantities(*this, "colour map")) q->setColormap(name);
 }
 
 void Studio::setRange(float lo, float hi) {
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
         throw UsageError(fmt::format("range needs LO < HI, got {} {}", lo, hi));
-    state_.rangeLo = lo;
-    state_.rangeHi = hi;
-    refreshColors();
+    for (PointQuantity* q : scalarQuantities(*this, "range")) {
+        q->setManualRange(lo, hi);
+        q->prepare(visible_, visibilityVersion_);
+    }
+}
+
+void Studio::setRangeFit(RangeFit fit, float low, float high) {
+    const std::vector<PointQuantity*> qs = scalarQuantities(*this, "range");
+    for (PointQuantity* q : qs) {
+        if (fit == RangeFit::Percentile) q->setPercentiles(low, high);
+        q->setFit(fit);
+        q->prepare(visible_, visibilityVersion_);
+    }
+    if (!qs.empty())
+        notify(fmt::format("{} range {}: {:.3f} to {:.3f}", qs.front()->name(), rangeFitName(fit),
+                           qs.front()->range().lo, qs.front()->range().hi));
 }
 
 void Studio::setRadius(float metres) {
@@ -331,19 +359,27 @@ void Studio::setCeilingCut(bool on, float height) {
 
 void Studio::setPointSize(float pixels) {
     state_.pointSize = std::clamp(pixels, 1.f, 32.f);
-    refreshColors();
 }
 
 void Studio::setMode(const std::string& name) {
+    for (const auto& m : modes_)
+        if (name == m->name()) return enterMode(*m);
+    std::string known;
+    for (const auto& m : modes_) known += fmt::format("{}{}", known.empty() ? "" : ", ", m->name());
+    throw UsageError(fmt::format("unknown mode '{}' (known: {})", name, known));
+}
+
+void Studio::enterMode(StudioMode& next) {
+    if (&next == &mode()) return;
     for (size_t i = 0; i < modes_.size(); ++i) {
-        if (name == modes_[i]->name()) {
-            const bool changed = mode_ != int(i);
-            mode_ = int(i);
-            if (changed && state_.color == ColorMode::Cells) refreshColors();
-            return;
-        }
+        if (modes_[i].get() != &next) continue;
+        mode().leave(*this);
+        mode_ = int(i);
+        next.enter(*this);
+        refreshColoring();
+        return;
     }
-    throw UsageError(fmt::format("unknown mode '{}'", name));
+    throw UsageError(fmt::format("the {} mode is not one of this studio's", next.name()));
 }
 
 void Studio::frameAll() {

@@ -166,6 +166,7 @@ void runScript(Studio& studio, const fs::path& file) {
     const auto lines = readScript(file);
     const ActionRegistry& actions = studioActions();
     for (const ScriptLine& line : lines) actions.check(file, line);
+    studio.settle();  // what the studio started with (the building loads off the UI thread)
     for (const ScriptLine& line : lines) {
         runAndSettle(studio, actions, file, line);
         if (studio.state().quit) break;

@@ -1,6 +1,6 @@
 #pragma once
-// The studio's view state: camera, layers, floor filter, colouring, query and pick. Plain data;
-// Studio's methods keep the GPU side in step with it.
+// The studio's view state: camera, layers, floor filter, the colouring's name, query and pick.
+// Plain data; the colourings' quantities (app/studio/point_quantity.h) own values, maps and ranges.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -9,17 +9,6 @@
 #include "core/geometry/view_math.h"
 
 namespace proreff::app {
-
-/// How the points are coloured. Height, Similarity, Prediction and Cells go through the colour
-/// map. Cells: the ProReFF Wasserstein score D of each point's cell at the selected level (low D
-/// drawn bright; unscored cells grey).
-enum class ColorMode { Rgb, Pca, Height, Similarity, Prediction, Cells };
-
-/// "rgb", "pca", "height", "similarity", "prediction", "cells".
-const char* colorModeName(ColorMode mode);
-std::vector<std::string> colorModeNames();
-/// nullopt for an unknown name.
-std::optional<ColorMode> parseColorMode(const std::string& name);
 
 struct Layers {
     bool mesh = false, points = true, graph = false, cells = false, objects = false, labels = false;
@@ -42,9 +31,9 @@ struct StudioState {
     int floor = -1;          ///< -1: all floors
     bool cutCeiling = true;  ///< hide points above floor base + cutHeight (open view from above)
     float cutHeight = 2.1f;  ///< metres. Default 2.1.
-    ColorMode color = ColorMode::Pca;
-    std::string colormap = "viridis";
-    float rangeLo = 0.f, rangeHi = 0.7f;  ///< colour map range. Default [0, 0.7] (cosine).
+    /// The shown colouring's name (app/studio/coloring.h; each mode lists its own, a mode
+    /// without it shows its first). Default "pca".
+    std::string color = "pca";
     float pointSize = 2.f;
     float radius = 3.f;     ///< metres around a pick where the field is queried. Default 3.
     std::string queryText;  ///< the typed object name; empty when the query is a pick

@@ -71,7 +71,7 @@ double colorDistance(const cv::Vec3b& a, const Eigen::Vector3f& b) {
 TEST_F(StudioView, KettleQueryChangesThePixelsAndItsPointsAreTheBrightest) {
     const CliResult r =
         view("ui off\ncolor pca\nscreenshot " + out("none.png").string() +
-             "\nrange 0 0.5\nquery kettle\nscreenshot " + out("kettle.png").string() + "\n");
+             "\nquery kettle\nrange 0 0.5\nscreenshot " + out("kettle.png").string() + "\n");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const cv::Mat none = readRgb(out("none.png")), kettle = readRgb(out("kettle.png"));
     ASSERT_EQ(kettle.cols, 480);

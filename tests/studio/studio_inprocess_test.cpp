@@ -1,15 +1,22 @@
 // The studio as a library, driven in-process on the hand-made world (tests/app/studio_world.h):
 // its state after each action and the pixels it renders (headless through OSMesa). The
 // end-to-end tests through `proreff view --script` are in tests/app/studio_test.cpp.
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <fstream>
+#include <numeric>
 #include <opencv2/core.hpp>
 
 #include "app/studio/studio.h"
+#include "app/studio/studio_mode.h"
 #include "app/studio/studio_script.h"
 #include "core/errors.h"
 #include "core/features/similarity.h"
+#include "core/field/field_io.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/viz/colormap.h"
 #include "studio_world.h"
@@ -42,6 +49,7 @@ class StudioInProcess : public ::testing::Test {
         o.height = 320;
         if (!extraModel.empty()) o.model = extraModel;
         studio_ = std::make_unique<Studio>(o, /*headless=*/true);
+        studio_->settle();  // the building loads off the UI thread
         return *studio_;
     }
     void run(const std::string& line) { runScriptLine(*studio_, line); }
@@ -72,15 +80,20 @@ TEST_F(StudioInProcess, OpensTheWorldAndFramesIt) {
 TEST_F(StudioInProcess, AQueryColoursTheKettleInTheTopColour) {
     Studio& s = open();
     run("ui off");
-    run("range 0 0.5");
+    EXPECT_THROW(run("range 0 0.5"), DataError);  // pca shows colours: no range
     run("query kettle");
+    run("range 0 0.5");
     EXPECT_EQ(s.state().queryText, "kettle");
+    EXPECT_EQ(s.state().color, "similarity");
+    EXPECT_EQ(s.quantities().similarity.fit(), RangeFit::Manual);
+    EXPECT_FLOAT_EQ(s.quantities().similarity.range().hi, 0.5f);
     // The shown scalars are core similarity's, and their best point is a kettle point.
     const StoredFeatureCloud cloud(featureDir(world_.root, world_.scan, "synth-dino"));
     const auto expect = cosineToQueryHalf(cloud.embeddings().data(), cloud.size(),
                                           createWorldEncoder("synth-dino")->encodeText("kettle"));
-    ASSERT_EQ(s.scalars(0).size(), expect.size());
-    for (size_t i = 0; i < expect.size(); i += 97) EXPECT_FLOAT_EQ(s.scalars(0)[i], expect[i]);
+    ASSERT_EQ(s.quantities().similarity.scalars().size(), expect.size());
+    for (size_t i = 0; i < expect.size(); i += 97)
+        EXPECT_FLOAT_EQ(s.quantities().similarity.scalars()[i], expect[i]);
     const size_t best = size_t(std::max_element(expect.begin(), expect.end()) - expect.begin());
     ASSERT_GE(best, world_.kettleBegin);
     ASSERT_LT(best, world_.kettleEnd);
@@ -121,6 +134,157 @@ TEST_F(StudioInProcess, ABadActionThrowsAndLeavesTheStateAlone) {
     EXPECT_THROW(run("floor 3"), DataError);
     EXPECT_EQ(s.state().queryText, "kettle");
     EXPECT_EQ(s.state().floor, -1);
+}
+
+TEST_F(StudioInProcess, EachQuantityKeepsItsOwnMapAndRange) {
+    Studio& s = open();
+    run("query kettle");
+    run("range 0.1 0.4");
+    run("colormap magma");
+    run("color height");
+    EXPECT_EQ(s.state().color, "height");
+    // Height fits its own range to the shown points; similarity kept what it was given.
+    const PointQuantity& height = s.quantities().height;
+    EXPECT_EQ(height.fit(), RangeFit::Auto);
+    EXPECT_EQ(height.colormap(), "viridis");
+    float top = -1;
+    for (size_t i = 0; i < world_.points; ++i)
+        if (s.visibility()[i]) top = std::max(top, s.data().positions[i].z());
+    EXPECT_FLOAT_EQ(height.range().hi, top);
+    run("cut on 0.5");  // the fit follows the shown points
+    s.shownQuantities();
+    EXPECT_LE(height.range().hi, 0.5f);
+    const auto& h = height.histogram();
+    EXPECT_EQ(std::accumulate(h.begin(), h.end(), 0u),
+              uint32_t(std::count(s.visibility().begin(), s.visibility().end(), uint8_t(1))));
+    run("color similarity");
+    const PointQuantity& sim = s.quantities().similarity;
+    EXPECT_EQ(sim.colormap(), "magma");
+    EXPECT_FLOAT_EQ(sim.range().lo, 0.1f);
+    EXPECT_FLOAT_EQ(sim.range().hi, 0.4f);
+    run("range percentile 5 95");
+    EXPECT_EQ(sim.fit(), RangeFit::Percentile);
+    EXPECT_LT(sim.range().lo, sim.range().hi);
+    run("range auto");
+    EXPECT_EQ(sim.fit(), RangeFit::Auto);
+    EXPECT_THROW(run("range percentile 95 5"), DataError);
+    EXPECT_THROW(run("range wide"), DataError);
+}
+
+TEST_F(StudioInProcess, TheColourPanelDrawsTheHistogram) {
+    Studio& s = open();
+    run("query kettle");
+    run("range auto");
+    const cv::Mat with = s.render();
+    // The panel's histogram sits in the Colour window of the left column: with every bin empty
+    // (a range far from the values) its bars vanish.
+    run("range 5 6");
+    const auto& h = s.quantities().similarity.histogram();
+    EXPECT_EQ(h.front() + h.back(), uint32_t(world_.points));  // every value in an end bin
+    const cv::Mat without = s.render();
+    cv::Mat diff;
+    cv::absdiff(with(cv::Rect(0, 0, 316, 320)), without(cv::Rect(0, 0, 316, 320)), diff);
+    EXPECT_GT(cv::countNonZero(diff.reshape(1) > 40), 50) << "the histogram did not change";
+}
+
+TEST_F(StudioInProcess, ColouringsBelongToTheMode) {
+    Studio& s = open();
+    std::vector<std::string> names;
+    for (const Coloring* c : s.mode().colorings()) names.push_back(c->name());
+    EXPECT_EQ(names, (std::vector<std::string>{"rgb", "pca", "height", "similarity", "prediction",
+                                               "cells"}));
+    try {
+        run("color prediction");  // no field loaded
+        ADD_FAILURE() << "prediction without a field";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("needs a field"), std::string::npos) << e.what();
+    }
+    run("mode agents");
+    EXPECT_EQ(std::string(s.mode().name()), "agents");
+    EXPECT_EQ(s.mode().colorings().size(), 2u);
+    try {
+        run("color rgb");
+        ADD_FAILURE() << "the agents mode took rgb";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("similarity, cells"), std::string::npos) << e.what();
+    }
+    // A mode without the shown colouring's name shows its first; the name stays for the next.
+    EXPECT_EQ(std::string(s.coloring()->name()), "similarity");
+    run("key 1");  // the mode's first colouring
+    EXPECT_EQ(s.state().color, "similarity");
+    run("mode explore");
+    EXPECT_EQ(std::string(s.coloring()->name()), "similarity");
+    run("key 3");
+    EXPECT_EQ(s.state().color, "height");
+    // The human mode's actions need --human.
+    try {
+        run("give-up");
+        ADD_FAILURE() << "give-up ran without the human mode";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("human mode"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(std::string(s.mode().name()), "explore");
+}
+
+TEST_F(StudioInProcess, EveryFieldHasItsOwnPredictionRange) {
+    FieldFileInfo info;
+    info.encoder = "synth-dino";
+    const fs::path a = dir_ / "a.safetensors", b = dir_ / "b.safetensors";
+    saveField(a, FieldModel(768, 1), nullptr, info);
+    saveField(b, FieldModel(768, 2), nullptr, info);
+    StudioOptions o;
+    o.data = world_.root;
+    o.width = 480;
+    o.height = 320;
+    o.model = a;
+    o.base = b;
+    studio_ = std::make_unique<Studio>(o, true);
+    Studio& s = *studio_;
+    s.settle();
+    run("pick-point " + std::to_string(world_.kettleBegin));
+    EXPECT_EQ(s.state().color, "prediction");
+    ASSERT_EQ(s.quantities().prediction.size(), 2u);
+    ASSERT_EQ(s.viewports().size(), 2u);
+    const PointQuantity& p0 = s.quantities().prediction[0];
+    const PointQuantity& p1 = s.quantities().prediction[1];
+    s.shownQuantities();
+    EXPECT_EQ(p0.fit(), RangeFit::Percentile);
+    EXPECT_NE(p0.range().lo, p1.range().lo);  // two fields, two ranges
+    // The title says each field's own range.
+    const std::string title = s.mode().viewportTitle(s, 1);
+    EXPECT_NE(title.find(fmt::format("colours {:.2f} to {:.2f}", p1.range().lo, p1.range().hi)),
+              std::string::npos)
+        << title;
+    run("range 0 1");  // a manual range: every view of the colouring
+    EXPECT_FLOAT_EQ(p0.range().hi, 1.f);
+    EXPECT_FLOAT_EQ(p1.range().hi, 1.f);
+}
+
+// The building loads off the UI thread: with the cloud's meta.json a named pipe, the loader
+// blocks on it until the test writes, and meanwhile the studio draws frames and says what runs.
+TEST_F(StudioInProcess, TheViewKeepsDrawingWhileABuildingLoads) {
+    const fs::path meta = featureDir(world_.root, world_.scan, "synth-dino") / "meta.json";
+    fs::remove(meta);
+    ASSERT_EQ(::mkfifo(meta.c_str(), 0600), 0);
+    StudioOptions o;
+    o.data = world_.root;
+    o.width = 320;
+    o.height = 200;
+    studio_ = std::make_unique<Studio>(o, true);  // returns while the loader waits on the pipe
+    Studio& s = *studio_;
+    EXPECT_FALSE(s.hasData());
+    for (int i = 0; i < 3; ++i) s.frame();
+    EXPECT_EQ(s.frameCount(), 3u);
+    EXPECT_NE(s.busyWith().find("loading scan " + world_.scan), std::string::npos) << s.busyWith();
+    { std::ofstream(meta) << "{"; }  // unblocks the reader: not a cloud's meta.json
+    try {
+        s.settle();
+        ADD_FAILURE() << "a broken meta.json loaded";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("meta.json"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(s.hasData());  // the studio kept what it had
+    EXPECT_EQ(s.busyWith(), "");
 }
 
 }  // namespace
