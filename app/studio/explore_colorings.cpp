@@ -22,12 +22,15 @@ std::string noCloud(const Studio& s) {
     return s.data().hasCloud() ? "" : "no feature cloud loaded";
 }
 
+/// The PCA colours of the embeddings, computed off the UI thread on first use.
 PointQuantity* pcaQuantity(Studio& s) {
     PointQuantity& q = s.quantities().pca;
     if (!q.hasValues() && s.data().hasCloud()) {
-        const StoredFeatureCloud& c = *s.data().cloud;
-        q.setColors(pcaColorsHalf(fitPcaHalf(c.embeddings().data(), c.size(), c.dim()),
-                                  c.embeddings().data(), c.size(), c.dim()));
+        s.computeColors(q, "computing the PCA colours", [cloud = s.data().cloud.get()] {
+            return pcaColorsHalf(
+                fitPcaHalf(cloud->embeddings().data(), cloud->size(), cloud->dim()),
+                cloud->embeddings().data(), cloud->size(), cloud->dim());
+        });
     }
     return &q;
 }
@@ -47,18 +50,22 @@ class RgbColoring : public Coloring {
     PointQuantity* quantity(Studio& s, int) override {
         PointQuantity& q = s.quantities().rgb;
         const std::string scan = (s.data().folder.root / s.data().scan).string();
-        const bool failed = failedFor_ == scan;
-        if (!q.hasValues() && s.data().hasCloud() && !failed) {
-            try {
-                q.setColors(
-                    pointColorsFromImages(s.data().folder.root, s.data().scan, *s.data().cloud));
-            } catch (const DataError& e) {
-                failedFor_ = scan;
-                s.notify(fmt::format("no RGB colours ({}); showing PCA", e.what()));
-                s.state().color = "pca";
-            }
+        if (failedFor_ == scan) return pcaQuantity(s);
+        if (!q.hasValues() && s.data().hasCloud()) {
+            // The images are read off the UI thread; without them, a notice and the PCA colours.
+            s.computeColors(
+                q, "reading the points' colours from the images",
+                [root = s.data().folder.root, name = s.data().scan, cloud = s.data().cloud.get()] {
+                    return pointColorsFromImages(root, name, *cloud);
+                },
+                [this, &s, scan](const std::string& why) {
+                    failedFor_ = scan;
+                    s.notify(fmt::format("no RGB colours ({}); showing PCA", why));
+                    if (s.state().color == name()) s.state().color = "pca";
+                    pcaQuantity(s);
+                });
         }
-        return q.hasValues() ? &q : pcaQuantity(s);
+        return &q;
     }
 
   private:

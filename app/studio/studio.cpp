@@ -111,6 +111,7 @@ void Studio::frame() {
     context_->makeCurrent();
     context_->pollEvents();
     finishLoad(false);
+    finishColors(false);
     finishPrediction(false);
     finishCells(false);
     ImGuiIO& io = ImGui::GetIO();

@@ -200,6 +200,13 @@ class Studio {
     std::vector<Viewport> viewports() const;
     /// A line for the status bar and stdout ("query kettle: max 0.71 at point 123").
     void notify(const std::string& message);
+    /// Computes colours for `q` off the UI thread (`work` reads only the loaded cloud and
+    /// files): q draws grey and the status bar says `label` until they are in. When work
+    /// throws, `failed` gets the message (UI thread). A request while one runs waits for it;
+    /// a request for the quantity being computed does nothing.
+    void computeColors(PointQuantity& q, std::string label,
+                       std::function<std::vector<Eigen::Vector3f>()> work,
+                       std::function<void(const std::string&)> failed = {});
     /// Waits for the background work (a pick's field predictions, the mode's jobs) and shows
     /// its result; a script runs it after every action, so scripts see each action complete.
     void settle();
@@ -232,6 +239,8 @@ class Studio {
     void finishPrediction(bool wait);
     /// Shows finished cell scores (with `wait`, waits for them).
     void finishCells(bool wait);
+    /// Takes in computed colours (with `wait`, waits for them).
+    void finishColors(bool wait);
     /// Shows a loaded scene (with `wait`, waits for it; then a load error is rethrown, else it
     /// goes to the status bar).
     void finishLoad(bool wait);
@@ -309,6 +318,13 @@ class Studio {
         std::function<void()> then;
     };
     std::optional<LoadJob> loadJob_;
+    struct ColorJob {
+        std::future<std::vector<Eigen::Vector3f>> result;
+        PointQuantity* target = nullptr;
+        std::string label;
+        std::function<void(const std::string&)> failed;
+    };
+    std::optional<ColorJob> colorJob_;  ///< reads the cloud: waitBackground() waits for it
     std::vector<PredictionStats> predictionStats_;  ///< per field, of the shown prediction
 };
 

@@ -171,6 +171,7 @@ std::string Studio::busyWith() const {
     std::string out = prediction_ ? "computing the fields' predictions" : "";
     if (cellJob_) out += std::string(out.empty() ? "" : ", ") + "scoring the cells";
     if (loadJob_) out += std::string(out.empty() ? "" : ", ") + "loading scan " + loadJob_->scan;
+    if (colorJob_) out += std::string(out.empty() ? "" : ", ") + colorJob_->label;
     const std::string mode = this->mode().busyWith();
     if (!mode.empty()) out += std::string(out.empty() ? "" : ", ") + mode;
     return out;
@@ -179,6 +180,31 @@ std::string Studio::busyWith() const {
 void Studio::waitBackground() {
     finishPrediction(true);
     finishCells(true);
+    finishColors(true);
+}
+
+void Studio::computeColors(PointQuantity& q, std::string label,
+                           std::function<std::vector<Eigen::Vector3f>()> work,
+                           std::function<void(const std::string&)> failed) {
+    if (colorJob_ && colorJob_->target == &q) return;
+    finishColors(true);
+    ColorJob job;
+    job.target = &q;
+    job.label = std::move(label);
+    job.failed = std::move(failed);
+    job.result = std::async(std::launch::async, std::move(work));
+    colorJob_ = std::move(job);
+}
+
+void Studio::finishColors(bool wait) {
+    std::optional<ColorJob> job = takeFinished(colorJob_, wait);
+    if (!job) return;
+    try {
+        job->target->setColors(job->result.get());
+    } catch (const std::exception& e) {
+        if (!job->failed) throw;
+        job->failed(e.what());
+    }
 }
 
 void Studio::settle() {

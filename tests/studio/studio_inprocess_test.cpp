@@ -199,6 +199,13 @@ TEST_F(StudioInProcess, ColouringsBelongToTheMode) {
     } catch (const DataError& e) {
         EXPECT_NE(std::string(e.what()).find("needs a field"), std::string::npos) << e.what();
     }
+    // Without colour images the rgb colouring says so and shows the PCA colours (both are
+    // computed off the UI thread; the script line settles).
+    run("color rgb");
+    EXPECT_EQ(s.state().color, "pca");
+    EXPECT_NE(s.state().message.find("showing PCA"), std::string::npos) << s.state().message;
+    EXPECT_TRUE(s.quantities().pca.isColor());
+    EXPECT_EQ(s.quantities().pca.colors().size(), world_.points);
     run("mode agents");
     EXPECT_EQ(std::string(s.mode().name()), "agents");
     EXPECT_EQ(s.mode().colorings().size(), 2u);
