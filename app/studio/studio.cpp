@@ -112,6 +112,7 @@ void Studio::frame() {
     context_->pollEvents();
     finishLoad(false);
     finishColors(false);
+    finishExport(false, false);
     finishPrediction(false);
     finishCells(false);
     ImGuiIO& io = ImGui::GetIO();

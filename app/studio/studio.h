@@ -139,7 +139,9 @@ class Studio {
     /// Fits the camera to the visible points (or the building).
     void frameAll();
     /// Writes the shown points as a .pcd or .ply cloud (core/pcl/cloud_file.h) with their image
-    /// colours and every computed scalar (similarity, predictions, cell D per level).
+    /// colours and every computed scalar (similarity, predictions, cell D per level), off the UI
+    /// thread: the notice comes when it is written; an error goes to the status bar (frames) or
+    /// is rethrown by settle().
     void exportCloud(const std::filesystem::path& file);
     /// The context level the cells colouring shows (0-based into levelRadii()). Throws
     /// UsageError naming the valid range.
@@ -241,6 +243,9 @@ class Studio {
     void finishCells(bool wait);
     /// Takes in computed colours (with `wait`, waits for them).
     void finishColors(bool wait);
+    /// Says a written export (with `wait`, waits for it); its error is rethrown or, without
+    /// `rethrow`, goes to the status bar.
+    void finishExport(bool wait, bool rethrow);
     /// Shows a loaded scene (with `wait`, waits for it; then a load error is rethrown, else it
     /// goes to the status bar).
     void finishLoad(bool wait);
@@ -325,6 +330,11 @@ class Studio {
         std::function<void(const std::string&)> failed;
     };
     std::optional<ColorJob> colorJob_;  ///< reads the cloud: waitBackground() waits for it
+    struct ExportJob {
+        std::future<std::vector<std::string>> result;  ///< its notices
+        std::filesystem::path file;
+    };
+    std::optional<ExportJob> exportJob_;  ///< reads the cloud: waitBackground() waits for it
     std::vector<PredictionStats> predictionStats_;  ///< per field, of the shown prediction
 };
 

@@ -3,6 +3,7 @@
 // computed (similarity, each field's prediction, the cells' D per level).
 #include <fmt/core.h>
 
+#include "app/studio/background_job.h"
 #include "app/studio/scene_export.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
@@ -13,14 +14,6 @@ namespace proreff::app {
 void Studio::exportCloud(const std::filesystem::path& file) {
     if (!data_.hasCloud()) throw UsageError("no feature cloud loaded: nothing to export");
     settle();  // what is shown, the predictions included
-    PointQuantity& rgb = quantities_.rgb;
-    if (!rgb.hasValues()) {
-        try {
-            rgb.setColors(pointColorsFromImages(data_.folder.root, data_.scan, *data_.cloud));
-        } catch (const DataError& e) {  // no colour images: the file has no colour field
-            notify(fmt::format("export: no colours ({})", e.what()));
-        }
-    }
     std::vector<CloudScalar> scalars;
     if (quantities_.similarity.hasValues())
         scalars.push_back({"similarity", quantities_.similarity.scalars()});
@@ -35,12 +28,41 @@ void Studio::exportCloud(const std::filesystem::path& file) {
     if (cellScores_)
         for (size_t l = 0; l < cellScores_->points.size(); ++l)
             scalars.push_back({cellScalarName(cellScores_->radii[l]), cellScores_->points[l]});
-    const CloudExport cloud = sceneCloudExport(data_, visible_, rgb.colors(), scalars);
-    writeCloudFile(file, cloud);
-    std::string names = "height, floor";
-    for (const CloudScalar& s : scalars) names += ", " + s.name;
-    notify(fmt::format("exported {} points ({}{}) to {}", cloud.positions.size(),
-                       cloud.colors.empty() ? "" : "rgb, ", names, file.string()));
+    // Written off the UI thread (reading the image colours and writing take seconds on a big
+    // building); the cloud stays put meanwhile: whatever replaces it waits (waitBackground).
+    ExportJob job;
+    job.file = file;
+    job.result = std::async(std::launch::async, [data = &data_, visible = visible_, file,
+                                                 rgb = quantities_.rgb.colors(),
+                                                 scalars = std::move(scalars)]() mutable {
+        std::vector<std::string> notices;
+        if (rgb.empty()) {
+            try {
+                rgb = pointColorsFromImages(data->folder.root, data->scan, *data->cloud);
+            } catch (const DataError& e) {  // no colour images: the file has no colour field
+                notices.push_back(fmt::format("export: no colours ({})", e.what()));
+            }
+        }
+        const CloudExport cloud = sceneCloudExport(*data, visible, rgb, scalars);
+        writeCloudFile(file, cloud);
+        std::string names = "height, floor";
+        for (const CloudScalar& s : scalars) names += ", " + s.name;
+        notices.push_back(fmt::format("exported {} points ({}{}) to {}", cloud.positions.size(),
+                                      cloud.colors.empty() ? "" : "rgb, ", names, file.string()));
+        return notices;
+    });
+    exportJob_ = std::move(job);
+}
+
+void Studio::finishExport(bool wait, bool rethrow) {
+    std::optional<ExportJob> job = takeFinished(exportJob_, wait);
+    if (!job) return;
+    try {
+        for (const std::string& n : job->result.get()) notify(n);
+    } catch (const std::exception& e) {
+        if (rethrow) throw;
+        notify(fmt::format("export to {} failed: {}", job->file.string(), e.what()));
+    }
 }
 
 }  // namespace proreff::app

@@ -172,6 +172,8 @@ std::string Studio::busyWith() const {
     if (cellJob_) out += std::string(out.empty() ? "" : ", ") + "scoring the cells";
     if (loadJob_) out += std::string(out.empty() ? "" : ", ") + "loading scan " + loadJob_->scan;
     if (colorJob_) out += std::string(out.empty() ? "" : ", ") + colorJob_->label;
+    if (exportJob_)
+        out += std::string(out.empty() ? "" : ", ") + "exporting " + exportJob_->file.string();
     const std::string mode = this->mode().busyWith();
     if (!mode.empty()) out += std::string(out.empty() ? "" : ", ") + mode;
     return out;
@@ -181,6 +183,7 @@ void Studio::waitBackground() {
     finishPrediction(true);
     finishCells(true);
     finishColors(true);
+    finishExport(true, false);
 }
 
 void Studio::computeColors(PointQuantity& q, std::string label,
@@ -208,6 +211,7 @@ void Studio::finishColors(bool wait) {
 }
 
 void Studio::settle() {
+    finishExport(true, true);
     finishLoad(true);
     waitBackground();
     mode().settle(*this);

@@ -294,4 +294,24 @@ TEST_F(StudioInProcess, TheViewKeepsDrawingWhileABuildingLoads) {
     EXPECT_EQ(s.busyWith(), "");
 }
 
+// The export is written off the UI thread; its notice (or its error) comes when it is done.
+TEST_F(StudioInProcess, TheCloudExportIsWrittenInTheBackground) {
+    Studio& s = open();
+    run("query kettle");
+    run("export-cloud " + (dir_ / "kettle.ply").string());
+    EXPECT_TRUE(fs::exists(dir_ / "kettle.ply"));
+    EXPECT_NE(s.state().message.find("exported " + std::to_string(world_.points) + " points"),
+              std::string::npos)
+        << s.state().message;
+    EXPECT_NE(s.state().message.find("similarity"), std::string::npos) << s.state().message;
+    EXPECT_EQ(s.busyWith(), "");
+    const fs::path nowhere = dir_ / "no" / "such" / "folder" / "x.pcd";
+    try {
+        run("export-cloud " + nowhere.string());
+        ADD_FAILURE() << "an export into a missing folder succeeded";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("x.pcd"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
