@@ -151,6 +151,7 @@ void AgentsMode::selectChallenge(Studio& s, const std::string& id) {
     }
     // Another building: it loads off the UI thread (the view keeps drawing), then its world.
     s.selectScan(challenges_[found].scan, [this, &s, found] { startWorld(s, found); });
+    rememberStyles();
     tracks_.clear();  // they belong to the building shown until then
     opening_ = id;
 }
@@ -238,6 +239,7 @@ void AgentsMode::openWorld(Studio& s, const Challenge& c) {
 void AgentsMode::makeTracks(Studio& s) {
     wait(s);
     const Challenge& c = challenges_[challenge_];
+    rememberStyles();
     tracks_.clear();
     playing = false;
     if (replay_) {
@@ -283,6 +285,10 @@ void AgentsMode::makeTracks(Studio& s) {
         }
         takeIn();
         timeline_ = 0;
+    }
+    for (AgentTrack& t : tracks_) {  // the user's colour map and range outlive the tracks
+        t.similarity.copyStyle(similarityStyle_);
+        t.cells.copyStyle(cellsStyle_);
     }
     s.notify(fmt::format("agents: challenge {} ({} in {}, from {}){}, {}", c.id, c.target, c.scan,
                          c.start, replay_ ? "" : fmt::format(", seed {}", seed_), summary()));
@@ -356,6 +362,12 @@ void AgentsMode::setAgents(Studio& s, const std::vector<std::string>& names) {
         makeTracks(s);
         throw;
     }
+}
+
+void AgentsMode::rememberStyles() {
+    if (tracks_.empty()) return;
+    similarityStyle_.copyStyle(tracks_.front().similarity);
+    cellsStyle_.copyStyle(tracks_.front().cells);
 }
 
 int AgentsMode::maxStep() const {

@@ -142,6 +142,8 @@ class AgentsMode : public StudioMode {
     /// Builds the world of c here when it is not the one built; the target's similarity.
     void openWorld(Studio& s, const Challenge& c);
     void makeTracks(Studio& s);
+    /// Keeps the first track's colour styles for the next tracks.
+    void rememberStyles();
     /// Track i's mask (observed and shown) and path for the timeline.
     void upload(Studio& s, size_t i);
     /// The decision whose cell scores colour track i in the cells colouring: the latest scored
@@ -178,6 +180,9 @@ class AgentsMode : public StudioMode {
     };
     std::optional<WorldJob> worldJob_;
     std::unique_ptr<Coloring> similarityColoring_, cellsColoring_;
+    /// The colour map and range the next tracks' quantities start with.
+    PointQuantity similarityStyle_{"similarity", RangeFit::Manual, {0.f, 0.7f}};
+    PointQuantity cellsStyle_{"cell D"};
     std::future<void> work_;         ///< the decisions in flight (invalid when none)
     std::vector<bool> picked_;       ///< the picker's checkboxes
     size_t pickedFor_ = size_t(-1);  ///< the challenge they were filled for

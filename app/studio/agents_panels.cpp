@@ -188,7 +188,7 @@ void AgentsMode::drawControls(Studio& s) {
         if (ImGui::RadioButton(c->name(), s.coloring() == c))
             act(s, [&] { s.setColoring(c->name()); });
     }
-    drawQuantityControls(s);
+    if (ImGui::CollapsingHeader("colour map and range")) drawQuantityControls(s);
     if (cells) {
         drawLevelSelector(s);
         ImGui::TextDisabled("Wasserstein D: low (bright) = promising");

@@ -67,6 +67,17 @@ void PointQuantity::setReversed(bool reversed) {
     reversed_ = reversed;
 }
 
+void PointQuantity::copyStyle(const PointQuantity& other) {
+    colormap_ = other.colormap_;
+    fit_ = other.fit_;
+    manual_ = other.manual_;
+    lowPercent_ = other.lowPercent_;
+    highPercent_ = other.highPercent_;
+    reversed_ = other.reversed_;
+    if (fit_ == RangeFit::Manual) range_ = manual_;
+    fitStale_ = true;
+}
+
 void PointQuantity::prepare(const std::vector<uint8_t>& mask, uint64_t maskKey) {
     if (!fitStale_ && fittedVersion_ == version_ && fittedMask_ == maskKey) return;
     fitStale_ = false;

@@ -52,6 +52,8 @@ class PointQuantity {
     /// Low values drawn at the bright end of the map (a cost such as the cells' D). Default off.
     void setReversed(bool reversed);
     bool reversed() const { return reversed_; }
+    /// Takes `other`'s colour map, fit, manual range, percentiles and reversal (not its values).
+    void copyStyle(const PointQuantity& other);
 
     /// Fits the range (unless Manual) and the histogram to the values where `mask` is nonzero
     /// (empty: all), when the values or the mask (told apart by `maskKey`) changed since.

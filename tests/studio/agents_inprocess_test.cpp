@@ -1,0 +1,80 @@
+// The agents mode in-process on the tiny SynthHouse world: it opens its challenge's building and
+// world off the UI thread, its colourings give one quantity per agent, and a colour range set in
+// the mode outlives the tracks when another challenge opens.
+#include <gtest/gtest.h>
+
+#include "app/studio/agents_mode.h"
+#include "app/studio/studio.h"
+#include "app/studio/studio_script.h"
+#include "core/search/challenge_io.h"
+#include "run_cli.h"
+
+using namespace proreff;
+using namespace proreff::app;
+using namespace proreff::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+class AgentsInProcess : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new TempDir("agents_inprocess");
+        makeTinyWorld(dir_->path / "data", dir_->path);
+        if (HasFatalFailure()) return;
+        makeTinyChallenges(dir_->path / "data", dir_->path / "c.json", dir_->path);
+    }
+    static void TearDownTestSuite() {
+        delete dir_;
+        dir_ = nullptr;
+    }
+    void run(const std::string& line) { runScriptLine(*studio_, line); }
+
+    static TempDir* dir_;
+    std::unique_ptr<Studio> studio_;
+};
+
+TempDir* AgentsInProcess::dir_ = nullptr;
+
+TEST_F(AgentsInProcess, OpensOffTheUiThreadAndKeepsTheColourRange) {
+    StudioOptions o;
+    o.data = dir_->path / "data";
+    o.challenges = dir_->path / "c.json";
+    o.agents = {"qf-dino", "bfs"};
+    o.width = 480;
+    o.height = 320;
+    studio_ = std::make_unique<Studio>(o, true);
+    Studio& s = *studio_;
+    EXPECT_EQ(std::string(s.mode().name()), "agents");
+    s.settle();  // its building and world were loading
+    EXPECT_EQ(s.busyWith(), "");
+    AgentsMode& m = s.agents();
+    ASSERT_EQ(m.tracks().size(), 2u);
+    ASSERT_NE(m.challenge(), nullptr);
+    EXPECT_EQ(s.data().scan, m.challenge()->scan);
+    EXPECT_EQ(s.viewports().size(), 2u);
+
+    run("range 0.1 0.3");  // every agent's view
+    for (size_t i = 0; i < 2; ++i) {
+        const PointQuantity* q = m.trackQuantity(s, i);
+        ASSERT_NE(q, nullptr);
+        EXPECT_EQ(q->scalars().size(), s.data().positions.size());
+        EXPECT_FLOAT_EQ(q->range().lo, 0.1f);
+        EXPECT_FLOAT_EQ(q->range().hi, 0.3f);
+    }
+    const ChallengeSet set = readChallenges(o.challenges);
+    ASSERT_GE(set.challenges.size(), 2u);
+    const std::string other = set.challenges.back().id;
+    run("challenge " + other);
+    EXPECT_EQ(m.challenge()->id, other);
+    EXPECT_EQ(s.data().scan, m.challenge()->scan);
+    ASSERT_EQ(m.tracks().size(), 2u);
+    EXPECT_FLOAT_EQ(m.trackQuantity(s, 1)->range().hi, 0.3f);  // new tracks, the same range
+
+    run("color cells");
+    EXPECT_EQ(std::string(s.coloring()->name()), "cells");
+    run("step 1");
+    EXPECT_FALSE(s.render().empty());
+}
+
+}  // namespace
