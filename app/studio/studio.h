@@ -181,6 +181,9 @@ class Studio {
     /// The whole-cloud cell scores of the current text query and cell field; null when there
     /// are none (no field, no text query, or not computed yet).
     const CellLevelScores* cellScores() const { return cellScores_ ? &*cellScores_ : nullptr; }
+    /// Starts scoring the cells when the query or field changed (a notice says why there are
+    /// none, or how long they took); the explore cells colouring calls it.
+    void refreshCellScores();
     const std::vector<std::unique_ptr<StudioMode>>& modes() const { return modes_; }
     StudioMode& mode() { return *modes_[size_t(mode_)]; }
     const StudioMode& mode() const { return *modes_[size_t(mode_)]; }
@@ -257,12 +260,6 @@ class Studio {
     void waitBackground();
     void notifyLoaded();
 
-  public:
-    /// Starts scoring the cells when the query or field changed (a notice says why there are
-    /// none, or how long they took); the explore cells colouring calls it.
-    void refreshCellScores();
-
-  private:
     std::unique_ptr<FileDialog> fileDialog_;
     StudioOptions options_;
     std::unique_ptr<GlContext> context_;
