@@ -217,7 +217,11 @@ void AgentsMode::finishWorld(Studio& s, bool wait) {
 void AgentsMode::finishOpening(Studio& s, size_t challenge) {
     opening_.clear();
     challenge_ = challenge;
-    openWorld(s, challenges_[challenge]);  // the world fits: only the target's similarity
+    reopen(s);  // the world fits: only the target's similarity
+}
+
+void AgentsMode::reopen(Studio& s) {
+    openWorld(s, challenges_[challenge_]);
     makeTracks(s);
 }
 
@@ -332,13 +336,11 @@ void AgentsMode::live(Studio& s) {
     seed_ = seed.value_or(0);
     tau_ = tau;
     try {
-        openWorld(s, challenges_[challenge_]);
-        makeTracks(s);
+        reopen(s);
     } catch (...) {
         replay_ = true;
         std::tie(agentNames_, seed_, tau_) = saved;
-        openWorld(s, challenges_[challenge_]);
-        makeTracks(s);
+        reopen(s);
         throw;
     }
     if (!seed) s.notify("live: the run's episodes carry no run seed; seed 0");
@@ -354,12 +356,10 @@ void AgentsMode::setAgents(Studio& s, const std::vector<std::string>& names) {
     const std::vector<std::string> old = agentNames_;
     agentNames_ = names;
     try {
-        openWorld(s, challenges_[challenge_]);
-        makeTracks(s);
+        reopen(s);
     } catch (...) {
         agentNames_ = old;
-        openWorld(s, challenges_[challenge_]);
-        makeTracks(s);
+        reopen(s);
         throw;
     }
 }

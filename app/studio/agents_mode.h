@@ -141,6 +141,8 @@ class AgentsMode : public StudioMode {
     void finishOpening(Studio& s, size_t challenge);
     /// Builds the world of c here when it is not the one built; the target's similarity.
     void openWorld(Studio& s, const Challenge& c);
+    /// openWorld() and makeTracks() for the current challenge (agents, seed or replay changed).
+    void reopen(Studio& s);
     void makeTracks(Studio& s);
     /// Keeps the first track's colour styles for the next tracks.
     void rememberStyles();

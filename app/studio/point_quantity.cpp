@@ -85,12 +85,13 @@ void PointQuantity::prepare(const std::vector<uint8_t>& mask, uint64_t maskKey) 
     fittedMask_ = maskKey;
     histogram_.clear();
     if (scalars_.empty()) return;
-    mask_ = mask.size() == scalars_.size() ? mask : std::vector<uint8_t>{};
-    if (const auto fitted = fitValueRange(scalars_, mask_, fit_, lowPercent_, highPercent_))
+    static const std::vector<uint8_t> all;
+    const std::vector<uint8_t>& shown = mask.size() == scalars_.size() ? mask : all;
+    if (const auto fitted = fitValueRange(scalars_, shown, fit_, lowPercent_, highPercent_))
         range_ = *fitted;
     else if (fit_ == RangeFit::Manual)
         range_ = manual_;
-    histogram_ = valueHistogram(scalars_, mask_, range_.lo, range_.hi, kHistogramBins);
+    histogram_ = valueHistogram(scalars_, shown, range_.lo, range_.hi, kHistogramBins);
 }
 
 void PointQuantity::draw(const std::vector<Eigen::Vector3f>& positions, uint64_t positionsKey,

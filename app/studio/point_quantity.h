@@ -83,7 +83,6 @@ class PointQuantity {
     ValueRange manual_, range_;
     float lowPercent_ = 2.f, highPercent_ = 98.f;
     bool reversed_ = false;
-    std::vector<uint8_t> mask_;
     std::vector<uint32_t> histogram_;
     uint64_t fittedVersion_ = 0, fittedMask_ = 0;
     bool fitStale_ = true;

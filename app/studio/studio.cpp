@@ -140,7 +140,7 @@ void Studio::frame() {
     bindDefaultFramebuffer(w, h);
     if (state_.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (grab_) *grab_ = readDefaultFramebufferRgb(w, h), grab_ = nullptr;
-    if (capture_) {
+    if (capture_) {  // the screenshot button and key: the frame drawn, nothing waits
         writePng(capture_->string(), readDefaultFramebufferRgb(w, h));
         notify(fmt::format("wrote {}", capture_->string()));
         capture_.reset();
@@ -156,10 +156,8 @@ void Studio::runWindow() {
 }
 
 void Studio::screenshot(const std::filesystem::path& png, int settle) {
-    this->settle();
-    for (int i = 1; i < settle; ++i) frame();
-    capture_ = png;
-    frame();
+    writePng(png.string(), render(settle));
+    notify(fmt::format("wrote {}", png.string()));
 }
 
 cv::Mat Studio::render(int settle) {

@@ -91,10 +91,7 @@ class Studio {
     void selectScan(const std::string& scan, std::function<void()> then = {});
     /// Shows a loaded scene (UI thread): uploads it, loads the fields for it (a field that does
     /// not fit it is an error, or with dropBadFields dropped with a notice), frames it.
-    /// pcaColors: the pca colouring's colours when computed with the scene (else computed when
-    /// first shown).
-    void showScene(SceneData&& scene, bool dropBadFields = false,
-                   std::vector<Eigen::Vector3f> pcaColors = {});
+    void showScene(SceneData&& scene, bool dropBadFields = false);
     void selectEncoder(const std::string& encoder);
     /// Shows the mode's colouring `name`. Throws UsageError for a name the mode does not list,
     /// or with the colouring's reason when it cannot be shown now.
@@ -309,12 +306,8 @@ class Studio {
         std::string key, query;  ///< cellKey_ and the text query it scores
     };
     std::optional<CellJob> cellJob_;  ///< owns the cell map while it runs
-    struct LoadedScene {
-        SceneData data;
-        std::vector<Eigen::Vector3f> pca;  ///< computed with it when pca is the colouring shown
-    };
     struct LoadJob {
-        std::future<LoadedScene> result;
+        std::future<SceneData> result;
         std::string scan;
         bool dropBadFields = false;
         std::function<void()> then;
@@ -328,7 +321,11 @@ class Studio {
     };
     std::optional<ColorJob> colorJob_;  ///< reads the cloud: waitBackground() waits for it
     struct ExportJob {
-        std::future<std::vector<std::string>> result;  ///< its notices
+        struct Done {
+            std::vector<std::string> notices;
+            std::vector<Eigen::Vector3f> rgb;  ///< the colours it read (kept for the rgb quantity)
+        };
+        std::future<Done> result;
         std::filesystem::path file;
     };
     std::optional<ExportJob> exportJob_;  ///< reads the cloud: waitBackground() waits for it

@@ -32,25 +32,27 @@ void Studio::exportCloud(const std::filesystem::path& file) {
     // building); the cloud stays put meanwhile: whatever replaces it waits (waitBackground).
     ExportJob job;
     job.file = file;
-    job.result = std::async(std::launch::async, [data = &data_, visible = visible_, file,
-                                                 rgb = quantities_.rgb.colors(),
-                                                 scalars = std::move(scalars)]() mutable {
-        std::vector<std::string> notices;
-        if (rgb.empty()) {
-            try {
-                rgb = pointColorsFromImages(data->folder.root, data->scan, *data->cloud);
-            } catch (const DataError& e) {  // no colour images: the file has no colour field
-                notices.push_back(fmt::format("export: no colours ({})", e.what()));
+    job.result = std::async(
+        std::launch::async, [data = &data_, visible = visible_, file,
+                             rgb = quantities_.rgb.colors(), scalars = std::move(scalars)] {
+            ExportJob::Done done;
+            if (rgb.empty()) {
+                try {
+                    done.rgb = pointColorsFromImages(data->folder.root, data->scan, *data->cloud);
+                } catch (const DataError& e) {  // no colour images: the file has no colour field
+                    done.notices.push_back(fmt::format("export: no colours ({})", e.what()));
+                }
             }
-        }
-        const CloudExport cloud = sceneCloudExport(*data, visible, rgb, scalars);
-        writeCloudFile(file, cloud);
-        std::string names = "height, floor";
-        for (const CloudScalar& s : scalars) names += ", " + s.name;
-        notices.push_back(fmt::format("exported {} points ({}{}) to {}", cloud.positions.size(),
-                                      cloud.colors.empty() ? "" : "rgb, ", names, file.string()));
-        return notices;
-    });
+            const CloudExport cloud =
+                sceneCloudExport(*data, visible, rgb.empty() ? done.rgb : rgb, scalars);
+            writeCloudFile(file, cloud);
+            std::string names = "height, floor";
+            for (const CloudScalar& s : scalars) names += ", " + s.name;
+            done.notices.push_back(
+                fmt::format("exported {} points ({}{}) to {}", cloud.positions.size(),
+                            cloud.colors.empty() ? "" : "rgb, ", names, file.string()));
+            return done;
+        });
     exportJob_ = std::move(job);
 }
 
@@ -58,7 +60,11 @@ void Studio::finishExport(bool wait, bool rethrow) {
     std::optional<ExportJob> job = takeFinished(exportJob_, wait);
     if (!job) return;
     try {
-        for (const std::string& n : job->result.get()) notify(n);
+        ExportJob::Done done = job->result.get();
+        // The colours of the cloud it read: whatever replaces the cloud waits for the export.
+        if (!done.rgb.empty() && !quantities_.rgb.hasValues())
+            quantities_.rgb.setColors(std::move(done.rgb));
+        for (const std::string& n : done.notices) notify(n);
     } catch (const std::exception& e) {
         if (rethrow) throw;
         notify(fmt::format("export to {} failed: {}", job->file.string(), e.what()));

@@ -168,14 +168,16 @@ void Studio::finishPrediction(bool wait) {
 }
 
 std::string Studio::busyWith() const {
-    std::string out = prediction_ ? "computing the fields' predictions" : "";
-    if (cellJob_) out += std::string(out.empty() ? "" : ", ") + "scoring the cells";
-    if (loadJob_) out += std::string(out.empty() ? "" : ", ") + "loading scan " + loadJob_->scan;
-    if (colorJob_) out += std::string(out.empty() ? "" : ", ") + colorJob_->label;
-    if (exportJob_)
-        out += std::string(out.empty() ? "" : ", ") + "exporting " + exportJob_->file.string();
-    const std::string mode = this->mode().busyWith();
-    if (!mode.empty()) out += std::string(out.empty() ? "" : ", ") + mode;
+    std::string out;
+    auto add = [&out](const std::string& what) {
+        if (!what.empty()) out += (out.empty() ? "" : ", ") + what;
+    };
+    if (prediction_) add("computing the fields' predictions");
+    if (cellJob_) add("scoring the cells");
+    if (loadJob_) add("loading scan " + loadJob_->scan);
+    if (colorJob_) add(colorJob_->label);
+    if (exportJob_) add("exporting " + exportJob_->file.string());
+    add(mode().busyWith());
     return out;
 }
 

@@ -8,7 +8,6 @@
 #include "app/studio/background_job.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
-#include "core/features/pca.h"
 #include "core/geometry/grid_cells.h"
 #include "core/synthhouse/field_provenance.h"
 #include "core/viz/colormap.h"
@@ -199,16 +198,11 @@ void Studio::loadScene(const std::filesystem::path& root, const std::string& sca
     job.dropBadFields = dropBadFields;
     job.then = std::move(then);
     job.result = std::async(
-        std::launch::async, [root, scan, pca = state_.color == "pca",
-                             encoder = data_.encoder.empty() ? options_.encoder : data_.encoder] {
-            LoadedScene out;
-            loadScan(out.data, root, scan, encoder);
-            if (pca && out.data.hasCloud()) {  // the first colouring shown: not on the UI thread
-                const StoredFeatureCloud& c = *out.data.cloud;
-                out.pca = pcaColorsHalf(fitPcaHalf(c.embeddings().data(), c.size(), c.dim()),
-                                        c.embeddings().data(), c.size(), c.dim());
-            }
-            return out;
+        std::launch::async,
+        [root, scan, encoder = data_.encoder.empty() ? options_.encoder : data_.encoder] {
+            SceneData d;
+            loadScan(d, root, scan, encoder);
+            return d;
         });
     loadJob_ = std::move(job);
 }
@@ -217,8 +211,7 @@ void Studio::finishLoad(bool wait) {
     std::optional<LoadJob> job = takeFinished(loadJob_, wait);
     if (!job) return;
     try {
-        LoadedScene loaded = job->result.get();
-        showScene(std::move(loaded.data), job->dropBadFields, std::move(loaded.pca));
+        showScene(job->result.get(), job->dropBadFields);
         if (job->then) job->then();
     } catch (const std::exception& e) {
         if (wait) throw;
@@ -226,15 +219,13 @@ void Studio::finishLoad(bool wait) {
     }
 }
 
-void Studio::showScene(SceneData&& scene, bool dropBadFields,
-                       std::vector<Eigen::Vector3f> pcaColors) {
+void Studio::showScene(SceneData&& scene, bool dropBadFields) {
     waitBackground();  // the jobs read the cloud and the fields
     data_ = std::move(scene);
     options_.data = data_.folder.root;
     options_.scan = data_.scan;
     state_.floor = -1;
     uploadScene();
-    if (!pcaColors.empty()) quantities_.pca.setColors(std::move(pcaColors));
     try {
         loadFields();
     } catch (const std::exception& e) {  // a field of another width: the data still opens

@@ -79,7 +79,7 @@ std::vector<uint32_t> valueHistogram(const std::vector<float>& values,
                                      int bins) {
     requireMask(values, mask);
     if (bins < 1) throw UsageError(fmt::format("a histogram needs bins >= 1, got {}", bins));
-    if (!(lo != hi) || !std::isfinite(lo) || !std::isfinite(hi))
+    if (lo == hi || !std::isfinite(lo) || !std::isfinite(hi))
         throw UsageError(
             fmt::format("a histogram needs a finite range LO != HI, got {} {}", lo, hi));
     const float a = std::min(lo, hi), b = std::max(lo, hi);
