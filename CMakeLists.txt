@@ -18,6 +18,16 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 option(PROREFF_WITH_TORCH "Build the TorchScript encoder (LibTorch)" ON)
 option(PROREFF_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# AddressSanitizer + UndefinedBehaviorSanitizer on every target (scripts/sanitize.sh builds
+# build-asan/ with it, compiled by clang). Any UB report aborts. float-cast-overflow (a NaN or huge
+# float cast to an index) is named too: GCC's -fsanitize=undefined leaves it out.
+option(PROREFF_SANITIZE "Build with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
+if(PROREFF_SANITIZE)
+  set(PROREFF_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow
+      -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer)
+  add_compile_options(${PROREFF_SANITIZE_FLAGS})
+  add_link_options(${PROREFF_SANITIZE_FLAGS})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)

@@ -8,9 +8,15 @@ add_library(proreff_studio STATIC ${STUDIO_SOURCES})
 target_link_libraries(proreff_studio PUBLIC proreff_renderer proreff_pcl proreff_imgui_backend glfw
                       fmt::fmt)
 
+# The command line without main(): an OBJECT library, so that every verb's static registration
+# (PROREFF_VERB, PROREFF_BENCH) links into `proreff` and into tests/cli, which runs the command
+# line in-process (runCli, app/cli.h) and walks its options.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(proreff ${APP_SOURCES})
-target_link_libraries(proreff PRIVATE proreff_studio CLI11::CLI11)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(proreff_cli OBJECT ${APP_SOURCES})
+target_link_libraries(proreff_cli PUBLIC proreff_studio CLI11::CLI11)
 if(TARGET proreff_torch)
-  target_link_libraries(proreff PRIVATE proreff_torch)
+  target_link_libraries(proreff_cli PUBLIC proreff_torch)
 endif()
+add_executable(proreff main.cpp)
+target_link_libraries(proreff PRIVATE proreff_cli)

@@ -165,17 +165,16 @@ void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand(
         "cluster", "Spherical K-means summaries of two embedding sets and their distance");
     auto o = std::make_shared<Options>();
-    cmd->add_option("--points", o->points, "Points per set (default 20000)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--dim", o->dim, "Embedding width (default 768)")->check(CLI::PositiveNumber);
-    cmd->add_option("--k", o->k, "Clusters, planted and fitted (default 10)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", o->seed, "Seed of the data and the clustering (default 1)")
-        ->check(integerAtLeast(0));
-    cmd->add_option("--sample-cap", o->sampleCap, "K-means subsample cap (default 4096)");
-    cmd->add_option("--repeats", o->repeats, "Timed repeats; medians are reported (default 5)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", o->threads, "Worker threads (default: hardware threads)");
+    addInt(*cmd, "--points", o->points, 1, 10000000, "Points per set (default 20000)");
+    addInt(*cmd, "--dim", o->dim, 1, 8192, "Embedding width (default 768)");
+    addInt(*cmd, "--k", o->k, 1, 100000, "Clusters, planted and fitted (default 10)");
+    addSeed(*cmd, "--seed", o->seed, "Seed of the data and the clustering (default 1)");
+    addInt(*cmd, "--sample-cap", o->sampleCap, 0, kMaxCount,
+           "K-means subsample cap (default 4096; 0 = all)");
+    addInt(*cmd, "--repeats", o->repeats, 1, 10000,
+           "Timed repeats; medians are reported (default 5)");
+    addInt(*cmd, "--threads", o->threads, 0, kMaxThreads,
+           "Worker threads (default 0: hardware threads)");
     cmd->add_flag("--f16", o->f16, "Cluster float16 copies of the sets (block conversion path)");
     cmd->add_flag("--warm-start", o->warmStart,
                   "Start each timed clustering from the warm-up's centroids (as the agent "

@@ -196,22 +196,20 @@ void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand(
         "decision", "ProReFF decisions on a synthetic semantic map (one observation per step)");
     auto o = std::make_shared<Options>();
-    cmd->add_option("--points", o->points, "Map points before the timed steps (default 500000)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--steps", o->steps, "Timed decisions (default 20)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--observation", o->observation,
-                    "Points per observation (default 24642: 18 images at grid 37)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--dim", o->dim, "Embedding width (default 768)")->check(CLI::PositiveNumber);
-    cmd->add_option("--voxel", o->voxel, "Map voxel in metres, 0 keeps every point (default 0.10)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--seed", o->seed, "Seed of the map, field and clustering (default 1)")
-        ->check(integerAtLeast(0));
-    cmd->add_option("--sample-cap", o->agent.clusterSampleCap, "K-means subsample cap per cell");
-    cmd->add_option("--tolerance", o->agent.clusterTolerance,
-                    "K-means stop: share of points moved");
-    cmd->add_option("--warm-start", o->agent.warmStart, "Recluster from the last centroids (1/0)");
+    addInt(*cmd, "--points", o->points, 1, 10000000,
+           "Map points before the timed steps (default 500000)");
+    addInt(*cmd, "--steps", o->steps, 1, 100000, "Timed decisions (default 20)");
+    addInt(*cmd, "--observation", o->observation, 1, 1000000,
+           "Points per observation (default 24642: 18 images at grid 37)");
+    addInt(*cmd, "--dim", o->dim, 1, 8192, "Embedding width (default 768)");
+    addReal(*cmd, "--voxel", o->voxel, 0, 100, false, false,
+            "Map voxel in metres, 0 keeps every point (default 0.10)");
+    addSeed(*cmd, "--seed", o->seed, "Seed of the map, field and clustering (default 1)");
+    addInt(*cmd, "--sample-cap", o->agent.clusterSampleCap, 1, kMaxCount,
+           "K-means subsample cap per cell");
+    addReal(*cmd, "--tolerance", o->agent.clusterTolerance, 0, 1, false, false,
+            "K-means stop: share of points moved");
+    addBool(*cmd, "--warm-start", o->agent.warmStart, "Recluster from the last centroids (1/0)");
     cmd->callback([o] { run(*o); });
 }
 

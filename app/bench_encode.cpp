@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/features/encoder_factory.h"
 #include "core/features/synth_random.h"
 
@@ -57,14 +58,12 @@ void run(const Options& o) {
 void setup(CLI::App& bench) {
     auto opts = std::make_shared<Options>();
     auto* cmd = bench.add_subcommand("encode", "Stand-in encoder speed (ms per 320x256 image)");
-    cmd->add_option("--encoder", opts->encoder, "synth-dino or synth-clip")->capture_default_str();
-    cmd->add_option("--images", opts->images, "images to encode")->capture_default_str();
-    cmd->add_option("--width", opts->width, "image width")
-        ->capture_default_str()
-        ->check(CLI::Range(16, 4096));
-    cmd->add_option("--height", opts->height, "image height")
-        ->capture_default_str()
-        ->check(CLI::Range(16, 4096));
+    addChoice(*cmd, "--encoder", opts->encoder, {"synth-dino", "synth-clip"},
+              "synth-dino or synth-clip")
+        ->capture_default_str();
+    addInt(*cmd, "--images", opts->images, 1, 100000, "images to encode")->capture_default_str();
+    addInt(*cmd, "--width", opts->width, 16, 4096, "image width")->capture_default_str();
+    addInt(*cmd, "--height", opts->height, 16, 4096, "image height")->capture_default_str();
     cmd->callback([opts] { run(*opts); });
 }
 

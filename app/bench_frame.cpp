@@ -10,6 +10,7 @@
 #include <random>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "app/studio/scene_view.h"
 #include "renderer/gl_context.h"
 #include "renderer/render_target.h"
@@ -100,19 +101,12 @@ void run(const Options& o) {
 void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand("frame", "Studio scene frame time with N points");
     auto o = std::make_shared<Options>();
-    cmd->add_option("--points", o->points, "Points")
-        ->check(CLI::Range(1, 50000000))
-        ->capture_default_str();
-    cmd->add_option("--width", o->width, "Frame width")
-        ->check(CLI::Range(16, 8192))
-        ->capture_default_str();
-    cmd->add_option("--height", o->height, "Frame height")
-        ->check(CLI::Range(16, 8192))
-        ->capture_default_str();
-    cmd->add_option("--frames", o->frames, "Frames timed")
-        ->check(CLI::Range(1, 10000))
-        ->capture_default_str();
-    cmd->add_option("--backend", o->backend, "GL backend: osmesa, glfw, auto")
+    addInt(*cmd, "--points", o->points, 1, 50000000, "Points")->capture_default_str();
+    addInt(*cmd, "--width", o->width, 16, 8192, "Frame width")->capture_default_str();
+    addInt(*cmd, "--height", o->height, 16, 8192, "Frame height")->capture_default_str();
+    addInt(*cmd, "--frames", o->frames, 1, 10000, "Frames timed")->capture_default_str();
+    addChoice(*cmd, "--backend", o->backend, knownContextBackends(),
+              "GL backend: osmesa, glfw, auto")
         ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/features/similarity.h"
 #include "core/io/float16.h"
 #include "core/synthhouse/synth_encoders.h"
@@ -88,13 +89,10 @@ void run(const Options& o) {
 void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand("heatmap", "Text-query heatmap update on N points");
     auto o = std::make_shared<Options>();
-    cmd->add_option("--points", o->points, "Points")
-        ->check(CLI::Range(1, 20000000))
-        ->capture_default_str();
-    cmd->add_option("--updates", o->updates, "Updates timed")
-        ->check(CLI::Range(1, 1000))
-        ->capture_default_str();
-    cmd->add_option("--encoder", o->encoder, "synth-dino (E=768) or synth-clip (E=512)")
+    addInt(*cmd, "--points", o->points, 1, 20000000, "Points")->capture_default_str();
+    addInt(*cmd, "--updates", o->updates, 1, 1000, "Updates timed")->capture_default_str();
+    addChoice(*cmd, "--encoder", o->encoder, {"synth-dino", "synth-clip"},
+              "synth-dino (E=768) or synth-clip (E=512)")
         ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }

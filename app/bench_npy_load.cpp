@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/io/float16.h"
 #include "core/io/npy.h"
 
@@ -119,8 +120,7 @@ void run(const Options& o) {
 void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand("npy-load", "Map a float16 .npy file and touch every page");
     auto opts = std::make_shared<Options>();
-    cmd->add_option("--mib", opts->mib, "Array size in MiB (default 1024)")
-        ->check(CLI::PositiveNumber);
+    addInt(*cmd, "--mib", opts->mib, 1, 65536, "Array size in MiB (default 1024)");
     cmd->add_option("--dir", opts->dir, "Folder for the temporary file (default: system temp)");
     cmd->callback([opts] { run(*opts); });
 }

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/field/field_model.h"
 
 namespace proreff::app {
@@ -52,9 +53,9 @@ void run(const Options& o) {
 void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand("query", "Field inference: one query, many offsets");
     auto o = std::make_shared<Options>();
-    cmd->add_option("--offsets", o->offsets, "Offsets per query")->check(CLI::PositiveNumber);
-    cmd->add_option("--repeats", o->repeats, "Timed queries")->check(CLI::PositiveNumber);
-    cmd->add_option("--dim", o->dim, "Embedding size E")->check(CLI::PositiveNumber);
+    addInt(*cmd, "--offsets", o->offsets, 1, 1000000, "Offsets per query");
+    addInt(*cmd, "--repeats", o->repeats, 1, 1000000, "Timed queries");
+    addInt(*cmd, "--dim", o->dim, 1, 8192, "Embedding size E");
     cmd->callback([o] { run(*o); });
 }
 

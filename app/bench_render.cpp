@@ -8,6 +8,7 @@
 #include <random>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/geometry/camera.h"
 #include "core/geometry/mesh.h"
 #include "core/geometry/view_math.h"
@@ -172,12 +173,12 @@ void run(const Options& o) {
 void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand("render", "Rig images of a synthetic house; 1M-point frame");
     auto o = std::make_shared<Options>();
-    cmd->add_option("--width", o->width, "Image width")->check(CLI::Range(1, 8192));
-    cmd->add_option("--height", o->height, "Image height")->check(CLI::Range(1, 8192));
-    cmd->add_option("--images", o->images, "Rig images to render")->check(CLI::Range(1, 100000));
-    cmd->add_option("--points", o->points, "Points of the point frame")
-        ->check(CLI::Range(1, 50000000));
-    cmd->add_option("--backend", o->backend, "GL backend: auto, glfw, osmesa");
+    addInt(*cmd, "--width", o->width, 1, 8192, "Image width");
+    addInt(*cmd, "--height", o->height, 1, 8192, "Image height");
+    addInt(*cmd, "--images", o->images, 1, 100000, "Rig images to render");
+    addInt(*cmd, "--points", o->points, 1, 50000000, "Points of the point frame");
+    addChoice(*cmd, "--backend", o->backend, knownContextBackends(),
+              "GL backend: auto, glfw, osmesa");
     cmd->callback([o] { run(*o); });
 }
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "app/bench.h"
+#include "app/option_checks.h"
 #include "core/field/field_trainer.h"
 
 namespace proreff::app {
@@ -60,15 +61,13 @@ void run(const Options& o) {
 void setup(CLI::App& bench) {
     auto* cmd = bench.add_subcommand("train", "Field training speed (triplets per second)");
     auto o = std::make_shared<Options>();
-    cmd->add_option("--batch", o->batch, "Triplets per step")->check(CLI::PositiveNumber);
-    cmd->add_option("--align", o->align, "1: with the alignment network, 0: without")
-        ->check(CLI::Range(0, 1));
-    cmd->add_option("--steps", o->steps, "Timed steps")->check(CLI::PositiveNumber);
-    cmd->add_option("--points", o->points, "Points per viewpoint (points^2 triplets each)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--dim", o->dim, "Embedding size E")->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", o->threads, "Threads (0: OpenMP default)");
-    cmd->add_option("--chunk", o->chunk, "Triplets per GEMM block")->check(CLI::PositiveNumber);
+    addInt(*cmd, "--batch", o->batch, 1, 10000000, "Triplets per step");
+    addInt(*cmd, "--align", o->align, 0, 1, "1: with the alignment network, 0: without");
+    addInt(*cmd, "--steps", o->steps, 1, 1000000, "Timed steps");
+    addInt(*cmd, "--points", o->points, 1, 100000, "Points per viewpoint (points^2 triplets each)");
+    addInt(*cmd, "--dim", o->dim, 1, 8192, "Embedding size E");
+    addInt(*cmd, "--threads", o->threads, 0, kMaxThreads, "Threads (0: OpenMP default)");
+    addInt(*cmd, "--chunk", o->chunk, 1, 10000000, "Triplets per GEMM block");
     cmd->callback([o] { run(*o); });
 }
 

@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/option_checks.h"
+#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/features/calibration_run.h"
 #include "core/features/language_prior.h"
@@ -170,6 +171,9 @@ nlohmann::ordered_json confusionJson(const TargetConfusion& t) {
 }
 
 void run(const CalibrationVerbOptions& o) {
+    declareInputTree(o.data, "the data folder");
+    claimOutput(o.json, "--json");
+    claimOutput(o.markdown, "--markdown");
     if (!(o.tau > 0 && o.tau < 1) || !(o.tauStop > 0 && o.tauStop < 1))
         throw UsageError("--tau and --tau-stop must lie in (0, 1)");
     if (o.spins < -1) throw UsageError("--spins must be -1 (no table), 0 (all) or a count");
@@ -262,34 +266,29 @@ void setup(CLI::App& root) {
         "share) and the language prior's agreement with the generator on a data folder");
     cmd->add_option("--data", o->data, "Data folder with instance images (proreff generate)")
         ->required();
-    cmd->add_option("--encoder", o->encoder, "synth-dino | synth-clip | torchscript:PATH")
+    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(),
+              "synth-dino | synth-clip | torchscript:PATH")
         ->capture_default_str();
-    cmd->add_option("--grid", o->grid, "Patch grid side (0 = the encoder's default)")
-        ->check(integerAtLeast(0));
+    addInt(*cmd, "--grid", o->grid, 0, 1024, "Patch grid side (0 = the encoder's default)");
     cmd->add_option("--scans", o->scans, "Only these scans (default: all)")->delimiter(',');
-    cmd->add_option("--targets", o->targets, "At most N target categories (0 = all present)")
-        ->check(integerAtLeast(0));
-    cmd->add_option("--max-images", o->maxImages,
-                    "Encode at most N of the images showing a target, evenly spaced (0 = all)")
-        ->check(integerAtLeast(0));
-    cmd->add_option("--rooms", o->rooms,
-                    "Rooms of the 'same room type' row: data (where the target's instances stand, "
-                    "unusual placements included) | prior (the catalogue's room prior)")
-        ->check(CLI::IsMember({"data", "prior"}))
+    addInt(*cmd, "--targets", o->targets, 0, kMaxCount,
+           "At most N target categories (0 = all present)");
+    addInt(*cmd, "--max-images", o->maxImages, 0, kMaxCount,
+           "Encode at most N of the images showing a target, evenly spaced (0 = all)");
+    addChoice(*cmd, "--rooms", o->rooms, {"data", "prior"},
+              "Rooms of the 'same room type' row: data (where the target's instances stand, "
+              "unusual placements included) | prior (the catalogue's room prior)")
         ->capture_default_str();
-    cmd->add_option("--spins", o->spins,
-                    "Viewpoints (whole 18-image spins) for the confusion table, evenly spaced "
-                    "(0 = all, -1 = no table)")
-        ->capture_default_str()
-        ->check(integerAtLeast(-1));
-    cmd->add_option("--tau", o->tau, "Exploit threshold of the confusion table")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1, true, true));
-    cmd->add_option("--tau-stop", o->tauStop, "Stop threshold of the confusion table")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1, true, true));
-    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
-        ->check(integerAtLeast(0));
+    addInt(*cmd, "--spins", o->spins, -1, kMaxCount,
+           "Viewpoints (whole 18-image spins) for the confusion table, evenly spaced "
+           "(0 = all, -1 = no table)")
+        ->capture_default_str();
+    addReal(*cmd, "--tau", o->tau, 0, 1, true, true, "Exploit threshold of the confusion table")
+        ->capture_default_str();
+    addReal(*cmd, "--tau-stop", o->tauStop, 0, 1, true, true,
+            "Stop threshold of the confusion table")
+        ->capture_default_str();
+    addInt(*cmd, "--threads", o->threads, 0, kMaxThreads, "Worker threads (0 = all cores)");
     cmd->add_option("--json", o->json, "Write the tables as JSON");
     cmd->add_option("--markdown", o->markdown, "Write the printed tables as Markdown");
     cmd->callback([o] { run(*o); });

@@ -9,7 +9,7 @@
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "core/errors.h"
-#include "core/io/output_guard.h"
+#include "core/io/output_policy.h"
 #include "core/search/challenge_io.h"
 #include "core/search/make_challenges.h"
 #include "core/world/data_folder.h"
@@ -26,7 +26,8 @@ struct Options {
 };
 
 void run(const Options& o) {
-    refuseOverwritingInputs(o.out, "--out", dataFolderInputs(o.data));
+    declareInputTree(o.data, "the data folder");
+    claimOutput(o.out, "--out");
     const ChallengeSet set = makeChallenges(o.data, o.split, o.challenge, [](const std::string& s) {
         fmt::print(stderr, "goals of {} derived\n", s);
     });
@@ -63,34 +64,29 @@ void setup(CLI::App& root) {
     auto o = std::make_shared<Options>();
     auto* cmd = root.add_subcommand("challenges", "The benchmark's challenges for a split");
     cmd->add_option("--data", o->data, "Data folder (Matterport3D layout)")->required();
-    cmd->add_option("--split", o->split, "Split list (test, val, train) or all")
+    std::vector<std::string> splits = splitChoices();
+    splits.push_back("all");
+    addChoice(*cmd, "--split", o->split, splits, "Split list (test, val, train) or all")
         ->capture_default_str();
     cmd->add_option("--out", o->out, "Challenge file (JSON)")->required();
-    cmd->add_option("--per-building", o->challenge.perBuilding, "Challenges per building")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--seed", o->challenge.seed, "Random seed")
-        ->capture_default_str()
-        ->check(integerAtLeast(0));
-    cmd->add_option("--multi-floor-share", o->challenge.multiFloorShare,
-                    "Share of challenges starting on a floor without a goal (buildings of "
-                    "several floors)")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1));
-    cmd->add_option("--min-distance", o->challenge.minStartDistance,
-                    "Preferred least graph distance from the start to a goal, metres")
-        ->capture_default_str()
-        ->check(finiteNonNegative());
-    cmd->add_option("--goal-distance", o->challenge.goals.maxDistance,
-                    "A goal viewpoint sees the target within this distance, metres")
-        ->capture_default_str()
-        ->check(finitePositive());
-    cmd->add_option("--tau-stop", o->challenge.tauStop,
-                    "Starts fail this stop test (use the value `search` runs with)")
-        ->check(finiteIn(0, 1, true, true))
+    addInt(*cmd, "--per-building", o->challenge.perBuilding, 1, 1000000, "Challenges per building")
         ->capture_default_str();
-    cmd->add_option("--threads", o->challenge.goals.threads, "Worker threads (0 = all cores)")
-        ->check(integerAtLeast(0));
+    addSeed(*cmd, "--seed", o->challenge.seed, "Random seed")->capture_default_str();
+    addReal(*cmd, "--multi-floor-share", o->challenge.multiFloorShare, 0, 1, false, false,
+            "Share of challenges starting on a floor without a goal (buildings of "
+            "several floors)")
+        ->capture_default_str();
+    addReal(*cmd, "--min-distance", o->challenge.minStartDistance, 0, 1e6, false, false,
+            "Preferred least graph distance from the start to a goal, metres")
+        ->capture_default_str();
+    addReal(*cmd, "--goal-distance", o->challenge.goals.maxDistance, 0, 1000, true, false,
+            "A goal viewpoint sees the target within this distance, metres")
+        ->capture_default_str();
+    addReal(*cmd, "--tau-stop", o->challenge.tauStop, 0, 1, true, true,
+            "Starts fail this stop test (use the value `search` runs with)")
+        ->capture_default_str();
+    addInt(*cmd, "--threads", o->challenge.goals.threads, 0, kMaxThreads,
+           "Worker threads (0 = all cores)");
     cmd->callback([o] { run(*o); });
 }
 

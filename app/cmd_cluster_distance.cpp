@@ -91,18 +91,14 @@ void setup(CLI::App& root) {
     auto o = std::make_shared<Options>();
     cmd->add_option("a", o->a, "First embeddings .npy")->required();
     cmd->add_option("b", o->b, "Second embeddings .npy")->required();
-    cmd->add_option("--k", o->k, "Clusters per set (default 10)")->check(integerAtLeast(1));
-    cmd->add_option("--seed", o->seed, "Seed of k-means++ and the subsample (default 0)")
-        ->check(integerAtLeast(0));
-    cmd->add_option("--sample-cap", o->sampleCap,
-                    "Cluster at most this many points per set, then assign all; 0 = all "
-                    "(default 4096)")
-        ->check(integerAtLeast(0));
-    cmd->add_option("--max-iterations", o->maxIterations, "Lloyd iterations (default 50)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--restarts", o->restarts,
-                    "Seedings per set; the lowest-objective run is kept (default 1)")
-        ->check(CLI::PositiveNumber);
+    addInt(*cmd, "--k", o->k, 1, 100000, "Clusters per set (default 10)");
+    addSeed(*cmd, "--seed", o->seed, "Seed of k-means++ and the subsample (default 0)");
+    addInt(*cmd, "--sample-cap", o->sampleCap, 0, kMaxCount,
+           "Cluster at most this many points per set, then assign all; 0 = all "
+           "(default 4096)");
+    addInt(*cmd, "--max-iterations", o->maxIterations, 1, 1000000, "Lloyd iterations (default 50)");
+    addInt(*cmd, "--restarts", o->restarts, 1, 10000,
+           "Seedings per set; the lowest-objective run is kept (default 1)");
     cmd->add_flag("--json", o->json, "Print one JSON line: D, K, n_a, n_b, E, seed");
     cmd->callback([o] { run(*o); });
 }

@@ -12,7 +12,7 @@
 #include "core/errors.h"
 #include "core/eval/field_evaluation.h"
 #include "core/io/atomic_file.h"
-#include "core/io/output_guard.h"
+#include "core/io/output_policy.h"
 #include "core/synthhouse/catalogue.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/world/data_folder.h"
@@ -34,12 +34,11 @@ struct Options {
 
 void run(Options o) {
     const fs::path md = o.markdown.empty() ? fs::path(o.out).replace_extension(".md") : o.markdown;
-    GuardedInputs inputs = dataFolderInputs(o.eval.data);
-    inputs.files.push_back(o.eval.model);
-    inputs.files.push_back(o.eval.base);
-    refuseOverwritingInputs(o.out, "--out", inputs);
-    refuseOverwritingInputs(md, "--markdown", inputs);
-    refuseOverwritingInputs(md, "--markdown", {{o.out}, {}});
+    declareInputTree(o.eval.data, "the data folder");
+    declareInputFile(o.eval.model, "the model");
+    declareInputFile(o.eval.base, "the base model");
+    claimOutput(o.out, "--out");
+    claimOutput(md, "--markdown");
     for (const fs::path& field : {o.eval.model, o.eval.base})
         if (!field.empty())
             checkFieldFits(loadField(field).info, field, o.eval.data, o.allowForeignField);
@@ -90,54 +89,43 @@ void setup(CLI::App& root) {
                   "Evaluate fields trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Report (.json)")->required();
     cmd->add_option("--markdown", o->markdown, "Markdown table (default: beside --out, .md)");
-    cmd->add_option("--split", e.split, "Split to evaluate on")->capture_default_str();
-    cmd->add_option("--encoder", e.encoder, "Feature clouds")->capture_default_str();
-    cmd->add_option("--protocol", o->protocol,
-                    "Scenes of the distance evaluation: viewpoint (the paper's: one val "
-                    "viewpoint's points) or building (a whole val building)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"viewpoint", "building"}));
-    cmd->add_option("--scenes", e.cluster.scenes,
-                    "viewpoint protocol: a seeded sample of this many scenes (0: all)")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--queries", o->queries,
-                    "Queries per scene for the distance (default: 1 for viewpoint scenes, as the "
-                    "paper; 50 for building scenes)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--k", e.cluster.k, "Clusters K")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--radius", e.cluster.radius, "GT radius (and sphere radius), metres")
-        ->capture_default_str()
-        ->check(finitePositive());
-    cmd->add_option("--gt-cap", o->gtCap, "GT points per query at most (seeded subsample)")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", e.cluster.seed, "Seed of every draw")
-        ->capture_default_str()
-        ->check(integerAtLeast(0));
-    cmd->add_option("--points", e.pointwise.points,
-                    "Points N per viewpoint for the pointwise triplets")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--viewpoints", e.pointwise.viewpoints,
-                    "Val viewpoints for the pointwise evaluation at most (seeded; 0: all)")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--bins", e.bins, "Histogram bins over [-1, 1]")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", e.threads, "Threads")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--query-radius", o->queryRadius,
-                    "Sphere and neighbourhood radius of the query-dependence probes, metres")
+    addChoice(*cmd, "--split", e.split, splitChoices(), "Split to evaluate on")
         ->capture_default_str();
-    cmd->add_option("--query-offsets", e.queryDependence.offsets,
-                    "Sphere offsets per query for the query-dependence probes")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    addChoice(*cmd, "--encoder", e.encoder, encoderChoices(), "Feature clouds")
+        ->capture_default_str();
+    addChoice(*cmd, "--protocol", o->protocol, {"viewpoint", "building"},
+              "Scenes of the distance evaluation: viewpoint (the paper's: one val "
+              "viewpoint's points) or building (a whole val building)")
+        ->capture_default_str();
+    addInt(*cmd, "--scenes", e.cluster.scenes, 0, kMaxCount,
+           "viewpoint protocol: a seeded sample of this many scenes (0: all)")
+        ->capture_default_str();
+    addInt(*cmd, "--queries", o->queries, 0, 1000000,
+           "Queries per scene for the distance (default: 1 for viewpoint scenes, as the "
+           "paper; 50 for building scenes)");
+    addInt(*cmd, "--k", e.cluster.k, 1, 100000, "Clusters K")->capture_default_str();
+    addReal(*cmd, "--radius", e.cluster.radius, 0, 1000, true, false,
+            "GT radius (and sphere radius), metres")
+        ->capture_default_str();
+    addInt(*cmd, "--gt-cap", o->gtCap, 1, kMaxCount,
+           "GT points per query at most (seeded subsample)")
+        ->capture_default_str();
+    addSeed(*cmd, "--seed", e.cluster.seed, "Seed of every draw")->capture_default_str();
+    addInt(*cmd, "--points", e.pointwise.points, 1, 1000000,
+           "Points N per viewpoint for the pointwise triplets")
+        ->capture_default_str();
+    addInt(*cmd, "--viewpoints", e.pointwise.viewpoints, 0, kMaxCount,
+           "Val viewpoints for the pointwise evaluation at most (seeded; 0: all)")
+        ->capture_default_str();
+    addInt(*cmd, "--bins", e.bins, 1, 1000000, "Histogram bins over [-1, 1]")
+        ->capture_default_str();
+    addInt(*cmd, "--threads", e.threads, 1, kMaxThreads, "Threads")->capture_default_str();
+    addReal(*cmd, "--query-radius", o->queryRadius, 0, 1000, true, false,
+            "Sphere and neighbourhood radius of the query-dependence probes, metres")
+        ->capture_default_str();
+    addInt(*cmd, "--query-offsets", e.queryDependence.offsets, 1, 1000000,
+           "Sphere offsets per query for the query-dependence probes")
+        ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }
 

@@ -14,7 +14,7 @@
 #include "core/features/point_image_colors.h"
 #include "core/features/similarity.h"
 #include "core/field/prediction_heatmap.h"
-#include "core/io/output_guard.h"
+#include "core/io/output_policy.h"
 #include "core/synthhouse/synth_encoders.h"
 
 namespace proreff::app {
@@ -31,10 +31,10 @@ struct Options {
 };
 
 void run(const Options& o) {
-    GuardedInputs inputs = dataFolderInputs(o.data);
-    inputs.files.push_back(o.model);
-    inputs.files.push_back(o.base);
-    refuseOverwritingInputs(o.out, "--out", inputs);
+    declareInputTree(o.data, "the data folder");
+    declareInputFile(o.model, "the model");
+    declareInputFile(o.base, "the base model");
+    claimOutput(o.out, "--out");
     if (o.pick >= 0 && !o.query.empty()) throw UsageError("give --query or --pick, not both");
     if (!o.query.empty() && o.model.empty() && !o.base.empty())
         throw UsageError("the cells' D needs --model (the aligned field)");
@@ -102,18 +102,18 @@ void setup(CLI::App& root) {
     cmd->add_option("--out", o->out, "Cloud file: .pcd or .ply (binary unless --ascii)")
         ->required();
     cmd->add_option("--scan", o->scan, "Scan (default: the folder's first)");
-    cmd->add_option("--encoder", o->encoder, "Feature cloud")->capture_default_str();
+    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(), "Feature cloud")
+        ->capture_default_str();
     cmd->add_option("--query", o->query,
                     "Text query: a similarity scalar and, with --model, the cells' D per level");
-    cmd->add_option("--pick", o->pick,
-                    "Point index whose embedding is the query: similarity and, with fields, "
-                    "each field's prediction within --radius")
-        ->check(integerAtLeast(0));
+    addInt(*cmd, "--pick", o->pick, 0, 1000000000000LL,
+           "Point index whose embedding is the query: similarity and, with fields, "
+           "each field's prediction within --radius");
     cmd->add_option("--model", o->model, "Trained field (the aligned one for the cells' D)");
     cmd->add_option("--base", o->base, "A second field (predictions with --pick)");
-    cmd->add_option("--radius", o->radius, "Prediction radius around the pick, m")
-        ->capture_default_str()
-        ->check(finitePositive());
+    addReal(*cmd, "--radius", o->radius, 0, 1000, true, false,
+            "Prediction radius around the pick, m")
+        ->capture_default_str();
     cmd->add_flag("--ascii", o->ascii, "Write ASCII instead of binary");
     cmd->add_flag("--no-color", o->noColor, "Leave out the colours (no colour images needed)");
     cmd->add_flag("--allow-foreign-field", o->allowForeignField,

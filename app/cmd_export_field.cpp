@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/option_checks.h"
+#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/field/field_io.h"
 #include "core/synthhouse/field_provenance.h"
@@ -21,8 +23,9 @@ struct ExportOptions {
 };
 
 void run(const ExportOptions& o) {
-    if (fs::exists(o.out) && fs::equivalent(o.in, o.out))
-        throw UsageError("--out must differ from the input " + o.in.string());
+    declareInputFile(o.in, "the input field");
+    declareInputTree(o.data, "the data folder");
+    claimOutput(o.out, "--out");
     LoadedField m = loadField(o.in);
     if (!o.data.empty()) {
         const std::string trainedOn = m.info.training.data;
@@ -54,8 +57,7 @@ void setup(CLI::App& root) {
         ->required()
         ->check(CLI::ExistingFile);
     cmd->add_option("--out", o->out, "Output field (.safetensors)")->required();
-    cmd->add_option("--dtype", o->dtype, "Weight storage: f16 (default) or f32")
-        ->check(CLI::IsMember({"f16", "f32"}));
+    addChoice(*cmd, "--dtype", o->dtype, {"f16", "f32"}, "Weight storage: f16 (default) or f32");
     cmd->add_option("--data", o->data,
                     "The data folder it was trained on: stamps its world and encoder fingerprints")
         ->check(CLI::ExistingDirectory);

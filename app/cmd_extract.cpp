@@ -8,6 +8,8 @@
 #include "core/errors.h"
 #include "core/features/extract_scan.h"
 #include "core/features/feature_store.h"
+#include "core/io/file_lock.h"
+#include "core/io/output_policy.h"
 #include "core/matterport/images.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/synthhouse/world_manifest.h"
@@ -58,7 +60,10 @@ bool upToDate(const fs::path& data, const std::string& scan, const std::string& 
 void run(const ExtractOptions& o) {
     const DataFolder folder = openDataFolder(o.data);
     const std::vector<std::string> scans = o.scans.empty() ? folder.scans : o.scans;
-    for (const std::string& scan : scans) requireScan(folder, scan);
+    for (const std::string& scan : scans) {
+        requireScan(folder, scan);
+        declareOwnedOutput(o.data / scan / "features");
+    }
     for (const std::string& spec : o.encoders) {
         const auto encoder = createDataEncoder(o.data, spec, o.grid);
         std::vector<std::string> todo;
@@ -77,10 +82,13 @@ void run(const ExtractOptions& o) {
                                     encoder->gridCols(), encoder->dim()),
                         images, "images");
         size_t points = 0;
-        for (const std::string& scan : todo)
+        for (const std::string& scan : todo) {
+            const fs::path dir = featureDir(o.data, scan, encoder->name());
+            const FileLock lock(dir.string() + ".lock", dir.string(), "another proreff extract");
             points += extractScan(
                           o.data, scan, *encoder, [&] { bar.advance(); }, o.threads)
                           .points;
+        }
         bar.finish();
         fmt::print("{}: {} scans, {} points, {:.2f} GB of float16 embeddings\n", encoder->name(),
                    todo.size(), points, points * encoder->dim() * 2 / 1e9);
@@ -91,14 +99,12 @@ void setup(CLI::App& root) {
     auto o = std::make_shared<ExtractOptions>();
     auto* cmd = root.add_subcommand("extract", "Feature point clouds for every viewpoint");
     cmd->add_option("--data", o->data, "Data folder (Matterport3D layout)")->required();
-    cmd->add_option("--encoder", o->encoders,
-                    "synth-dino | synth-clip | torchscript:PATH (repeatable; default: both "
-                    "stand-ins)");
-    cmd->add_option("--grid", o->grid, "Patch grid side (0 = the encoder's default)")
-        ->check(integerAtLeast(0));
+    addChoice(*cmd, "--encoder", o->encoders, encoderChoices(),
+              "synth-dino | synth-clip | torchscript:PATH (repeatable; default: both "
+              "stand-ins)");
+    addInt(*cmd, "--grid", o->grid, 0, 1024, "Patch grid side (0 = the encoder's default)");
     cmd->add_option("--scans", o->scans, "Only these scans")->delimiter(',');
-    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
-        ->check(integerAtLeast(0));
+    addInt(*cmd, "--threads", o->threads, 0, kMaxThreads, "Worker threads (0 = all cores)");
     cmd->add_flag("--force", o->force, "Re-extract scans that are up to date");
     cmd->callback([o] { run(*o); });
 }

@@ -16,12 +16,14 @@
 #include "app/figures_training.h"
 #include "app/figures_umap.h"
 #include "app/option_checks.h"
+#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/features/pca.h"
 #include "core/features/similarity.h"
 #include "core/matterport/house_file.h"
 #include "core/matterport/images.h"
+#include "core/search/agent_factory.h"
 #include "core/synthhouse/building_mesh.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/viz/colormap.h"
@@ -200,6 +202,11 @@ void runSearchPaths(const FiguresOptions& o) {
 }
 
 void run(const FiguresOptions& o) {
+    declareInputTree(o.data, "the data folder");
+    for (const fs::path& f : {o.eval, o.model, o.base, o.challenges}) declareInputFile(f);
+    for (const fs::path& r : o.sensitivity) declareInputTree(r, "the run");
+    for (const fs::path& log : o.loss) declareInputFile(log, "the training log");
+    claimOutput(o.out, "--out");
     if (!o.loss.empty()) {
         fmt::print("wrote {}\n", writeLossCurveFigure(o.loss, o.out).string());
         return;
@@ -284,13 +291,10 @@ void setup(CLI::App& root) {
     cmd->add_option("--scan", o->scan, "Scan to show (default: the first of scans.txt)");
     cmd->add_option("--query", o->query, "Object name for the similarity heatmap")
         ->capture_default_str();
-    cmd->add_option("--encoder", o->encoder, "Feature cloud to show")->capture_default_str();
-    cmd->add_option("--width", o->width, "Cloud figure width")
-        ->capture_default_str()
-        ->check(CLI::Range(16, 8192));
-    cmd->add_option("--height", o->height, "Cloud figure height")
-        ->capture_default_str()
-        ->check(CLI::Range(16, 8192));
+    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(), "Feature cloud to show")
+        ->capture_default_str();
+    addInt(*cmd, "--width", o->width, 16, 8192, "Cloud figure width")->capture_default_str();
+    addInt(*cmd, "--height", o->height, 16, 8192, "Cloud figure height")->capture_default_str();
     cmd->add_option("--eval", o->eval,
                     "An eval-field report: draw eval_cosine_distributions.png and "
                     "eval_distance_bars.png (instead of the building figures)");
@@ -300,17 +304,16 @@ void setup(CLI::App& root) {
     cmd->add_option("--model", o->model,
                     "Aligned model for --qualitative; the proreff agent's field for --challenges");
     cmd->add_option("--base", o->base, "Base model for --qualitative");
-    cmd->add_option("--split", o->split,
-                    "Split of the qualitative scene (its first scan unless "
-                    "--scan)")
+    addChoice(*cmd, "--split", o->split, splitChoices(),
+              "Split of the qualitative scene (its first scan unless "
+              "--scan)")
         ->capture_default_str();
-    cmd->add_option("--radius", o->radius, "Neighbourhood radius of the qualitative figure, m")
-        ->capture_default_str()
-        ->check(finitePositive());
-    cmd->add_option("--seed", o->seed,
-                    "Seed of the qualitative query choice; the run seed for --challenges")
-        ->capture_default_str()
-        ->check(integerAtLeast(0));
+    addReal(*cmd, "--radius", o->radius, 0, 1000, true, false,
+            "Neighbourhood radius of the qualitative figure, m")
+        ->capture_default_str();
+    addSeed(*cmd, "--seed", o->seed,
+            "Seed of the qualitative query choice; the run seed for --challenges")
+        ->capture_default_str();
     cmd->add_option("--challenges", o->challenges,
                     "A challenge file: draw search_paths_<challenge>.png, the agents' paths, the "
                     "similarity heatmap and the cell scores (instead of the building figures)");
@@ -327,12 +330,12 @@ void setup(CLI::App& root) {
                     "the triplets seen (loss_curves.png)")
         ->expected(1, -1);
     cmd->add_option("--challenge", o->challenge, "Challenge id (default: the file's first)");
-    cmd->add_option("--agents", o->agents, "Agents of the path figure (comma-separated)")
+    addChoice(*cmd, "--agents", o->agents, knownAgentNames(),
+              "Agents of the path figure (comma-separated)")
         ->delimiter(',')
         ->capture_default_str();
-    cmd->add_option("--max-steps", o->maxSteps, "Decisions per episode of the path figure")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
+    addInt(*cmd, "--max-steps", o->maxSteps, 1, 1000000, "Decisions per episode of the path figure")
+        ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }
 

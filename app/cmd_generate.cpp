@@ -8,12 +8,14 @@
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "core/errors.h"
+#include "core/io/output_policy.h"
 #include "core/io/file_bytes.h"
 #include "core/matterport/images.h"
 #include "core/synthhouse/generate_building.h"
 #include "core/synthhouse/presets.h"
 #include "core/synthhouse/synth_writer.h"
 #include "core/synthhouse/world_manifest.h"
+#include "core/world/data_folder.h"
 #include "core/util/parallel.h"
 #include "core/util/progress.h"
 #include "renderer/gl_context.h"
@@ -33,7 +35,24 @@ struct GenerateOptions {
     bool images = true;
     SynthEncoderKnobs knobs;
     std::vector<std::string> splits;  ///< empty: every split
+    bool force = false;
 };
+
+/// Refuses to replace a folder unless it is empty, or a data folder and --force says so.
+void checkOutFolder(const GenerateOptions& o) {
+    std::error_code ec;
+    if (!fs::exists(o.out, ec)) return;
+    if (!fs::is_directory(o.out, ec))
+        throw UsageError("--out " + o.out.string() + " is a file; give a folder");
+    if (fs::is_empty(o.out, ec)) return;
+    if (!isDataFolder(o.out))
+        throw UsageError("--out " + o.out.string() +
+                         " holds files but no data folder (no scans.txt); refusing to replace it");
+    if (!o.force)
+        throw UsageError("--out " + o.out.string() +
+                         " already holds a world; give --force to replace it whole (its feature "
+                         "clouds go too), or choose another folder");
+}
 
 void renderImages(const fs::path& root, const SynthBuilding& b, const Intrinsics& k,
                   SceneRenderer& renderer, ProgressBar& bar) {
@@ -55,6 +74,14 @@ void renderImages(const fs::path& root, const SynthBuilding& b, const Intrinsics
 
 void run(const GenerateOptions& o) {
     o.knobs.validate();
+    checkOutFolder(o);
+    claimOutput(o.out, "--out");
+    // Written whole into a staging folder beside it, then swapped into place: a kill or a full
+    // disk keeps the previous world, and a replaced world keeps none of its old files.
+    const fs::path staging = o.out.string() + ".partial";
+    checkWriteTree(staging);
+    std::error_code ec;
+    fs::remove_all(staging, ec);
     std::vector<BuildingPlan> plans = presetPlan(o.preset, o.seed);
     if (!o.splits.empty()) {
         for (const std::string& s : o.splits)
@@ -75,11 +102,11 @@ void run(const GenerateOptions& o) {
     nlohmann::ordered_json buildings = nlohmann::ordered_json::array();
     for (size_t i = 0; i < plans.size(); ++i) {
         const SynthBuilding b = generateBuilding(plans[i].spec, plans[i].seed);
-        writeBuildingFiles(o.out, b, k);
+        writeBuildingFiles(staging, b, k);
         if (o.images) {
             ProgressBar bar(fmt::format("{} {}/{} {}", o.preset, i + 1, plans.size(), b.scan),
                             b.viewpoints.size() * 18, "images");
-            renderImages(o.out, b, k, *renderer, bar);
+            renderImages(staging, b, k, *renderer, bar);
         }
         scans.push_back({b.scan, plans[i].split});
         buildings.push_back({{"scan", b.scan},
@@ -89,7 +116,7 @@ void run(const GenerateOptions& o) {
                              {"floors", b.house.levels.size()},
                              {"objects", b.house.objects.size()}});
     }
-    writeSplitLists(o.out, scans);
+    writeSplitLists(staging, scans);
     nlohmann::ordered_json meta{
         {"generator", "synthhouse"},
         {"preset", o.preset},
@@ -98,7 +125,8 @@ void run(const GenerateOptions& o) {
         {"images", o.images},
         {"encoder", nlohmann::ordered_json::parse(encoderKnobsJson(o.knobs))},
         {"buildings", buildings}};
-    writeFileAtomic(o.out / "synthhouse.json", meta.dump(1) + "\n");
+    writeFileAtomic(staging / "synthhouse.json", meta.dump(1) + "\n");
+    swapTreeIntoPlace(staging, o.out);
     fmt::print("wrote {} buildings ({} preset, seed {}) to {}\n", plans.size(), o.preset, o.seed,
                o.out.string());
 }
@@ -107,35 +135,31 @@ void setup(CLI::App& root) {
     auto o = std::make_shared<GenerateOptions>();
     auto* cmd = root.add_subcommand(
         "generate", "Generate SynthHouse buildings in the Matterport3D layout (+ split lists)");
-    cmd->add_option("--preset", o->preset, "tiny | default | paper")->capture_default_str();
+    addChoice(*cmd, "--preset", o->preset, presetNames(), "tiny | default | paper")
+        ->capture_default_str();
     cmd->add_option("--out", o->out, "Output data folder")->required();
-    cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")
-        ->capture_default_str()
-        ->check(integerAtLeast(0));
-    cmd->add_option("--width", o->width, "Rig image width in pixels")
-        ->check(CLI::Range(16, 4096))
+    addSeed(*cmd, "--seed", o->seed, "Random seed (same seed, same world)")->capture_default_str();
+    addInt(*cmd, "--width", o->width, 16, 4096, "Rig image width in pixels")->capture_default_str();
+    addInt(*cmd, "--height", o->height, 16, 4096, "Rig image height in pixels")
         ->capture_default_str();
-    cmd->add_option("--height", o->height, "Rig image height in pixels")
-        ->check(CLI::Range(16, 4096))
-        ->capture_default_str();
-    cmd->add_option("--backend", o->backend, "GL context: osmesa | glfw | auto")
+    addChoice(*cmd, "--backend", o->backend, knownContextBackends(),
+              "GL context: osmesa | glfw | auto")
         ->capture_default_str();
     cmd->add_flag("!--no-images", o->images, "Write only the graphs and annotations");
-    cmd->add_option("--splits", o->splits, "Only the buildings of these splits (default: all)")
+    cmd->add_flag("--force", o->force, "Replace an existing world in --out whole");
+    addChoice(*cmd, "--splits", o->splits, splitChoices(),
+              "Only the buildings of these splits (default: all)")
         ->delimiter(',');
-    cmd->add_option("--encoder-noise", o->knobs.noiseScale,
-                    "World knob: scale of the stand-in encoders' per-patch noise (1 = calibrated)")
-        ->capture_default_str()
-        ->check(finiteIn(0, 100));
-    cmd->add_option("--prior-strength", o->knobs.priorStrength,
-                    "World knob: strength of the language prior's room context in text queries "
-                    "(1 = calibrated, 0 = none)")
-        ->capture_default_str()
-        ->check(finiteIn(0, 100));
-    cmd->add_option("--distractor-rate", o->knobs.distractorRate,
-                    "World knob: share of patches that resemble some target category")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1));
+    addReal(*cmd, "--encoder-noise", o->knobs.noiseScale, 0, 100, false, false,
+            "World knob: scale of the stand-in encoders' per-patch noise (1 = calibrated)")
+        ->capture_default_str();
+    addReal(*cmd, "--prior-strength", o->knobs.priorStrength, 0, 100, false, false,
+            "World knob: strength of the language prior's room context in text queries "
+            "(1 = calibrated, 0 = none)")
+        ->capture_default_str();
+    addReal(*cmd, "--distractor-rate", o->knobs.distractorRate, 0, 1, false, false,
+            "World knob: share of patches that resemble some target category")
+        ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }
 

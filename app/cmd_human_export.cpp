@@ -14,7 +14,7 @@
 #include "app/option_checks.h"
 #include "app/run_provenance.h"
 #include "core/io/file_bytes.h"
-#include "core/io/output_guard.h"
+#include "core/io/output_policy.h"
 #include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
@@ -33,10 +33,11 @@ struct Options {
 };
 
 void run(const Options& o) {
-    refuseOverwritingInputs(o.out, "--out", {{o.session, o.challenges}, {}});
-    refuseOverwritingInputs(o.out, "--out", dataFolderInputs(o.data));
-    refuseOverwritingInputs(exportRunFile(o.out), "--out (its .run.json)",
-                            {{o.session, o.challenges}, {}});
+    declareInputTree(o.data, "the data folder");
+    declareInputFile(o.session, "the session");
+    declareInputFile(o.challenges, "the challenge file");
+    claimOutput(o.out, "--out");
+    claimOutput(exportRunFile(o.out), "--out (its .run.json)");
     const std::string challengeBytes = readFileBytes(o.challenges);
     const ChallengeSet set = parseChallenges(challengeBytes, o.challenges.string());
     checkChallenges(o.data, set);
@@ -50,29 +51,20 @@ void run(const Options& o) {
         return *w;
     };
     const HumanSessionFile file = readHumanSession(o.session);
+    if (file.actions.empty())
+        throw DataError(o.session.string(), "holds no actions (an empty session): nothing to export");
     if (file.badLastLine)
         fmt::print(stderr, "{}: {}: a partial last action, left out\n", o.session.string(),
                    file.lastLineProblem);
     const std::vector<Episode> episodes =
         exportEpisodes(file.actions, set, loader, o.session.string(), o.episode);
-    // Written beside the output and renamed onto it: a failure (disk full) keeps the old file.
-    fs::path temp = o.out;
-    temp += ".partial-" + std::to_string(::getpid());
+    std::string lines;  // one atomic write: a failure (disk full) keeps the old file
     int successes = 0;
-    try {
-        {
-            EpisodeLog log(temp);
-            for (const Episode& e : episodes) {
-                log.append(e);
-                successes += e.success;
-            }
-        }
-        fs::rename(temp, o.out);
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(temp, ec);
-        throw;
+    for (const Episode& e : episodes) {
+        lines += formatEpisode(e) + "\n";
+        successes += e.success;
     }
+    writeFileAtomic(o.out, lines);
     // Which challenge file the episodes were played on: `report` refuses to mix files.
     const nlohmann::json provenance = {{"challenges_hash", challengeHash(challengeBytes)},
                                        {"challenges", o.challenges.filename().string()},
@@ -92,12 +84,11 @@ void setup(CLI::App& root) {
     cmd->add_option("--challenges", o->challenges, "Challenge file the session was assigned from")
         ->required();
     cmd->add_option("--out", o->out, "Episodes file to write (replaced)")->required();
-    cmd->add_option("--max-steps", o->episode.maxSteps, "Decisions per episode (T)")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--tau-stop", o->episode.tauStop, "Similarity of a successful observation")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1, true, true));
+    addInt(*cmd, "--max-steps", o->episode.maxSteps, 1, 1000000, "Decisions per episode (T)")
+        ->capture_default_str();
+    addReal(*cmd, "--tau-stop", o->episode.tauStop, 0, 1, true, true,
+            "Similarity of a successful observation")
+        ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }
 

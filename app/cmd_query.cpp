@@ -8,7 +8,7 @@
 #include "core/errors.h"
 #include "core/field/field_io.h"
 #include "core/io/npy.h"
-#include "core/io/output_guard.h"
+#include "core/io/output_policy.h"
 
 namespace proreff::app {
 namespace {
@@ -43,9 +43,11 @@ fs::path variancepath(const fs::path& out) {
 }
 
 void run(const QueryOptions& o) {
-    const GuardedInputs inputs{{o.model, o.query, o.offsets}, {}};
-    refuseOverwritingInputs(o.out, "--out", inputs);
-    refuseOverwritingInputs(variancepath(o.out), "--out (its .var.npy)", inputs);
+    declareInputFile(o.model, "the model");
+    declareInputFile(o.query, "the query");
+    declareInputFile(o.offsets, "the offsets");
+    claimOutput(o.out, "--out");
+    claimOutput(variancepath(o.out), "--out (its .var.npy)");
     const LoadedField model = loadField(o.model);
     const int dim = model.field.embeddingDim();
     const NpyArray q = readNpy(o.query, false);
@@ -94,8 +96,10 @@ void run(const QueryOptions& o) {
         writeNpy(o.out, {size_t(n), size_t(dim)},
                  std::span<const float>(mu.data(), size_t(mu.size())));
     } catch (...) {
-        std::error_code ec;
-        fs::remove(varPath, ec);
+        try {
+            removeOutputFile(varPath);
+        } catch (const DataError&) {  // the first failure is the one to report
+        }
         throw;
     }
     fmt::print("{} offsets: mu [{}, {}] -> {}, sigma^2 [{}] -> {}\n", n, n, dim, o.out.string(), n,

@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "app/run_provenance.h"
+#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/io/file_bytes.h"
 #include "core/search/benchmark_plan.h"
@@ -103,6 +104,9 @@ void requireOneChallengeFile(const std::vector<fs::path>& runs) {
 }
 
 void run(const Options& o) {
+    for (const fs::path& r : o.runs) declareInputTree(r, "the run");
+    declareInputTree(o.data, "the data folder");
+    claimOutput(o.out, "--out");
     requireOneChallengeFile(o.runs);
     std::vector<Episode> episodes;
     std::set<std::string> seen;
@@ -117,6 +121,9 @@ void run(const Options& o) {
             if (f.blankLines)
                 fmt::print(stderr, "{}: {} blank line{} skipped\n", file.string(), f.blankLines,
                            f.blankLines == 1 ? "" : "s");
+            if (f.episodes.empty())
+                fmt::print(stderr, "{}: holds no episodes (a shard not run yet?)\n",
+                           file.string());
             for (Episode& e : f.episodes) {
                 // Humans may play a challenge more than once (other participants).
                 if (e.agent != "human" && !seen.insert(episodeIdentity(e)).second) {
@@ -126,6 +133,10 @@ void run(const Options& o) {
                 episodes.push_back(std::move(e));
             }
         }
+    if (episodes.empty())
+        throw DataError(o.runs.front().string(),
+                        fmt::format("no episodes in the {} episode file{} given: nothing to report",
+                                    files, files == 1 ? "" : "s"));
     fmt::print("{} episodes from {} files{}\n", episodes.size(), files,
                duplicates ? fmt::format(" ({} duplicates left out)", duplicates) : "");
     if (!std::isnan(o.tau)) {
@@ -160,8 +171,8 @@ void setup(CLI::App& root) {
         ->required();
     cmd->add_option("--out", o->out, "Write table.md and table.json here");
     cmd->add_option("--data", o->data, "Recompute path lengths and SPL from this data's graphs");
-    cmd->add_option("--tau", o->tau, "ProReFF's tau for Table I (default 0.3 when present)")
-        ->check(finiteIn(0, 1, true, true));
+    addReal(*cmd, "--tau", o->tau, 0, 1, true, true,
+            "ProReFF's tau for Table I (default 0.3 when present)");
     cmd->callback([o] { run(*o); });
 }
 

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <set>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -11,11 +12,13 @@
 #include "app/field_fit.h"
 #include "app/option_checks.h"
 #include "app/run_provenance.h"
+#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/features/synth_random.h"
 #include "core/field/field_io.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_lock.h"
+#include "core/search/agent_factory.h"
 #include "core/search/benchmark_run.h"
 #include "core/search/benchmark_table.h"
 #include "core/search/challenge_io.h"
@@ -80,6 +83,32 @@ nlohmann::json settings(const Options& o, const std::string& challengeText) {
             {"floor_slack", p.floorSlack}};
 }
 
+/// The data a run read must be the data it resumes on: the same world, and the same cloud for
+/// every (scan, encoder) both runs read; clouds of agents added later are recorded. True when it
+/// recorded one.
+bool mergeDataFingerprints(const fs::path& out, nlohmann::json& stored,
+                           const nlohmann::json& current) {
+    const auto refuse = [&](const std::string& what, const nlohmann::json& was,
+                            const nlohmann::json& now) {
+        throw UsageError(out.string() + " holds a run on other data (" + what + " was " +
+                         was.dump() + ", now " + now.dump() +
+                         "): use another --out, or the data folder it ran on");
+    };
+    if (stored.value("world", nlohmann::json()) != current.at("world"))
+        refuse("the world", stored.value("world", nlohmann::json()), current.at("world"));
+    bool grown = false;
+    nlohmann::json& clouds = stored["clouds"];
+    for (const auto& [key, fingerprint] : current.at("clouds").items()) {
+        if (!clouds.contains(key)) {
+            clouds[key] = fingerprint;
+            grown = true;
+        } else if (clouds[key] != fingerprint) {
+            refuse("the cloud " + key, clouds[key], fingerprint);
+        }
+    }
+    return grown;
+}
+
 /// A run folder written before a setting existed matches when the setting has its default.
 void checkRunSettings(const fs::path& out, const nlohmann::json& current,
                       const nlohmann::json& defaults) {
@@ -93,6 +122,11 @@ void checkRunSettings(const fs::path& out, const nlohmann::json& current,
         }
         bool grown = false;
         for (const auto& [key, value] : current.items()) {
+            if (key == "data_fingerprints") {  // a run from before them records them now
+                grown |= !stored.contains(key) || mergeDataFingerprints(out, stored[key], value);
+                if (!stored.contains(key)) stored[key] = value;
+                continue;
+            }
             if (!stored.contains(key) && defaults.value(key, nlohmann::json()) == value) continue;
             if (key == "model_hash") {
                 const nlohmann::json& was = stored.contains(key) ? stored[key] : nlohmann::json("");
@@ -134,6 +168,10 @@ void checkConsistency(const Options& o) {
 
 void run(const Options& o) {
     const auto started = std::chrono::steady_clock::now();
+    declareInputTree(o.data, "the data folder");
+    declareInputFile(o.challenges, "the challenge file");
+    declareInputFile(o.params.model, "the model");
+    claimOutput(o.out, "--out");
     checkConsistency(o);
     checkFieldFits(o);
     const auto [shardIndex, shardCount] = parseShard(o.shard);
@@ -160,6 +198,14 @@ void run(const Options& o) {
                    defaults = settings(Options{}, challengeText);
     current["encoder_knobs"] = nlohmann::json::parse(encoderKnobsJson(worldEncoderKnobs(o.data)));
     defaults["encoder_knobs"] = nlohmann::json::parse(encoderKnobsJson(SynthEncoderKnobs{}));
+    {
+        std::set<std::string> scans, encoders{o.episode.stopEncoder};
+        for (const Challenge& c : benchmark.config().challenges.challenges) scans.insert(c.scan);
+        for (const std::string& a : benchmark.config().agents)
+            for (const std::string& e : agentEncoders(a)) encoders.insert(e);
+        current["data_fingerprints"] =
+            dataFingerprints(o.data, {scans.begin(), scans.end()}, {encoders.begin(), encoders.end()});
+    }
     checkRunSettings(o.out, current, defaults);
     const std::string stem =
         shardCount > 1 ? fmt::format("shard-{}-of-{}", shardIndex, shardCount) : "";
@@ -213,95 +259,81 @@ void setup(CLI::App& root) {
     cmd->add_option("--data", o->data, "Data folder (Matterport3D layout)")->required();
     cmd->add_option("--challenges", o->challenges, "Challenge file (proreff challenges)")
         ->required();
-    cmd->add_option("--agents", o->agents,
-                    "Comma-separated: random,bfs,dfs,cow,qf-clip,qf-dino,proreff; the controls "
-                    "proreff-blind, proreff-nofield")
+    addChoice(*cmd, "--agents", o->agents, knownAgentNames(),
+              "Comma-separated: random,bfs,dfs,cow,qf-clip,qf-dino,proreff; the controls "
+              "proreff-blind, proreff-nofield")
         ->required()
         ->delimiter(',');
     cmd->add_option("--model", o->params.model, "Trained field (.safetensors), for proreff");
     cmd->add_flag("--allow-foreign-field", o->allowForeignField,
                   "Run a field trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Run folder (episodes, tables)")->required();
-    auto* seeds = cmd->add_option("--seeds", o->seeds,
-                                  "Run seeds, comma-separated (e.g. 1,2,3): every episode once per "
-                                  "seed; tables pool them per challenge")
+    auto* seeds = addSeed(*cmd, "--seeds", o->seeds,
+                          "Run seeds, comma-separated (e.g. 1,2,3): every episode once per "
+                          "seed; tables pool them per challenge")
                       ->delimiter(',')
-                      ->capture_default_str()
-                      ->check(integerAtLeast(0));
-    cmd->add_option("--seed", o->seeds, "One run seed (the same as --seeds N)")
+                      ->capture_default_str();
+    addSeed(*cmd, "--seed", o->seeds, "One run seed (the same as --seeds N)")
         ->expected(1)
-        ->excludes(seeds)
-        ->check(integerAtLeast(0));
-    cmd->add_option("--max-steps", o->episode.maxSteps, "Decisions per episode (T)")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--tau-stop", o->episode.tauStop, "Similarity of a successful observation")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1, true, true));
-    cmd->add_option("--tau", o->taus,
-                    "ProReFF's exploit threshold; several (0.2,0.25,0.3,0.35) give Table II")
+        ->excludes(seeds);
+    addInt(*cmd, "--max-steps", o->episode.maxSteps, 1, 1000000, "Decisions per episode (T)")
+        ->capture_default_str();
+    addReal(*cmd, "--tau-stop", o->episode.tauStop, 0, 1, true, true,
+            "Similarity of a successful observation")
+        ->capture_default_str();
+    addReal(*cmd, "--tau", o->taus, 0, 1, true, true,
+            "ProReFF's exploit threshold; several (0.2,0.25,0.3,0.35) give Table II")
         ->delimiter(',')
-        ->capture_default_str()
-        ->check(finiteIn(0, 1, true, true));
+        ->capture_default_str();
     cmd->add_option("--shard", o->shard, "Run the I-th of N disjoint parts (0-based)")
         ->capture_default_str();
-    cmd->add_option("--threads", o->threads, "Episodes in parallel")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--radii", o->params.radii, "Context levels: field query sphere radii, m")
-        ->delimiter(',')
-        ->capture_default_str()
-        ->check(finitePositive());
-    cmd->add_option("--sphere-offsets", o->params.sphereOffsets, "Offsets sampled per sphere")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--clusters", o->params.clusters, "K for predictions and cells")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--epsilon", o->params.epsilon, "Running-best tolerance across levels")
-        ->capture_default_str()
-        ->check(finiteNonNegative());
-    cmd->add_option("--cell-size", o->params.cellSize, "Semantic map cell side, m")
-        ->capture_default_str()
-        ->check(finitePositive());
-    cmd->add_option("--visit-radius", o->params.visitRadius,
-                    "Points this close to a visited viewpoint are visited, m")
-        ->capture_default_str()
-        ->check(finiteNonNegative());
-    cmd->add_option("--cell-visited-share", o->params.cellVisitedShare,
-                    "A cell is visited at this share of visited points")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1, true, false));
-    cmd->add_option("--voxel", o->params.voxel, "Semantic map voxel merge size, m (0 = keep all)")
-        ->capture_default_str()
-        ->check(finiteNonNegative());
-    cmd->add_option("--cow-threshold", o->params.cowThreshold,
-                    "CLIP on Wheels: go to a frontier point above this similarity")
-        ->capture_default_str()
-        ->check(finiteIn(-1, 1));
-    cmd->add_option("--cluster-sample-cap", o->params.clusterSampleCap,
-                    "K-means subsample cap per cell / prediction set")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--cluster-iterations", o->params.clusterIterations,
-                    "K-means iteration cap per cell / prediction set")
-        ->capture_default_str()
-        ->check(integerAtLeast(1));
-    cmd->add_option("--cluster-tolerance", o->params.clusterTolerance,
-                    "K-means stops when at most this share of points move")
-        ->capture_default_str()
-        ->check(finiteIn(0, 1));
-    cmd->add_option("--warm-start", o->params.warmStart,
-                    "Recluster a changed cell from its last centroids (true/false)")
+    addInt(*cmd, "--threads", o->threads, 1, kMaxThreads, "Episodes in parallel")
         ->capture_default_str();
-    cmd->add_option("--camera-height", o->params.cameraHeight,
-                    "Camera above its floor, m (floor z = median camera z - it)")
-        ->capture_default_str()
-        ->check(finiteNonNegative());
-    cmd->add_option("--floor-slack", o->params.floorSlack,
-                    "Points this far below a floor's ground are on it, m")
-        ->capture_default_str()
-        ->check(finiteNonNegative());
+    addReal(*cmd, "--radii", o->params.radii, 0, 1000, true, false,
+            "Context levels: field query sphere radii, m")
+        ->delimiter(',')
+        ->capture_default_str();
+    addInt(*cmd, "--sphere-offsets", o->params.sphereOffsets, 1, 1000000,
+           "Offsets sampled per sphere")
+        ->capture_default_str();
+    addInt(*cmd, "--clusters", o->params.clusters, 1, 100000, "K for predictions and cells")
+        ->capture_default_str();
+    addReal(*cmd, "--epsilon", o->params.epsilon, 0, 1000, false, false,
+            "Running-best tolerance across levels")
+        ->capture_default_str();
+    addReal(*cmd, "--cell-size", o->params.cellSize, 0, 1000, true, false,
+            "Semantic map cell side, m")
+        ->capture_default_str();
+    addReal(*cmd, "--visit-radius", o->params.visitRadius, 0, 1000, false, false,
+            "Points this close to a visited viewpoint are visited, m")
+        ->capture_default_str();
+    addReal(*cmd, "--cell-visited-share", o->params.cellVisitedShare, 0, 1, true, false,
+            "A cell is visited at this share of visited points")
+        ->capture_default_str();
+    addReal(*cmd, "--voxel", o->params.voxel, 0, 1000, false, false,
+            "Semantic map voxel merge size, m (0 = keep all)")
+        ->capture_default_str();
+    addReal(*cmd, "--cow-threshold", o->params.cowThreshold, -1, 1, false, false,
+            "CLIP on Wheels: go to a frontier point above this similarity")
+        ->capture_default_str();
+    addInt(*cmd, "--cluster-sample-cap", o->params.clusterSampleCap, 1, kMaxCount,
+           "K-means subsample cap per cell / prediction set")
+        ->capture_default_str();
+    addInt(*cmd, "--cluster-iterations", o->params.clusterIterations, 1, 1000000,
+           "K-means iteration cap per cell / prediction set")
+        ->capture_default_str();
+    addReal(*cmd, "--cluster-tolerance", o->params.clusterTolerance, 0, 1, false, false,
+            "K-means stops when at most this share of points move")
+        ->capture_default_str();
+    addBool(*cmd, "--warm-start", o->params.warmStart,
+            "Recluster a changed cell from its last centroids (true/false)")
+        ->capture_default_str();
+    addReal(*cmd, "--camera-height", o->params.cameraHeight, 0, 1000, false, false,
+            "Camera above its floor, m (floor z = median camera z - it)")
+        ->capture_default_str();
+    addReal(*cmd, "--floor-slack", o->params.floorSlack, 0, 1000, false, false,
+            "Points this far below a floor's ground are on it, m")
+        ->capture_default_str();
     cmd->add_flag("--no-cells", o->noCells, "Leave the cell scores out of the episode log");
     cmd->callback([o] { run(*o); });
 }

@@ -10,11 +10,13 @@
 
 #include "app/commands.h"
 #include "app/option_checks.h"
+#include "core/io/file_lock.h"
+#include "core/features/cloud_fingerprint.h"
 #include "core/errors.h"
 #include "core/features/feature_store.h"
 #include "core/field/field_io.h"
 #include "core/field/training_run.h"
-#include "core/io/output_guard.h"
+#include "core/io/output_policy.h"
 #include "core/synthhouse/field_provenance.h"
 #include "core/world/data_folder.h"
 
@@ -135,9 +137,12 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     mallopt(M_TOP_PAD, 256 << 20);
     if (fs::is_directory(o.out))
         throw UsageError("--out " + o.out.string() + " is a folder; give a model file name");
-    const GuardedInputs inputs = dataFolderInputs(o.data);
-    for (const fs::path& written : {o.out, checkpointPath(o.out), trainingLogPath(o.out)})
-        refuseOverwritingInputs(written, "--out", inputs);
+    declareInputTree(o.data, "the data folder");
+    claimOutput(o.out, "--out");
+    claimOutput(checkpointPath(o.out), "--out (its checkpoint)");
+    claimOutput(trainingLogPath(o.out), "--out (its training log)");
+    // One run per model: two at once would interleave their checkpoints and logs.
+    const FileLock lock(o.out.string() + ".lock", o.out.string(), "another proreff train");
     const DataFolder folder = openDataFolder(o.data);
     const fs::path ckptPath = checkpointPath(o.out);
 
@@ -165,6 +170,16 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     const Clouds trainClouds = openClouds(o.data, t.scans, cfg.encoder);
     info.encoder = trainClouds.front()->meta().encoder;
     stampFieldProvenance(info, o.data);
+    std::vector<std::string> trainedOn = t.scans;
+    for (const std::string& s : splitScans(folder, "val")) trainedOn.push_back(s);
+    info.cloudFingerprint = cloudsFingerprint(o.data, trainedOn, cfg.encoder);
+    if (checkpoint && !checkpoint->model.info.cloudFingerprint.empty() &&
+        checkpoint->model.info.cloudFingerprint != info.cloudFingerprint)
+        throw UsageError(fmt::format(
+            "--resume: {} was trained on other feature clouds (fingerprint {}; {}'s {} clouds "
+            "now give {}: re-extracted, or another data folder); train afresh without --resume",
+            ckptPath.string(), checkpoint->model.info.cloudFingerprint, o.data.string(),
+            cfg.encoder, info.cloudFingerprint));
     TrainingRunOptions ro;
     ro.threads = o.threads;
     ro.checkpointSeconds = o.checkpointMinutes * 60.0;
@@ -212,51 +227,43 @@ void setup(CLI::App& root) {
                     "Model file (.safetensors); rewritten at every checkpoint, beside M.ckpt."
                     "safetensors (what --resume reads) and the log M.log.jsonl")
         ->required();
-    cmd->add_option("--encoder", o->encoder, "Feature clouds to train on (default synth-dino)");
-    cmd->add_option("--epochs", o->epochs, "Epochs (each train viewpoint once; default 10)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--points", o->points, "Points sampled per viewpoint, N (default 200)")
-        ->check(integerAtLeast(2));
-    cmd->add_option("--lr", o->lr, "Adam learning rate (default 1e-3, the README's training study)")
-        ->check(finitePositive());
+    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(),
+              "Feature clouds to train on (default synth-dino)");
+    addInt(*cmd, "--epochs", o->epochs, 1, 1000000,
+           "Epochs (each train viewpoint once; default 10)");
+    addInt(*cmd, "--points", o->points, 2, 1000000,
+           "Points sampled per viewpoint, N (default 200)");
+    // Up to 1e30: a rate that diverges is stopped by the run, naming it (tests/app train_test).
+    addReal(*cmd, "--lr", o->lr, 0, 1e30, true, false,
+            "Adam learning rate (default 1e-3, the README's training study)");
     cmd->add_flag("--no-align", o->noAlign, "Train the base model (no alignment network)");
     auto* rot = cmd->add_flag("--rotate", o->rotate,
                               "Random rotation per viewpoint (the default, for base and aligned)");
     cmd->add_flag("--no-rotate", o->noRotate, "No random rotation per viewpoint")->excludes(rot);
-    cmd->add_option("--jitter", o->jitter, "Sigma of the perturbation of v, metres (default 0.02)")
-        ->check(finiteIn(0, 10));
-    cmd->add_option("--seed", o->seed, "Seed (sampling, shuffling, initialisation; default 0)")
-        ->check(integerAtLeast(0));
+    addReal(*cmd, "--jitter", o->jitter, 0, 10, false, false,
+            "Sigma of the perturbation of v, metres (default 0.02)");
+    addSeed(*cmd, "--seed", o->seed, "Seed (sampling, shuffling, initialisation; default 0)");
     cmd->add_flag("--resume", o->resume, "Continue from the checkpoint at --out");
-    cmd->add_option("--threads", o->threads, "Threads (default 2; 0: OpenMP default)")
-        ->check(integerAtLeast(0));
-    cmd->add_option("--max-viewpoints", o->maxViewpoints,
-                    "Use at most K train and K val viewpoints (a seeded choice; 0: all)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--batch-viewpoints", o->batchViewpoints,
-                    "Whole viewpoints per optimiser step (default 1: N^2 triplets)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--checkpoint-minutes", o->checkpointMinutes,
-                    "Checkpoint at least this often, besides every epoch end (default 5; 0: "
-                    "after every step)")
-        ->check(finiteNonNegative());
-    cmd->add_option("--max-steps", o->maxSteps,
-                    "Stop with a checkpoint once the run has made this many optimiser steps in "
-                    "all (0: no limit; --resume continues)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--val-every", o->valEvery,
-                    "A validation loss every this many steps besides epoch ends (0: epoch ends)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--log-every", o->logEvery,
-                    "A train-loss log record every this many steps (default 20)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--val-viewpoints", o->valViewpoints,
-                    "Validate on a seeded subset of this many val viewpoints (0: all)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--val-points", o->valPoints,
-                    "Points N of a val viewpoint, whatever --points is, so runs of any N compare "
-                    "(default 200, the paper's N)")
-        ->check(integerAtLeast(2));
+    addInt(*cmd, "--threads", o->threads, 0, kMaxThreads, "Threads (default 2; 0: OpenMP default)");
+    addInt(*cmd, "--max-viewpoints", o->maxViewpoints, 0, kMaxCount,
+           "Use at most K train and K val viewpoints (a seeded choice; 0: all)");
+    addInt(*cmd, "--batch-viewpoints", o->batchViewpoints, 1, 100000,
+           "Whole viewpoints per optimiser step (default 1: N^2 triplets)");
+    addReal(*cmd, "--checkpoint-minutes", o->checkpointMinutes, 0, 1e6, false, false,
+            "Checkpoint at least this often, besides every epoch end (default 5; 0: "
+            "after every step)");
+    addInt(*cmd, "--max-steps", o->maxSteps, 0, 1000000000000LL,
+           "Stop with a checkpoint once the run has made this many optimiser steps in "
+           "all (0: no limit; --resume continues)");
+    addInt(*cmd, "--val-every", o->valEvery, 0, 1000000000000LL,
+           "A validation loss every this many steps besides epoch ends (0: epoch ends)");
+    addInt(*cmd, "--log-every", o->logEvery, 1, 1000000000000LL,
+           "A train-loss log record every this many steps (default 20)");
+    addInt(*cmd, "--val-viewpoints", o->valViewpoints, 0, kMaxCount,
+           "Validate on a seeded subset of this many val viewpoints (0: all)");
+    addInt(*cmd, "--val-points", o->valPoints, 2, 1000000,
+           "Points N of a val viewpoint, whatever --points is, so runs of any N compare "
+           "(default 200, the paper's N)");
     cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 

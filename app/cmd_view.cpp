@@ -8,7 +8,9 @@
 #include "app/option_checks.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_script.h"
+#include "core/io/output_policy.h"
 #include "core/errors.h"
+#include "core/search/agent_factory.h"
 #include "renderer/gl_context.h"
 
 namespace proreff::app {
@@ -33,6 +35,14 @@ void parseSize(const std::string& text, StudioOptions& o) {
 void run(ViewArgs& a) {
     StudioOptions& o = a.options;
     parseSize(a.size, o);
+    declareInputTree(o.data, "the data folder");
+    declareInputFile(o.model, "the model");
+    declareInputFile(o.base, "the base model");
+    declareInputTree(o.runs, "the run folder");
+    declareInputFile(o.challenges, "the challenge file");
+    declareInputFile(o.script, "the script");
+    claimOutput(o.screenshot, "--screenshot");
+    if (o.human) claimOutput(o.sessions, "--sessions");
     if (!o.script.empty()) {  // a bad script fails before any GL or data loading
         for (const ScriptLine& line : readScript(o.script)) studioActions().check(o.script, line);
     }
@@ -61,19 +71,33 @@ void setup(CLI::App& root) {
     StudioOptions& o = a->options;
     cmd->add_option("--data", o.data, "Data folder");
     cmd->add_option("--scan", o.scan, "Scan to open (default: the first of scans.txt)");
-    cmd->add_option("--encoder", o.encoder, "Feature cloud to show")->capture_default_str();
+    addChoice(*cmd, "--encoder", o.encoder, featureCloudChoices(), "Feature cloud to show")
+        ->capture_default_str();
     cmd->add_option("--model", o.model, "Trained field (.safetensors)");
     cmd->add_option("--base", o.base, "A second field shown beside --model (e.g. --no-align)");
     cmd->add_option("--runs", o.runs, "Run folder of proreff search: replay its episodes");
     cmd->add_option("--challenges", o.challenges,
                     "Challenge file: run --agents on it live (or, with --human, assign from it)");
     cmd->add_option("--challenge", o.challenge, "Challenge id (default: the first)");
-    cmd->add_option("--agents", o.agents, "2-4 agents side by side (e.g. qf-dino,proreff)")
+    std::vector<std::string> agents = knownAgentNames();
+    agents.push_back("human");  // a replayed run may hold human-export's episodes
+    addChoice(*cmd, "--agents", o.agents, agents, "2-4 agents side by side (e.g. qf-dino,proreff)")
         ->delimiter(',');
-    cmd->add_option("--backend", o.backend, "auto | glfw | osmesa")
+    addChoice(*cmd, "--backend", o.backend, knownContextBackends(), "auto | glfw | osmesa")
+        ->capture_default_str();
+    cmd->add_option("--size", a->size, "Window or image size WIDTHxHEIGHT")
         ->capture_default_str()
-        ->check(CLI::IsMember({"auto", "glfw", "osmesa"}));
-    cmd->add_option("--size", a->size, "Window or image size WIDTHxHEIGHT")->capture_default_str();
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                StudioOptions scratch;  // the form and the sides, as run() reads them
+                try {
+                    parseSize(text, scratch);
+                } catch (const UsageError& e) {
+                    return std::string(e.what());
+                }
+                return std::string();
+            },
+            "64 to 8192 x 64 to 8192"));
     cmd->add_option("--screenshot", o.screenshot, "Write the last frame to a PNG and exit");
     cmd->add_option("--script", o.script,
                     "Scripted actions, one a line (run headless unless --backend glfw)");
@@ -81,14 +105,12 @@ void setup(CLI::App& root) {
     cmd->add_option("--participant", o.participant, "Participant ID (--human; else asked)");
     cmd->add_option("--sessions", o.sessions, "Folder of session files (--human)")
         ->capture_default_str();
-    cmd->add_option("--count", o.count, "Challenges per participant (--human)")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", o.seed,
-                    "Run seed of live agents (as search --seed) and assignment seed of a new "
-                    "human session")
-        ->capture_default_str()
-        ->check(integerAtLeast(0));
+    addInt(*cmd, "--count", o.count, 1, 100000, "Challenges per participant (--human)")
+        ->capture_default_str();
+    addSeed(*cmd, "--seed", o.seed,
+            "Run seed of live agents (as search --seed) and assignment seed of a new "
+            "human session")
+        ->capture_default_str();
     std::string actions;
     for (const auto& u : studioActions().usages()) actions += "\n  " + u;
     cmd->footer("Script actions:" + actions);

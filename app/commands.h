@@ -1,7 +1,7 @@
 #pragma once
 // Each verb of the `proreff` command line lives in its own cmd_<verb>.cpp and registers itself
 // with PROREFF_VERB(name, fn): fn adds the subcommand, its options and its callback to the root.
-// A callback throws on failure; main() prints the message and exits 1.
+// A callback throws on failure; runCli (app/cli.h) prints the message and exits 1.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <utility>
@@ -11,7 +11,7 @@ namespace proreff::app {
 
 using VerbSetup = void (*)(CLI::App& root);
 
-/// Every registered verb, in registration order (main sorts them by name).
+/// Every registered verb, in registration order (buildCli sorts them by name).
 std::vector<std::pair<std::string, VerbSetup>>& registeredVerbs();
 
 struct VerbRegistration {

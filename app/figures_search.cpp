@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "core/search/challenge_check.h"
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
 #include "core/search/challenge_io.h"
@@ -179,6 +180,7 @@ std::vector<float> pathColor(const std::string& agent, size_t index) {
 
 fs::path writeSearchPathFigure(const SearchPathFigureOptions& o) {
     const ChallengeSet set = readChallenges(o.challenges);
+    checkChallenges(o.data, set);
     const Challenge& challenge = findChallenge(set, o.challenge, o.challenges);
     if (o.agents.empty()) throw UsageError("figures: --agents names no agent");
     AgentParams params;

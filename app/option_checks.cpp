@@ -2,77 +2,201 @@
 
 #include <fmt/core.h>
 
+#include <cctype>
 #include <cerrno>
+#include <cfloat>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 
 #include "core/errors.h"
+#include "core/features/encoder_factory.h"
 
 namespace proreff::app {
 namespace {
 
-/// The whole of `text` as a finite double, else false.
+/// The whole of `text` as a finite double written in decimal (digits, '.', an exponent; a '-'
+/// first), else false: no blanks, hex, inf or nan, which strtod alone would take.
 bool finiteNumber(const std::string& text, double& value) {
-    if (text.empty()) return false;
+    if (text.empty() ||
+        !(std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == '.'))
+        return false;
+    for (char c : text)
+        if (!std::isdigit(static_cast<unsigned char>(c)) && c != '.' && c != 'e' && c != 'E' &&
+            c != '+' && c != '-')
+            return false;
     char* end = nullptr;
     errno = 0;
     value = std::strtod(text.c_str(), &end);
     return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
 }
 
+std::map<const CLI::Option*, CheckedOption>& checkedOptions() {
+    static std::map<const CLI::Option*, CheckedOption> options;
+    return options;
+}
+
+/// "torchscript:PATH" in a list of choices: the prefix "torchscript:" and any text after it.
+bool matchesChoice(const std::string& text, const std::string& choice) {
+    const std::string placeholder = ":PATH";
+    if (choice.size() > placeholder.size() &&
+        choice.compare(choice.size() - placeholder.size(), placeholder.size(), placeholder) == 0) {
+        const size_t prefix = choice.size() - placeholder.size() + 1;
+        return text.size() > prefix && text.compare(0, prefix, choice, 0, prefix) == 0;
+    }
+    return text == choice;
+}
+
 std::string bound(double v) {
     return fmt::format("{:g}", v);
 }
 
-/// A finite number for which `ok` holds; the message says "'TEXT' is not <what>".
-template <class Ok>
-CLI::Validator finiteNumberCheck(Ok ok, const std::string& what, const std::string& description) {
-    return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            double v = 0;
-            return finiteNumber(text, v) && ok(v) ? std::string() : "'" + text + "' is not " + what;
-        },
-        description);
+std::string realRange(double lo, double hi, bool openLo, bool openHi) {
+    return fmt::format("{}{}, {}{}", openLo ? "(" : "[", bound(lo), bound(hi), openHi ? ")" : "]");
 }
 
 }  // namespace
 
+const CheckedOption* checkedOption(const CLI::Option* option) {
+    const auto it = checkedOptions().find(option);
+    return it == checkedOptions().end() ? nullptr : &it->second;
+}
+
+void forgetCheckedOptions() {
+    checkedOptions().clear();
+}
+
+namespace detail {
+
+CLI::Option* remember(CLI::Option* option, CheckedOption checked) {
+    checkedOptions()[option] = std::move(checked);
+    return option;
+}
+
+CLI::Option* rememberInteger(CLI::Option* option, long long lo, unsigned long long hi) {
+    CheckedOption c;
+    c.kind = CheckedOption::Kind::Integer;
+    c.lo = double(lo);
+    c.hi = double(hi);
+    c.loText = std::to_string(lo);
+    c.hiText = std::to_string(hi);
+    return remember(option, std::move(c));
+}
+
+CLI::Option* rememberReal(CLI::Option* option, double lo, double hi, bool openLo, bool openHi) {
+    CheckedOption c;
+    c.kind = CheckedOption::Kind::Real;
+    c.lo = lo;
+    c.hi = hi;
+    c.loText = fmt::format("{}", lo);  // the shortest text that reads back as lo
+    c.hiText = fmt::format("{}", hi);
+    c.openLo = openLo;
+    c.openHi = openHi;
+    return remember(option, std::move(c));
+}
+
+bool integerDigits(const std::string& text, bool negativeAllowed) {
+    const size_t first = negativeAllowed && !text.empty() && text[0] == '-' ? 1 : 0;
+    if (text.size() <= first) return false;
+    for (size_t i = first; i < text.size(); ++i)
+        if (text[i] < '0' || text[i] > '9') return false;
+    return true;
+}
+
+void badRange(const std::string& name, const std::string& why) {
+    throw std::logic_error(name + ": declared range " + why);
+}
+
+void checkRealRange(const std::string& name, double lo, double hi, bool asFloat) {
+    const double most = asFloat ? double(FLT_MAX) : DBL_MAX;
+    if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi && std::abs(lo) <= most &&
+          std::abs(hi) <= most))
+        badRange(name, realRange(lo, hi, false, false) + " is empty, infinite or beyond its type");
+}
+
+CLI::Validator realIn(double lo, double hi, bool openLo, bool openHi, bool asFloat) {
+    const std::string range = realRange(lo, hi, openLo, openHi);
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            const auto inside = [&](double v, double a, double b) {
+                return (openLo ? v > a : v >= a) && (openHi ? v < b : v <= b);
+            };
+            double v = 0;
+            bool ok = finiteNumber(text, v) && inside(v, lo, hi);
+            // A float option holds the float nearest v (1e-50 becomes 0): check that too, against
+            // the ends as floats (the range lies within float, so the casts are defined).
+            if (ok && asFloat) ok = inside(float(v), float(lo), float(hi));
+            return ok ? std::string() : "'" + text + "' is not a number in " + range;
+        },
+        "in " + range);
+}
+
+}  // namespace detail
+
+CLI::Validator oneOf(const std::vector<std::string>& choices) {
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            for (const std::string& c : choices)
+                if (matchesChoice(text, c)) return {};
+            return "'" + text + "' is not one of " + list;
+        },
+        "one of " + list);
+}
+
+CLI::Option* addChoice(CLI::App& cmd, const std::string& name, std::string& var,
+                       const std::vector<std::string>& choices, const std::string& help) {
+    CheckedOption c;
+    c.kind = CheckedOption::Kind::Choice;
+    c.choices = choices;
+    return detail::remember(cmd.add_option(name, var, help)->check(oneOf(choices)), std::move(c));
+}
+
+CLI::Option* addChoice(CLI::App& cmd, const std::string& name, std::vector<std::string>& var,
+                       const std::vector<std::string>& choices, const std::string& help) {
+    CheckedOption c;
+    c.kind = CheckedOption::Kind::Choice;
+    c.choices = choices;
+    return detail::remember(cmd.add_option(name, var, help)->check(oneOf(choices)), std::move(c));
+}
+
+CLI::Option* addBool(CLI::App& cmd, const std::string& name, bool& var, const std::string& help) {
+    CheckedOption c;
+    c.kind = CheckedOption::Kind::Choice;
+    c.choices = {"true", "false", "on", "off", "yes", "no", "1", "0"};
+    CLI::Option* o = cmd.add_option(name, var, help)->check(oneOf(c.choices));
+    return detail::remember(o, std::move(c));
+}
+
+std::vector<std::string> encoderChoices() {
+    return knownEncoderSpecs();
+}
+
+std::vector<std::string> featureCloudChoices() {
+    return {"synth-dino", "synth-clip", "torchscript"};
+}
+
+std::vector<std::string> splitChoices() {
+    return {"train", "val", "test"};
+}
+
 CLI::Validator finiteIn(double lo, double hi, bool openLo, bool openHi) {
-    const std::string range =
-        fmt::format("{}{}, {}{}", openLo ? "(" : "[", bound(lo), bound(hi), openHi ? ")" : "]");
-    return finiteNumberCheck(
-        [=](double v) { return (openLo ? v > lo : v >= lo) && (openHi ? v < hi : v <= hi); },
-        "a number in " + range, "in " + range);
+    return detail::realIn(lo, hi, openLo, openHi, false);
 }
 
 CLI::Validator finitePositive() {
-    return finiteNumberCheck([](double v) { return v > 0; }, "a finite number > 0", "> 0");
+    return detail::realIn(0, DBL_MAX, true, false, false);
 }
 
 CLI::Validator finiteNonNegative() {
-    return finiteNumberCheck([](double v) { return v >= 0; }, "a finite number >= 0", ">= 0");
+    return detail::realIn(0, DBL_MAX, false, false, false);
 }
 
 CLI::Validator integerAtLeast(long long least) {
-    return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            // Digits only (a '-' first), so no sign, space or fraction slips through strtoll.
-            const bool negative = !text.empty() && text[0] == '-';
-            const size_t first = negative ? 1 : 0;
-            bool ok = text.size() > first;
-            for (size_t i = first; i < text.size(); ++i)
-                ok = ok && text[i] >= '0' && text[i] <= '9';
-            errno = 0;
-            if (ok && negative) {
-                const long long v = std::strtoll(text.c_str(), nullptr, 10);
-                ok = errno == 0 && v >= least;
-            } else if (ok) {  // up to 2^64 - 1: seeds are unsigned
-                const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-                ok = errno == 0 && (least <= 0 || v >= static_cast<unsigned long long>(least));
-            }
-            return ok ? std::string() : fmt::format("'{}' is not an integer >= {}", text, least);
-        },
-        fmt::format("integer >= {}", least));
+    if (least < 0) return integerIn<long long>(least, LLONG_MAX);
+    return integerIn<unsigned long long>(static_cast<unsigned long long>(least), ULLONG_MAX);
 }
 
 void requireAscending(const std::string& option, const std::vector<double>& values) {

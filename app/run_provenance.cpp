@@ -6,7 +6,11 @@
 
 #include "core/errors.h"
 #include "core/features/synth_random.h"
+#include "core/features/cloud_fingerprint.h"
+#include "core/features/feature_store.h"
 #include "core/io/file_bytes.h"
+#include "core/synthhouse/world_manifest.h"
+#include "core/world/data_folder.h"
 
 namespace proreff::app {
 
@@ -14,6 +18,20 @@ namespace fs = std::filesystem;
 
 std::string challengeHash(std::string_view fileBytes) {
     return fmt::format("{:016x}", synth::hashString(fileBytes));
+}
+
+nlohmann::json dataFingerprints(const fs::path& data, const std::vector<std::string>& scans,
+                                const std::vector<std::string>& encoders) {
+    uint64_t world = synth::hashString(readFileBytes(scanListPath(data)));
+    if (fs::exists(worldManifestPath(data)))
+        world = synth::hashString(readFileBytes(worldManifestPath(data)), world);
+    nlohmann::json clouds = nlohmann::json::object();
+    for (const std::string& scan : scans) {
+        world = synth::hashString(readFileBytes(connectivityPath(data, scan)), world);
+        for (const std::string& encoder : encoders)
+            clouds[scan + "/" + encoder] = cloudFingerprint(featureDir(data, scan, encoder));
+    }
+    return {{"world", fmt::format("{:016x}", world)}, {"clouds", clouds}};
 }
 
 fs::path exportRunFile(const fs::path& episodes) {

@@ -3,6 +3,7 @@
 // different challenge files: a `search` run folder records it in its run.json
 // ("challenges_hash"), a `human-export` output in "<EPISODES>.run.json" beside it.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,6 +13,14 @@ namespace proreff::app {
 
 /// 16 hex digits over a challenge file's bytes.
 std::string challengeHash(std::string_view fileBytes);
+
+/// What a run read from its data folder, for run.json: {"world": 16 hex digits over scans.txt,
+/// the world manifest when present and the connectivity file of each scan, "clouds": {"<scan>/
+/// <encoder>": cloudFingerprint}} for the given scans and encoders. A resume on a data folder
+/// with any difference is refused. Throws DataError naming a missing cloud's meta.json.
+nlohmann::json dataFingerprints(const std::filesystem::path& data,
+                                const std::vector<std::string>& scans,
+                                const std::vector<std::string>& encoders);
 
 /// "<episodes file>.run.json": the sidecar a human export writes.
 std::filesystem::path exportRunFile(const std::filesystem::path& episodes);

@@ -2,7 +2,8 @@
 include(GoogleTest)
 set(PROREFF_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
-# Tests of a binary are discovered one by one; WHOLE runs the binary as one CTest test (for
+# Tests of a binary are discovered one by one (labelled with the binary's name, so that
+# `ctest -L proreff_core_tests` runs one binary's); WHOLE runs the binary as one CTest test (for
 # binaries whose start-up is expensive, like LibTorch's ~3 s).
 function(proreff_test_binary name dir)
   cmake_parse_arguments(T "WHOLE" "" "" ${ARGN})
@@ -19,9 +20,9 @@ function(proreff_test_binary name dir)
     PROREFF_BINARY="$<TARGET_FILE:proreff>")
   if(T_WHOLE)
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900 LABELS ${name})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
   endif()
 endfunction()
 
@@ -31,6 +32,9 @@ proreff_test_binary(proreff_app_tests app proreff_core)
 # The studio in-process (its state and rendered pixels), on tests/app's hand-made world.
 proreff_test_binary(proreff_studio_tests studio proreff_studio)
 target_include_directories(proreff_studio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app)
+# The command line in-process (runCli in forked children): every verb's options walked from
+# CLI11's own metadata, each tried with bad values.
+proreff_test_binary(proreff_cli_tests cli proreff_cli)
 if(TARGET proreff_torch)
   proreff_test_binary(proreff_torch_tests torch WHOLE proreff_torch)
 endif()
@@ -43,10 +47,12 @@ target_include_directories(proreff_pcl_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 # crashes a parser fails CTest. PROREFF_FUZZ below builds them for libFuzzer instead.
 set(PROREFF_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz smoke test runs")
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+add_custom_target(fuzz_smokes)  # every smoke driver (scripts/sanitize.sh builds only these)
 foreach(spec "npy_fuzz|corpus/npy|-" "safetensors_fuzz|corpus/safetensors|-"
              "house_fuzz|corpus/house|house.dict" "conf_fuzz|corpus/conf|conf.dict"
              "connectivity_fuzz|connectivity_corpus|connectivity.dict"
-             "search_files_fuzz|corpus/search_files|search_files.dict")
+             "search_files_fuzz|corpus/search_files|search_files.dict"
+             "cloud_contents_fuzz|corpus/cloud_contents|cloud_contents.dict")
   string(REPLACE "|" ";" parts "${spec}")
   list(GET parts 0 n)
   list(GET parts 1 corpus)
@@ -54,11 +60,13 @@ foreach(spec "npy_fuzz|corpus/npy|-" "safetensors_fuzz|corpus/safetensors|-"
   string(REPLACE "_fuzz" "_smoke" smoke ${n})
   add_executable(${smoke} ${fuzz_dir}/${n}.cpp ${fuzz_dir}/smoke_driver.cpp)
   target_link_libraries(${smoke} PRIVATE proreff_core)
+  add_dependencies(fuzz_smokes ${smoke})
   if(NOT dict STREQUAL "-")
     set(dict ${fuzz_dir}/${dict})
   endif()
   add_test(NAME fuzz_smoke_${n} COMMAND ${smoke} ${fuzz_dir}/${corpus} ${dict}
            ${PROREFF_FUZZ_SECONDS} 1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fuzz_smoke_${n} PROPERTIES LABELS fuzz_smoke)
 endforeach()
 
 if(PROREFF_FUZZ)
@@ -83,6 +91,11 @@ gtest_discover_tests(proreff_imgui_backend_tests DISCOVERY_TIMEOUT 60 PROPERTIES
 add_test(NAME Layering.IncludesGoOneWay
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckIncludeDirection.cmake)
+# Every file a verb writes goes through the output policy's writers (issue 26): a raw ofstream,
+# imwrite, fopen or rename outside core/io fails here.
+add_test(NAME OutputPolicy.NoWritesAroundTheWriters
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckWritesThroughPolicy.cmake)
 add_test(NAME RendererLinkage.NoDirectGlCalls
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
                  "-DFILES=$<TARGET_FILE:proreff_renderer>;$<TARGET_FILE:proreff_imgui_backend>"

@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "app/studio/studio.h"
+#include "core/search/challenge_check.h"
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
 #include "core/search/challenge_io.h"
@@ -107,6 +108,9 @@ void AgentsMode::open(Studio& s) {
         std::set<std::string> seen;
         for (const auto& file : episodeFiles(o.runs)) {
             EpisodeFile read = readEpisodeFile(file);
+            if (read.blankLines)
+                fmt::print(stderr, "{}: {} blank line{} skipped\n", file.string(),
+                           read.blankLines, read.blankLines == 1 ? "" : "s");
             if (read.badLastLine)
                 fmt::print(stderr, "{}: {} (left out; a run still writing, or interrupted)\n",
                            file.string(), read.lastLineProblem);
@@ -118,8 +122,9 @@ void AgentsMode::open(Studio& s) {
         if (runEpisodes.empty()) throw DataError(o.runs.string(), "the run has no episodes");
         agentNames = o.agents;
     } else {
-        challenges = readChallenges(o.challenges).challenges;
-        if (challenges.empty()) throw DataError(o.challenges.string(), "no challenges");
+        const ChallengeSet set = readChallenges(o.challenges);
+        checkChallenges(o.data, set);
+        challenges = set.challenges;
         agentNames = defaultAgents(o);
         if (agentNames.size() < 2 || agentNames.size() > kMaxAgents)
             throw UsageError(fmt::format("--agents takes 2 to {} agents, got {}", kMaxAgents,

@@ -367,24 +367,34 @@ void addHumanActions(ActionRegistry& r) {
           [](Studio& s, const Args&) { active(s).beginStudy(s); });
     r.add("move-to", 1, 1, "VIEWPOINT (human mode)",
           [](Studio& s, const Args& a) { active(s).moveTo(s, a[0]); });
-    r.add("move-neighbour", 1, 1, "K (human mode: the K-th neighbour, 0-based)",
-          [](Studio& s, const Args& a) {
-              const int k = int(scriptInteger(a[0]));
-              active(s).moveNeighbour(s, k);
-          });
+    r.add(
+        "move-neighbour", 1, 1, "K (human mode: the K-th neighbour, 0-based)",
+        [](Studio& s, const Args& a) {
+            active(s).moveNeighbour(s, int(scriptInteger(a[0], 0, 1000)));
+        },
+        [](const Args& a) { scriptInteger(a[0], 0, 1000); });
     r.add("back", 0, 0, "(human mode: to the previous viewpoint)",
           [](Studio& s, const Args&) { active(s).back(s); });
     r.add("give-up", 0, 0, "(human mode)", [](Studio& s, const Args&) { active(s).giveUp(s); });
-    r.add("look", 2, 2, "YAW PITCH (human mode: view centre, degrees)",
-          [](Studio& s, const Args& a) {
-              const double yaw = scriptNumber(a[0]), pitch = scriptNumber(a[1]);
-              active(s).look(s, yaw, pitch);
-          });
-    r.add("found", 2, 2, "YAW PITCH (human mode: I found it, pointing there, degrees)",
-          [](Studio& s, const Args& a) {
-              const double yaw = scriptNumber(a[0]), pitch = scriptNumber(a[1]);
-              active(s).found(s, yaw, pitch);
-          });
+    // Yaw any turn (it wraps), pitch up or down to the vertical, degrees.
+    const auto direction = [](const Args& a) {
+        return std::pair<double, double>(scriptNumber(a[0], -100000.f, 100000.f),
+                                         scriptNumber(a[1], -90.f, 90.f));
+    };
+    r.add(
+        "look", 2, 2, "YAW PITCH (human mode: view centre, degrees)",
+        [direction](Studio& s, const Args& a) {
+            const auto [yaw, pitch] = direction(a);
+            active(s).look(s, yaw, pitch);
+        },
+        [direction](const Args& a) { direction(a); });
+    r.add(
+        "found", 2, 2, "YAW PITCH (human mode: I found it, pointing there, degrees)",
+        [direction](Studio& s, const Args& a) {
+            const auto [yaw, pitch] = direction(a);
+            active(s).found(s, yaw, pitch);
+        },
+        [direction](const Args& a) { direction(a); });
 }
 
 }  // namespace proreff::app

@@ -24,6 +24,30 @@ float radians(float degrees) {
     return degrees * std::numbers::pi_v<float> / 180.f;
 }
 
+// The arguments' ranges, shared by an action's handler and its check (which runs before any
+// line of a script does).
+float pixelArg(const std::string& w) {
+    return scriptNumber(w, 0.f, 16384.f);
+}
+float yawArg(const std::string& w) {  // it wraps: any turn, within float's whole degrees
+    return scriptNumber(w, -100000.f, 100000.f);
+}
+float pitchArg(const std::string& w) {
+    return scriptNumber(w, -90.f, 90.f);
+}
+float metresArg(const std::string& w) {
+    return scriptNumber(w, 0.01f, 1000.f);
+}
+float percentArg(const std::string& w) {
+    return scriptNumber(w, 0.f, 100.f);
+}
+float pointSizeArg(const std::string& w) {
+    return scriptNumber(w, 1.f, 32.f);
+}
+int floorArg(const std::string& w) {
+    return w == "all" ? -1 : int(scriptInteger(w, 0, 1000));
+}
+
 ActionRegistry makeActions() {
     ActionRegistry r;
     r.add("scan", 1, 1, "NAME", [](Studio& s, const Args& a) { s.selectScan(a[0]); });
@@ -58,64 +82,99 @@ ActionRegistry makeActions() {
         for (const auto& w : a) text += (text.empty() ? "" : " ") + w;
         s.setQuery(text);
     });
-    r.add("pick", 2, 2, "X Y (window pixels, y down)",
-          [](Studio& s, const Args& a) { s.pickPixel(scriptNumber(a[0]), scriptNumber(a[1])); });
-    r.add("pick-point", 1, 1, "INDEX", [](Studio& s, const Args& a) {
-        const long i = scriptInteger(a[0]);
-        if (i < 0) throw UsageError("a point index is not negative");
-        s.pickPoint(size_t(i));
-    });
+    r.add(
+        "pick", 2, 2, "X Y (window pixels, y down)",
+        [](Studio& s, const Args& a) { s.pickPixel(pixelArg(a[0]), pixelArg(a[1])); },
+        [](const Args& a) {
+            pixelArg(a[0]);
+            pixelArg(a[1]);
+        });
+    r.add(
+        "pick-point", 1, 1, "INDEX",
+        [](Studio& s, const Args& a) { s.pickPoint(size_t(scriptInteger(a[0], 0, 1000000000L))); },
+        [](const Args& a) { scriptInteger(a[0], 0, 1000000000L); });
     r.add("clear-pick", 0, 0, "", [](Studio& s, const Args&) { s.clearPick(); });
-    r.add("floor", 1, 1, "N|all", [](Studio& s, const Args& a) {
-        s.setFloor(a[0] == "all" ? -1 : int(scriptInteger(a[0])));
-    });
+    r.add(
+        "floor", 1, 1, "N|all", [](Studio& s, const Args& a) { s.setFloor(floorArg(a[0])); },
+        [](const Args& a) { floorArg(a[0]); });
     r.add("layer", 2, 2, "mesh|points|graph|cells|objects|labels on|off",
           [](Studio& s, const Args& a) { s.setLayer(a[0], scriptOnOff(a[1])); });
-    r.add("camera", 3, 3, "YAW PITCH DISTANCE (degrees, degrees, metres)",
-          [](Studio& s, const Args& a) {
-              s.setCamera(radians(scriptNumber(a[0])), radians(scriptNumber(a[1])),
-                          scriptNumber(a[2]));
-          });
+    r.add(
+        "camera", 3, 3, "YAW PITCH DISTANCE (degrees, degrees, metres)",
+        [](Studio& s, const Args& a) {
+            s.setCamera(radians(yawArg(a[0])), radians(pitchArg(a[1])), metresArg(a[2]));
+        },
+        [](const Args& a) {
+            yawArg(a[0]);
+            pitchArg(a[1]);
+            metresArg(a[2]);
+        });
     r.add("frame-all", 0, 0, "", [](Studio& s, const Args&) { s.frameAll(); });
     r.add("fly-to", 1, 1, "VIEWPOINT", [](Studio& s, const Args& a) { s.flyTo(a[0]); });
     r.add("colormap", 1, 1, "viridis|magma|turbo|coolwarm",
           [](Studio& s, const Args& a) { s.setColormap(a[0]); });
-    r.add("range", 1, 3,
-          "LO HI | auto | percentile [LOW HIGH] (the shown quantity's colour range: manual, the "
-          "shown points' min to max, or between two percentiles, default 2 98)",
-          [](Studio& s, const Args& a) {
-              if (a[0] == "auto" && a.size() == 1) return s.setRangeFit(RangeFit::Auto);
-              if (a[0] == "percentile" && a.size() != 2)
-                  return a.size() == 1 ? s.setRangeFit(RangeFit::Percentile)
-                                       : s.setRangeFit(RangeFit::Percentile, scriptNumber(a[1]),
-                                                       scriptNumber(a[2]));
-              if (a.size() != 2)
-                  throw UsageError("range takes LO HI, auto or percentile [LOW HIGH]");
-              s.setRange(scriptNumber(a[0]), scriptNumber(a[1]));
-          });
-    r.add("level", 1, 1, "N (cells colouring: context level, 0-based)",
-          [](Studio& s, const Args& a) {
-              s.setLevel(int(std::clamp(scriptInteger(a[0]), -1000000L, 1000000L)));
-          });
-    r.add("radius", 1, 32,
-          "METRES [METRES...] (several: set one after another without waiting, "
-          "as a slider drag does)",
-          [](Studio& s, const Args& a) {
-              for (const std::string& m : a) s.setRadius(scriptNumber(m));
-          });
-    r.add("cut", 1, 2, "on|off [METRES above the floor]", [](Studio& s, const Args& a) {
-        s.setCeilingCut(scriptOnOff(a[0]), a.size() > 1 ? scriptNumber(a[1]) : s.state().cutHeight);
-    });
-    r.add("point-size", 1, 1, "PIXELS",
-          [](Studio& s, const Args& a) { s.setPointSize(scriptNumber(a[0])); });
+    r.add(
+        "range", 1, 3,
+        "LO HI | auto | percentile [LOW HIGH] (the shown quantity's colour range: manual, the "
+        "shown points' min to max, or between two percentiles, default 2 98)",
+        [](Studio& s, const Args& a) {
+            if (a[0] == "auto" && a.size() == 1) return s.setRangeFit(RangeFit::Auto);
+            if (a[0] == "percentile" && a.size() != 2)
+                return a.size() == 1 ? s.setRangeFit(RangeFit::Percentile)
+                                     : s.setRangeFit(RangeFit::Percentile, percentArg(a[1]),
+                                                     percentArg(a[2]));
+            if (a.size() != 2) throw UsageError("range takes LO HI, auto or percentile [LOW HIGH]");
+            s.setRange(scriptNumber(a[0]), scriptNumber(a[1]));
+        },
+        [](const Args& a) {
+            if (a[0] == "percentile" && a.size() == 3) {
+                percentArg(a[1]);
+                percentArg(a[2]);
+            } else if (!(a.size() == 1 && (a[0] == "auto" || a[0] == "percentile"))) {
+                if (a.size() != 2)
+                    throw UsageError("range takes LO HI, auto or percentile [LOW HIGH]");
+                scriptNumber(a[0]);
+                scriptNumber(a[1]);
+            }
+        });
+    r.add(
+        "level", 1, 1, "N (cells colouring: context level, 0-based)",
+        [](Studio& s, const Args& a) { s.setLevel(int(scriptInteger(a[0], 0, 1000))); },
+        [](const Args& a) { scriptInteger(a[0], 0, 1000); });
+    r.add(
+        "radius", 1, 32,
+        "METRES [METRES...] (several: set one after another without waiting, "
+        "as a slider drag does)",
+        [](Studio& s, const Args& a) {
+            for (const std::string& m : a) s.setRadius(metresArg(m));
+        },
+        [](const Args& a) {
+            for (const std::string& m : a) metresArg(m);
+        });
+    r.add(
+        "cut", 1, 2, "on|off [METRES above the floor]",
+        [](Studio& s, const Args& a) {
+            s.setCeilingCut(scriptOnOff(a[0]),
+                            a.size() > 1 ? metresArg(a[1]) : s.state().cutHeight);
+        },
+        [](const Args& a) {
+            scriptOnOff(a[0]);
+            if (a.size() > 1) metresArg(a[1]);
+        });
+    r.add(
+        "point-size", 1, 1, "PIXELS (1 to 32)",
+        [](Studio& s, const Args& a) { s.setPointSize(pointSizeArg(a[0])); },
+        [](const Args& a) { pointSizeArg(a[0]); });
     r.add("mode", 1, 1, "NAME", [](Studio& s, const Args& a) { s.setMode(a[0]); });
     r.add("ui", 1, 1, "on|off", [](Studio& s, const Args& a) { s.state().ui = scriptOnOff(a[0]); });
-    r.add("frames", 1, 1, "N", [](Studio& s, const Args& a) {
-        const long n = scriptInteger(a[0]);
-        if (n < 0 || n > 100000) throw UsageError("frames takes 0 to 100000");
-        s.mode().settle(s);
-        for (long i = 0; i < n; ++i) s.frame();
-    });
+    r.add(
+        "frames", 1, 1, "N",
+        [](Studio& s, const Args& a) {
+            const long n = scriptInteger(a[0], 0, 100000);
+            s.mode().settle(s);
+            for (long i = 0; i < n; ++i) s.frame();
+        },
+        [](const Args& a) { scriptInteger(a[0], 0, 100000); });
     r.add("screenshot", 1, 1, "FILE.png", [](Studio& s, const Args& a) { s.screenshot(a[0]); });
     r.add("export-cloud", 1, 1, "FILE.pcd|FILE.ply",
           [](Studio& s, const Args& a) { s.exportCloud(a[0]); });
@@ -125,8 +184,10 @@ ActionRegistry makeActions() {
               if (!k) throw UsageError("no shortcut '" + a[0] + "' (press F1 in the studio)");
               runShortcut(s, k->key);
           });
-    r.add("fly-to-cell", 1, 1, "RANK (cells colouring: 1 = the lowest D at the level)",
-          [](Studio& s, const Args& a) { s.flyToCell(int(scriptInteger(a[0], 1, 1000000))); });
+    r.add(
+        "fly-to-cell", 1, 1, "RANK (cells colouring: 1 = the lowest D at the level)",
+        [](Studio& s, const Args& a) { s.flyToCell(int(scriptInteger(a[0], 1, 1000000))); },
+        [](const Args& a) { scriptInteger(a[0], 1, 1000000); });
     r.add("quit", 0, 0, "", [](Studio& s, const Args&) { s.state().quit = true; });
     addAgentsActions(r);
     addHumanActions(r);

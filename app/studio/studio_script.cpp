@@ -3,11 +3,11 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "app/studio/studio.h"
 #include "core/errors.h"
+#include "core/io/file_bytes.h"
 
 namespace proreff::app {
 
@@ -24,28 +24,37 @@ std::string where(const fs::path& file, int line) {
 long scriptInteger(const std::string& word, long lo, long hi) {
     size_t used = 0;
     long v = 0;
+    // Digits, a '-' first: no blanks or '+' (which std::stol alone would take).
+    const size_t first = !word.empty() && word[0] == '-' ? 1 : 0;
+    const bool digits =
+        word.size() > first && word.find_first_not_of("0123456789", first) == std::string::npos;
     try {
-        v = std::stol(word, &used);
+        if (digits) v = std::stol(word, &used);
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used != word.size() || word.empty())
+    if (!digits || used != word.size())
         throw UsageError(fmt::format("'{}' is not an integer", word));
     if (v < lo || v > hi)
         throw UsageError(fmt::format("expected an integer {} to {}, got '{}'", lo, hi, word));
     return v;
 }
 
-float scriptNumber(const std::string& word) {
+float scriptNumber(const std::string& word, float lo, float hi) {
     size_t used = 0;
     float v = 0;
+    // Decimal only: no blanks, hex, inf or nan (which std::stof alone would take).
+    const bool decimal =
+        !word.empty() && word.find_first_not_of("0123456789.eE+-") == std::string::npos;
     try {
-        v = std::stof(word, &used);
+        if (decimal) v = std::stof(word, &used);
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used != word.size() || word.empty() || !std::isfinite(v))
+    if (!decimal || used != word.size() || !std::isfinite(v))
         throw UsageError(fmt::format("'{}' is not a number", word));
+    if (v < lo || v > hi)
+        throw UsageError(fmt::format("expected a number {:g} to {:g}, got '{}'", lo, hi, word));
     return v;
 }
 
@@ -84,8 +93,7 @@ std::optional<std::vector<std::string>> splitScriptLine(const std::string& text)
 
 std::vector<ScriptLine> readScript(const fs::path& file) {
     if (fs::is_directory(file)) throw DataError(file.string(), "is a folder, not a script");
-    std::ifstream in(file);
-    if (!in) throw DataError(file.string(), "cannot read the script");
+    std::istringstream in(readFileBytes(file));
     std::vector<ScriptLine> out;
     std::string text;
     int number = 0;
@@ -104,8 +112,8 @@ std::vector<ScriptLine> readScript(const fs::path& file) {
 }
 
 void ActionRegistry::add(const std::string& name, int minArgs, int maxArgs,
-                         const std::string& usage, Handler handler) {
-    actions_[name] = {minArgs, maxArgs, usage, std::move(handler)};
+                         const std::string& usage, Handler handler, ArgsCheck checkArgs) {
+    actions_[name] = {minArgs, maxArgs, usage, std::move(handler), std::move(checkArgs)};
 }
 
 void ActionRegistry::check(const fs::path& file, const ScriptLine& line) const {
@@ -125,6 +133,12 @@ void ActionRegistry::check(const fs::path& file, const ScriptLine& line) const {
                                         : fmt::format("{} to {} arguments", it->second.minArgs,
                                                       it->second.maxArgs),
                                     line.action, it->second.usage));
+    }
+    if (!it->second.checkArgs) return;
+    try {
+        it->second.checkArgs(line.args);
+    } catch (const std::exception& e) {
+        throw DataError(where(file, line.line), fmt::format("{}: {}", line.action, e.what()));
     }
 }
 

@@ -30,20 +30,24 @@ std::optional<std::vector<std::string>> splitScriptLine(const std::string& text)
 /// An action's integer argument within [lo, hi]. Throws UsageError "'x' is not an integer" or
 /// "expected an integer LO to HI, got 'x'".
 long scriptInteger(const std::string& word, long lo = -1000000000L, long hi = 1000000000L);
-/// An action's (finite) number argument. Throws UsageError "'x' is not a number".
-float scriptNumber(const std::string& word);
+/// An action's (finite, decimal) number argument within [lo, hi]. Throws UsageError "'x' is not
+/// a number" or "expected a number LO to HI, got 'x'".
+float scriptNumber(const std::string& word, float lo = -1e9f, float hi = 1e9f);
 /// "on" -> true, "off" -> false. Throws UsageError "expected on or off, got 'x'".
 bool scriptOnOff(const std::string& word);
 
 class ActionRegistry {
   public:
     using Handler = std::function<void(Studio&, const std::vector<std::string>& args)>;
+    /// Throws UsageError when an argument is out of its range (scriptInteger, scriptNumber).
+    using ArgsCheck = std::function<void(const std::vector<std::string>& args)>;
 
-    /// Registers (or replaces) an action taking minArgs..maxArgs words.
+    /// Registers (or replaces) an action taking minArgs..maxArgs words whose values `checkArgs`
+    /// (when given) range-checks before any line of a script runs.
     void add(const std::string& name, int minArgs, int maxArgs, const std::string& usage,
-             Handler handler);
-    /// Throws DataError("<file>:<line>", problem) for an unknown action (listing the known ones)
-    /// or a wrong argument count (giving the usage).
+             Handler handler, ArgsCheck checkArgs = {});
+    /// Throws DataError("<file>:<line>", problem) for an unknown action (listing the known ones),
+    /// a wrong argument count (giving the usage) or an argument out of range ("ACTION: ...").
     void check(const std::filesystem::path& file, const ScriptLine& line) const;
     /// check(), then runs it; any error of the handler is rethrown as DataError naming
     /// "<file>:<line>".
@@ -56,6 +60,7 @@ class ActionRegistry {
         int minArgs, maxArgs;
         std::string usage;
         Handler handler;
+        ArgsCheck checkArgs;
     };
     std::map<std::string, Entry> actions_;
 };

@@ -3,8 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/features/cloud_check.h"
 #include "core/io/file_bytes.h"
 #include "core/io/float16.h"
+#include "core/io/output_policy.h"
 
 namespace proreff {
 
@@ -16,21 +18,14 @@ fs::path featureDir(const fs::path& root, const std::string& scan, const std::st
 }
 
 bool recoverCutSwap(const fs::path& dir) {
-    const fs::path old = dir.string() + ".old";
     std::error_code ec;
-    if (fs::exists(dir, ec) || !fs::exists(old / "meta.json", ec)) return false;
-    fs::rename(old, dir, ec);
-    if (ec && fs::exists(dir / "meta.json")) return true;  // another process moved it first
-    if (ec)
-        throw DataError(dir.string(),
-                        "the previous cloud is in " + old.string() +
-                            " (an extraction was cut) and cannot be moved back: " + ec.message());
-    return true;
+    return fs::exists(fs::path(dir.string() + ".old") / "meta.json", ec) && recoverSwappedTree(dir);
 }
 
 FeatureCloudWriter::FeatureCloudWriter(const fs::path& dir, FeatureMeta meta)
     : dir_(dir), staging_(dir.string() + ".partial"), meta_(std::move(meta)) {
     recoverCutSwap(dir_);
+    checkWriteTree(staging_);
     fs::remove_all(staging_);
     fs::create_directories(staging_);
     const auto dim = static_cast<size_t>(meta_.dim);
@@ -89,23 +84,11 @@ void FeatureCloudWriter::finish() {
     j["points"] = meta_.points;
     j["viewpoints"] = meta_.viewpoints;
     writeFileAtomic(staging_ / "meta.json", j.dump(1));
-    const fs::path old = dir_.string() + ".old";
-    fs::remove_all(old);
-    if (fs::exists(dir_)) fs::rename(dir_, old);
-    std::error_code ec;
-    fs::rename(staging_, dir_, ec);
-    if (ec) {
-        if (fs::exists(old)) fs::rename(old, dir_);  // keep the previous cloud
-        throw DataError(dir_.string(),
-                        "cannot move the new feature cloud into place: " + ec.message());
-    }
-    fs::remove_all(old);
+    swapTreeIntoPlace(staging_, dir_);
     finished_ = true;
 }
 
-namespace {
-
-FeatureMeta readMeta(const fs::path& file) {
+FeatureMeta readFeatureMeta(const fs::path& file) {
     const std::string text = readFileBytes(file);
     FeatureMeta m;
     try {
@@ -123,8 +106,6 @@ FeatureMeta readMeta(const fs::path& file) {
     return m;
 }
 
-}  // namespace
-
 StoredFeatureCloud::StoredFeatureCloud(const fs::path& where) : dir_(where) {
     // A swap cut between its renames: read the previous cloud where it is (moving it back is
     // the writer's job; a reader renaming could race an extraction in progress).
@@ -134,7 +115,7 @@ StoredFeatureCloud::StoredFeatureCloud(const fs::path& where) : dir_(where) {
         throw DataError(dir.string(),
                         "no feature cloud here (meta.json missing: run `proreff "
                         "extract`, or an extraction did not finish)");
-    meta_ = readMeta(dir / "meta.json");
+    meta_ = readFeatureMeta(dir / "meta.json");
     positions_ = readNpy(dir / "positions.npy");
     embeddings_ = readNpy(dir / "embeddings.npy");
     viewpoint_ = readNpy(dir / "viewpoint.npy");
@@ -144,12 +125,8 @@ StoredFeatureCloud::StoredFeatureCloud(const fs::path& where) : dir_(where) {
     expectShape(embeddings_, DType::F16, {n, meta_.dim}, "embeddings");
     expectShape(viewpoint_, DType::I32, {n}, "viewpoint");
     expectShape(camera_, DType::U8, {n}, "camera");
-    const auto nv = static_cast<int32_t>(meta_.viewpoints.size());
-    for (int32_t v : viewpoints())
-        if (v < 0 || v >= nv)
-            throw DataError((dir / "viewpoint.npy").string(),
-                            "viewpoint index " + std::to_string(v) + " outside the " +
-                                std::to_string(nv) + " viewpoints of meta.json");
+    checkCloudContents(dir, {positions(), embeddings(), meta_.dim, viewpoints(), cameras(),
+                             static_cast<int32_t>(meta_.viewpoints.size())});
 }
 
 void StoredFeatureCloud::dropResidentPages() const noexcept {

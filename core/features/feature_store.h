@@ -26,6 +26,9 @@ struct FeatureMeta {
     size_t points = 0;
 };
 
+/// A cloud's meta.json. Throws DataError naming the file when it is missing or malformed.
+FeatureMeta readFeatureMeta(const std::filesystem::path& file);
+
 /// DATA/<scan>/features/<encoder name> (a "torchscript:PATH" spec is stored as "torchscript").
 std::filesystem::path featureDir(const std::filesystem::path& root, const std::string& scan,
                                  const std::string& encoder);
@@ -57,7 +60,8 @@ class FeatureCloudWriter {
 };
 
 /// A stored feature cloud, memory-mapped. Throws DataError naming the file when a file is missing,
-/// has the wrong dtype or shape, or disagrees with meta.json (point count, dim, viewpoint index).
+/// has the wrong dtype or shape, disagrees with meta.json (point count, dim), or holds a bad row
+/// (core/features/cloud_check.h: non-finite position, NaN or zero embedding, index out of range).
 class StoredFeatureCloud {
   public:
     explicit StoredFeatureCloud(const std::filesystem::path& dir);

@@ -158,6 +158,7 @@ Metadata fieldMetadata(const FieldFileInfo& info) {
         {"world", info.world},
         {"world_fingerprint", info.worldFingerprint},
         {"encoder_fingerprint", info.encoderFingerprint},
+        {"cloud_fingerprint", info.cloudFingerprint},
     };
 }
 
@@ -253,6 +254,7 @@ LoadedField readField(const SafeTensors& file, int expectedDim, const std::strin
     info.world = meta.text("world");
     info.worldFingerprint = meta.text("world_fingerprint");
     info.encoderFingerprint = meta.text("encoder_fingerprint");
+    info.cloudFingerprint = meta.text("cloud_fingerprint");
 
     LoadedField out{FieldModel(info.embeddingDim), std::nullopt, info};
     readModel(file, "field.", out.field.tensors(), out.field.parameters(), used);

@@ -64,6 +64,7 @@ struct FieldFileInfo {
     std::string world;               ///< "synthhouse:default:1"; empty when not SynthHouse
     std::string worldFingerprint;    ///< worldFingerprint() of that world
     std::string encoderFingerprint;  ///< encoderFingerprint() of `encoder`
+    std::string cloudFingerprint;    ///< cloudsFingerprint() of the train + val clouds trained on
 };
 
 struct LoadedField {

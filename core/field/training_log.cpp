@@ -1,9 +1,11 @@
 #include "core/field/training_log.h"
 
-#include <fstream>
+#include <sstream>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/file_bytes.h"
+#include "core/io/json_lines.h"
 
 namespace proreff {
 namespace fs = std::filesystem;
@@ -19,15 +21,16 @@ std::optional<double> optionalNumber(const nlohmann::json& j, const char* key) {
 }  // namespace
 
 void appendTrainingLog(const fs::path& log, const nlohmann::json& record) {
-    std::ofstream out(log, std::ios::app);
-    out << record.dump() << "\n";
-    out.flush();
-    if (!out) throw DataError(log.string(), "cannot append to the training log");
+    DurableLineWriter(log).append(record.dump());
+}
+
+void replaceTrainingLog(const fs::path& log, const nlohmann::json& record) {
+    writeFileAtomic(log, record.dump() + "\n");
 }
 
 void truncateTrainingLog(const fs::path& log, long step) {
     if (!fs::exists(log)) return;
-    std::ifstream in(log);
+    std::istringstream in(readFileBytes(log));
     std::string kept, line;
     while (std::getline(in, line)) {
         try {
@@ -42,8 +45,7 @@ void truncateTrainingLog(const fs::path& log, long step) {
 }
 
 std::vector<TrainingLogRecord> readTrainingLog(const fs::path& log, bool* cutLastLine) {
-    std::ifstream in(log);
-    if (!in) throw DataError(log.string(), "cannot open the training log");
+    std::istringstream in(readFileBytes(log));
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);)
         if (!line.empty()) lines.push_back(line);

@@ -25,8 +25,11 @@ struct TrainingLogRecord {
     std::optional<double> trainLoss, valLoss, valLossWorld, valLossShuffled;
 };
 
-/// Appends one record and flushes. Throws DataError naming the log when it cannot.
+/// Appends one record and fsyncs (a cut write is undone). Throws DataError naming the log when it cannot.
 void appendTrainingLog(const std::filesystem::path& log, const nlohmann::json& record);
+
+/// Replaces the log with this one record (a fresh run), atomically. Throws DataError naming it.
+void replaceTrainingLog(const std::filesystem::path& log, const nlohmann::json& record);
 
 /// Keeps the records whose "step" is <= `step` (a resumed run rewrites what follows); a cut or
 /// unreadable line is dropped. Atomic (temp file + rename). A missing log stays missing.

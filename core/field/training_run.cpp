@@ -133,7 +133,7 @@ struct TrainingRun::Impl {
         lastVal = val;
         lastValWorld = world;
         lastValShuffled = shuffled;
-        appendTrainingLog(logPath(), {{"kind", "val"},
+        log( {{"kind", "val"},
                                       {"step", position.step},
                                       {"epoch", epochFraction()},
                                       {"triplets", double(position.step) * tripletsPerStep()},
@@ -151,15 +151,22 @@ struct TrainingRun::Impl {
     }
     double tripletsPerStep() const { return double(epochTriplets) / double(batches()); }
     fs::path logPath() const { return trainingLogPath(out); }
+    /// A fresh run's first record replaces the previous run's log in one atomic write (a full
+    /// disk keeps the old log whole); later records append.
+    void log(const nlohmann::json& record) {
+        if (replaceLog) {
+            replaceTrainingLog(logPath(), record);
+            replaceLog = false;
+        } else {
+            appendTrainingLog(logPath(), record);
+        }
+    }
 
     TrainingOutcome run() {
         const TrainingConfig& t = info.training;
         TrainingOutcome outcome;
         lastCheckpoint = Clock::now();
-        if (position.step == 0 && position.batch == 0 && position.epoch == 0) {
-            std::error_code ec;
-            fs::remove(logPath(), ec);
-        }
+        replaceLog = position.step == 0 && position.batch == 0 && position.epoch == 0;
         while (position.epoch < t.epochs) {
             const std::vector<size_t> order = trainSampler.epochOrder(trainSel, position.epoch);
             std::optional<ProgressBar> bar;
@@ -194,7 +201,7 @@ struct TrainingRun::Impl {
                 position.windowCount += n;
                 position.trainSeconds += std::chrono::duration<double>(Clock::now() - s0).count();
                 if (position.step % options.logEvery == 0) {
-                    appendTrainingLog(logPath(),
+                    log(
                                       {{"kind", "train"},
                                        {"step", position.step},
                                        {"epoch", epochFraction()},
@@ -224,7 +231,7 @@ struct TrainingRun::Impl {
         validationRecord();
         const double trainLoss = position.lossSum / position.lossCount;
         const double trainSeconds = position.trainSeconds;
-        appendTrainingLog(logPath(), {{"kind", "epoch"},
+        log( {{"kind", "epoch"},
                                       {"epoch", position.epoch + 1},
                                       {"step", position.step},
                                       {"triplets", double(position.step) * tripletsPerStep()},
@@ -259,6 +266,7 @@ struct TrainingRun::Impl {
     std::unique_ptr<FieldTrainer> trainer, worldEval;
     TrainingPosition position;
     long lastGoodStep = -1;
+    bool replaceLog = false;
     double lastVal = std::nan(""), lastValWorld = std::nan(""), lastValShuffled = std::nan("");
     Clock::time_point lastCheckpoint;
 };

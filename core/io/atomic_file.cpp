@@ -1,6 +1,7 @@
 #include "core/io/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "core/io/output_policy.h"
 
 namespace proreff {
 
@@ -24,11 +26,13 @@ std::string errnoText(const char* what) {
 
 AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path, bool durable)
     : path_(path), durable_(durable) {
+    checkWrite(path);
     if (path.has_parent_path()) {
         std::error_code ec;
         std::filesystem::create_directories(path.parent_path(), ec);
         if (ec) throw DataError(path.string(), "cannot create folder: " + ec.message());
     }
+    removeStaleTemporaries(path);
     temp_ = path;
     temp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(tempCounter++);
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -60,6 +64,12 @@ void AtomicFileWriter::writeAt(uint64_t offset, const void* data, size_t n) {
         offset += static_cast<uint64_t>(k);
         if (offset > written_) written_ = offset;
     }
+}
+
+void AtomicFileWriter::adoptWrittenByName() {
+    struct stat st {};
+    if (fd_ < 0 || ::fstat(fd_, &st) != 0) throw DataError(path_.string(), errnoText("cannot stat"));
+    written_ = static_cast<uint64_t>(st.st_size);
 }
 
 void AtomicFileWriter::commit() {

@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/output_policy.h"
 
 namespace proreff {
 
@@ -12,6 +13,7 @@ std::string readFileBytes(const std::filesystem::path& path) {
     if (!std::filesystem::exists(path, ec)) throw DataError(path.string(), "file not found");
     if (std::filesystem::is_directory(path, ec))
         throw DataError(path.string(), "is a folder, not a file");
+    noteRead(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw DataError(path.string(), "cannot open file for reading");
     std::string bytes;
@@ -25,8 +27,8 @@ std::string readFileBytes(const std::filesystem::path& path) {
     return bytes;
 }
 
-void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes) {
-    AtomicFileWriter out(path, /*durable=*/false);
+void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes, bool durable) {
+    AtomicFileWriter out(path, durable);
     out.write(bytes.data(), bytes.size());
     out.commit();
 }

@@ -8,11 +8,15 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "core/io/output_policy.h"
 
 namespace proreff {
 
 FileLock::FileLock(const std::filesystem::path& lockFile, const std::string& owner,
                    const std::string& who) {
+    checkWrite(lockFile);
+    std::error_code ec;
+    if (lockFile.has_parent_path()) std::filesystem::create_directories(lockFile.parent_path(), ec);
     fd_ = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0)
         throw DataError(owner,

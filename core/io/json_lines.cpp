@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/io/file_bytes.h"
+#include "core/io/output_policy.h"
 
 namespace proreff {
 
@@ -50,12 +51,14 @@ JsonLinesRead readJsonLines(const fs::path& file,
 }
 
 void cutBadLastLine(const fs::path& file, size_t goodBytes) {
+    checkWrite(file);
     std::error_code ec;
     fs::resize_file(file, goodBytes, ec);
     if (ec) throw DataError(file.string(), "cannot cut the bad last line: " + ec.message());
 }
 
 DurableLineWriter::DurableLineWriter(const fs::path& file) : path_(file) {
+    checkWrite(file);
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
     fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (fd_ < 0) throw DataError(file.string(), std::string("cannot open: ") + strerror(errno));

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/io/output_policy.h"
 
 namespace proreff {
 
@@ -22,6 +23,7 @@ std::string errnoText(const char* what) {
 }  // namespace
 
 MappedFile::MappedFile(const std::filesystem::path& path) : path_(path.string()) {
+    noteRead(path);
     const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw DataError(path_, errnoText("cannot open"));
     struct stat st {};

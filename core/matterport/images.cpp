@@ -73,8 +73,10 @@ void writeEncoded(const std::filesystem::path& path, const cv::Mat& img, const c
         throw DataError(path.string(), std::string("cannot encode image: ") + e.what());
     }
     if (!ok) throw DataError(path.string(), "cannot encode image");
+    // Not fsynced one by one: generate writes a staging folder and syncs it whole before its swap.
     writeFileAtomic(path,
-                    std::string_view(reinterpret_cast<const char*>(buffer.data()), buffer.size()));
+                    std::string_view(reinterpret_cast<const char*>(buffer.data()), buffer.size()),
+                    /*durable=*/false);
 }
 
 }  // namespace

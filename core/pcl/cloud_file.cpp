@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/io/atomic_file.h"
 
 namespace proreff {
 
@@ -87,29 +88,38 @@ void writeCloudFile(const fs::path& file, const CloudExport& cloud, bool ascii) 
     if (ext != ".pcd" && ext != ".ply")
         throw UsageError(file.string() + ": a cloud file ends in .pcd or .ply");
     const pcl::PCLPointCloud2 pc = toPcl(cloud);
-    fs::path staging = file;
-    staging.replace_filename("." + file.filename().string() + ".partial" + ext);
+    // PCL writes by file name and does not report a short write (a full disk): it writes the
+    // policy-checked temporary file, which is read back before it replaces the previous one.
+    std::error_code ec;
+    if (file.has_parent_path() && !fs::is_directory(file.parent_path(), ec))
+        throw DataError(file.string(), "its folder " + file.parent_path().string() +
+                                           " does not exist");
+    AtomicFileWriter out(file);
     int rc = -1;
     try {
-        rc = ext == ".pcd" ? pcl::io::savePCDFile(staging.string(), pc, Eigen::Vector4f::Zero(),
+        rc = ext == ".pcd" ? pcl::io::savePCDFile(out.tempPath().string(), pc,
+                                                  Eigen::Vector4f::Zero(),
                                                   Eigen::Quaternionf::Identity(), !ascii)
-                           : pcl::io::savePLYFile(staging.string(), pc, Eigen::Vector4f::Zero(),
+                           : pcl::io::savePLYFile(out.tempPath().string(), pc,
+                                                  Eigen::Vector4f::Zero(),
                                                   Eigen::Quaternionf::Identity(), !ascii, false);
     } catch (const std::exception& e) {
-        std::error_code ec;
-        fs::remove(staging, ec);
         throw DataError(file.string(), std::string("cannot write the cloud: ") + e.what());
     }
-    std::error_code ec;
-    if (rc != 0) {
-        fs::remove(staging, ec);
-        throw DataError(file.string(), "cannot write the cloud (PCL's writer failed)");
+    if (rc != 0) throw DataError(file.string(), "cannot write the cloud (PCL's writer failed)");
+    out.adoptWrittenByName();
+    pcl::PCLPointCloud2 back;
+    int read = -1;
+    try {
+        read = ext == ".pcd" ? pcl::io::loadPCDFile(out.tempPath().string(), back)
+                             : pcl::io::loadPLYFile(out.tempPath().string(), back);
+    } catch (const std::exception&) {
+        read = -1;
     }
-    fs::rename(staging, file, ec);
-    if (ec) {
-        fs::remove(staging, ec);
-        throw DataError(file.string(), "cannot move the written cloud into place: " + ec.message());
-    }
+    if (read < 0 || size_t(back.width) * back.height != cloud.positions.size())
+        throw DataError(file.string(), "the cloud was not written whole (is the disk full?); the "
+                                       "previous file is kept");
+    out.commit();
 }
 
 }  // namespace proreff

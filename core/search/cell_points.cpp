@@ -10,8 +10,12 @@ namespace proreff {
 
 namespace {
 
+/// Clamped to +-2^40 (NaN to -2^40): a huge or non-finite coordinate is a far square, never an
+/// overflowing cast, and its neighbours' +-1 cannot overflow.
 int64_t squareOf(float v, double size) {
-    return static_cast<int64_t>(std::floor(double(v) / size));
+    constexpr double kFar = double(int64_t(1) << 40);
+    const double s = std::floor(double(v) / size);
+    return static_cast<int64_t>(s >= -kFar ? std::min(s, kFar) : -kFar);
 }
 
 uint64_t packSquare(int64_t x, int64_t y) {
@@ -34,6 +38,7 @@ std::vector<int> cellsOfPoints(const std::vector<Eigen::Vector3f>& centres, cons
     std::vector<int> candidates;
     for (size_t i = 0; i < n; ++i) {
         const Eigen::Map<const Eigen::Vector3f> p(positions + 3 * i);
+        if (!p.allFinite()) continue;  // in no cell
         const int64_t sx = squareOf(p.x(), cellSize), sy = squareOf(p.y(), cellSize);
         candidates.clear();
         for (int64_t dx = -1; dx <= 1; ++dx)

@@ -12,7 +12,8 @@ namespace proreff {
 
 /// For each of n points (positions: 3n floats), the index into `centres` of the cell holding it:
 /// the cell whose cellSize square (around its centre, in x and y) holds the point and whose centre
-/// is nearest in height (the lowest index on ties); -1 when no cell does.
+/// is nearest in height (the lowest index on ties); -1 when no cell does
+/// (always for a non-finite position).
 std::vector<int> cellsOfPoints(const std::vector<Eigen::Vector3f>& centres, const float* positions,
                                size_t n, double cellSize);
 

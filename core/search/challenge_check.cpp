@@ -15,6 +15,10 @@ void checkChallenge(const SearchWorld& world, const Challenge& ch) {
     if (ch.scan != world.scan())
         throw UsageError(name + ": scan '" + ch.scan + "' is not the world's (" + world.scan() +
                          ")");
+    const auto& categories = world.categories();
+    if (!categories.empty() && !std::binary_search(categories.begin(), categories.end(), ch.target))
+        throw UsageError(name + ": target '" + ch.target + "' is not an object category of " +
+                         ch.scan);
     const NavGraph& graph = world.graph();
     const int start = graph.nodeOf(ch.start);
     if (start < 0)
@@ -27,16 +31,19 @@ void checkChallenge(const SearchWorld& world, const Challenge& ch) {
         if (g == start)
             throw UsageError(name + ": the start '" + ch.start +
                              "' is one of its goals (the episode would succeed before a step)");
+        const double away = world.distanceToCategory(ch.target, g);
+        if (away > kGoalSeesTargetWithin)
+            throw UsageError(fmt::format(
+                "{}: goal '{}' is {:.1f} m from the nearest {} of {}; a goal sees its target "
+                "(within {} m of depth), so no goal lies more than {} m away",
+                name, ch.goals[k], away, ch.target, ch.scan, GoalOptions{}.maxDistance,
+                kGoalSeesTargetWithin));
         if (ch.floorsRecorded && k < ch.goalFloors.size() &&
             ch.goalFloors[k] != world.floors()[size_t(g)])
             throw UsageError(fmt::format("{}: goal '{}' is on floor {} of {}, the file says {}",
                                          name, ch.goals[k], world.floors()[size_t(g)], ch.scan,
                                          ch.goalFloors[k]));
     }
-    const auto& categories = world.categories();
-    if (!categories.empty() && !std::binary_search(categories.begin(), categories.end(), ch.target))
-        throw UsageError(name + ": target '" + ch.target + "' is not an object category of " +
-                         ch.scan);
     if (!ch.floorsRecorded) return;
     const int startFloor = world.floors()[size_t(start)];
     if (ch.startFloor != startFloor)

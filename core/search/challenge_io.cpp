@@ -91,6 +91,7 @@ ChallengeSet parseChallenges(std::string_view text, const std::string& name) {
     const auto list = j.find("challenges");
     if (list == j.end() || !list->is_array())
         throw DataError(name, "\"challenges\" must be an array");
+    if (list->empty()) throw DataError(name, "holds no challenges (\"challenges\" is empty)");
     std::set<std::string> ids;
     for (size_t i = 0; i < list->size(); ++i) {
         const json& entry = (*list)[i];

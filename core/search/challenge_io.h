@@ -10,7 +10,7 @@ namespace proreff {
 
 /// Parses a challenge file's text. Throws DataError(nameForErrors, ...) on bad JSON, a wrong
 /// "format" / "version", or a malformed entry ("challenge <i> (<id>): <problem>": a missing or
-/// empty string, no goals, goal_floors not one per goal, a repeated id).
+/// empty string, no goals, goal_floors not one per goal, a repeated id), or no challenge at all.
 ChallengeSet parseChallenges(std::string_view json, const std::string& nameForErrors);
 
 /// Reads and parses a challenge file. Throws DataError naming the file.

@@ -1,6 +1,9 @@
 #include "core/search/point_owners.h"
 
 #include <limits>
+#include <string>
+
+#include "core/errors.h"
 
 namespace proreff {
 
@@ -22,6 +25,11 @@ int PointOwners::owner(size_t point, int observer) {
     if (cached >= 0) return cached;
     const auto pos = world_->cloud(encoder_).positions();
     const Eigen::Vector3d p(pos[3 * point], pos[3 * point + 1], pos[3 * point + 2]);
+    // No viewpoint is nearest to a NaN or infinite position: refuse it rather than answer -1,
+    // which the agents would use as an index.
+    if (!p.allFinite())
+        throw DataError((world_->cloud(encoder_).dir() / "positions.npy").string(),
+                        "point " + std::to_string(point) + " has a non-finite position");
     double best = std::numeric_limits<double>::infinity();
     for (int n : nodesOfFloor_.at(size_t(world_->floors()[size_t(observer)]))) {
         const double d = (world_->graph().position(n) - p).squaredNorm();

@@ -14,6 +14,7 @@ class PointOwners {
     /// Keeps the cache when `world` and `encoder` are those of the previous bind().
     void bind(const SearchWorld& world, const std::string& encoder);
     /// The owner of point `point` (an index into the encoder's cloud) observed from `observer`.
+    /// Throws DataError naming the cloud's positions.npy when the point's position is not finite.
     int owner(size_t point, int observer);
 
   private:

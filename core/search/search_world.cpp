@@ -1,6 +1,9 @@
 #include "core/search/search_world.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "core/errors.h"
@@ -96,6 +99,12 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
             names.insert(house.categories[size_t(o.category)].name);
     names.erase("");
     categories_.assign(names.begin(), names.end());
+    hasHouse_ = hasHouse;
+    for (int n = 0; n < graph_.nodeCount(); ++n)
+        nodePositions_.push_back(viewpoints[size_t(graph_.fileIndex(n))].position());
+    for (const HouseObject& o : house.objects)
+        if (o.category >= 0 && size_t(o.category) < house.categories.size())
+            objectsByCategory_[house.categories[size_t(o.category)].name].push_back(o);
 
     if (hasHouse && options.goals) {
         const bool synth = fs::exists(root / "synthhouse.json");
@@ -148,6 +157,23 @@ const StoredFeatureCloud& SearchWorld::cloud(const std::string& encoder) const {
 PointRange SearchWorld::observation(const std::string& encoder, int node) const {
     cloud(encoder);
     return encoders_.at(encoder)->ranges.at(size_t(node));
+}
+
+double SearchWorld::distanceToCategory(const std::string& category, int node) const {
+    if (!hasHouse_) return std::nan("");
+    const auto it = objectsByCategory_.find(category);
+    double best = std::numeric_limits<double>::infinity();
+    if (it == objectsByCategory_.end()) return best;
+    const Eigen::Vector3d p = nodePositions_.at(size_t(node));
+    for (const HouseObject& o : it->second) {
+        const Eigen::Vector3d d = p - o.center;
+        const Eigen::Vector3d axis2 = o.axis0.cross(o.axis1);
+        const Eigen::Vector3d outside(std::max(std::abs(d.dot(o.axis0)) - o.radii.x(), 0.0),
+                                      std::max(std::abs(d.dot(o.axis1)) - o.radii.y(), 0.0),
+                                      std::max(std::abs(d.dot(axis2)) - o.radii.z(), 0.0));
+        best = std::min(best, outside.norm());
+    }
+    return best;
 }
 
 void SearchWorld::dropResidentPages() const noexcept {

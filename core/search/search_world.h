@@ -72,6 +72,10 @@ class SearchWorld {
     /// Every category name an object of the .house carries (sorted; empty without a .house).
     const std::vector<std::string>& categories() const { return categories_; }
 
+    /// Metres from node's viewpoint to the nearest object box of `category` (+inf when the
+    /// building has none; NaN without a .house).
+    double distanceToCategory(const std::string& category, int node) const;
+
     /// Target categories present in the building (sorted) and the goal nodes of each.
     const std::map<std::string, std::vector<int>>& goalNodes() const { return goals_; }
 
@@ -83,6 +87,9 @@ class SearchWorld {
     std::vector<int> floors_;
     std::map<std::string, std::vector<int>> goals_;
     std::vector<std::string> categories_;
+    bool hasHouse_ = false;
+    std::vector<Eigen::Vector3d> nodePositions_;
+    std::map<std::string, std::vector<HouseObject>> objectsByCategory_;
     std::map<std::string, std::unique_ptr<EncoderData>> encoders_;
     mutable std::mutex textMutex_;
     mutable std::mutex similarityMutex_;

@@ -21,8 +21,12 @@ uint64_t packKey(int64_t x, int64_t y, int64_t z) {
            ((uint64_t(z + kKeyOffset) & mask) << (2 * kKeyBits));
 }
 
+/// Clamped to +-2^30 (NaN to -2^30): a huge coordinate is a far cell, never an overflowing cast,
+/// and the index fits the int of a cell key.
 int64_t cellIndexOf(double v, double size) {
-    return static_cast<int64_t>(std::floor(v / size));
+    constexpr double kFar = double(int64_t(1) << 30);
+    const double i = std::floor(v / size);
+    return static_cast<int64_t>(i >= -kFar ? std::min(i, kFar) : -kFar);
 }
 
 /// A row of float16 bit patterns with a non-finite value, or with no non-zero value.

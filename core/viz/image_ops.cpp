@@ -1,16 +1,14 @@
 #include "core/viz/image_ops.h"
 
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
+#include "core/io/file_bytes.h"
 #include "core/viz/colormap.h"
 
 namespace proreff {
@@ -53,34 +51,16 @@ void writePng(const std::string& path, const cv::Mat& image) {
     if (image.empty()) throw DataError(path, "cannot write an empty image");
     std::vector<uchar> bytes;
     if (!cv::imencode(".png", file, bytes)) throw DataError(path, "PNG encoding failed");
-    const fs::path target(path);
-    std::error_code ec;
-    if (target.has_parent_path()) {
-        fs::create_directories(target.parent_path(), ec);
-        if (ec) throw DataError(path, "cannot create its folder: " + ec.message());
-    }
-    static std::atomic<int> counter{0};
-    const fs::path tmp =
-        target.string() + fmt::format(".tmp-{}-{}", static_cast<long>(::getpid()), counter++);
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(bytes.data()),
-                  static_cast<std::streamsize>(bytes.size()));
-        if (!out) {
-            fs::remove(tmp, ec);
-            throw DataError(path, "cannot write the file");
-        }
-    }
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw DataError(path, "cannot move the written file into place");
-    }
+    writeFileAtomic(path,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 cv::Mat readPng(const std::string& path) {
-    if (!fs::exists(path)) throw DataError(path, "file not found");
-    const cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
+    const std::string file = readFileBytes(path);
+    if (file.empty()) throw DataError(path, "an empty file, not an image");
+    const cv::Mat raw =
+        cv::imdecode(cv::Mat(1, int(file.size()), CV_8UC1, const_cast<char*>(file.data())),
+                     cv::IMREAD_UNCHANGED);
     if (raw.empty()) throw DataError(path, "not a readable image");
     cv::Mat bgr = raw;
     if (raw.depth() == CV_16U) raw.convertTo(bgr, CV_8U, 1.0 / 257.0);

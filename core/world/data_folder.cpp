@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/io/file_bytes.h"
+#include "core/io/output_policy.h"
 
 namespace proreff {
 
@@ -89,6 +90,7 @@ DataFolder openDataFolder(const fs::path& root) {
     const fs::path scanList = scanListPath(root);
     if (!fs::is_regular_file(scanList, ec))
         throw DataError(scanList.string(), "missing: a data folder lists its scans in scans.txt");
+    declareInputTree(root, "the data folder");
     DataFolder folder;
     folder.root = root;
     folder.scans = readScanList(scanList);
@@ -127,19 +129,6 @@ void requireScan(const DataFolder& folder, const std::string& scan) {
     std::string known;
     for (const auto& s : folder.scans) known += (known.empty() ? "" : ", ") + s;
     throw UsageError(folder.root.string() + ": unknown scan '" + scan + "'; scans: " + known);
-}
-
-GuardedInputs dataFolderInputs(const std::filesystem::path& root) {
-    GuardedInputs in;
-    in.trees.push_back(root / "connectivity");
-    in.files.push_back(scanListPath(root));
-    for (const char* split : {"train", "val", "test"})
-        in.files.push_back(splitListPath(root, split));
-    std::error_code ec;
-    if (std::filesystem::exists(scanListPath(root), ec))
-        for (const std::string& scan : readScanList(scanListPath(root)))
-            in.trees.push_back(root / scan);
-    return in;
 }
 
 std::string scanOrFirstOfSplit(const DataFolder& folder, const std::string& split,

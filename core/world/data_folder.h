@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "core/io/output_guard.h"
 
 namespace proreff {
 
@@ -30,13 +29,9 @@ struct DataFolder {
 
 /// Opens DATA: reads scans.txt and every scenes_<split>.txt present. Throws DataError when
 /// scans.txt is missing, a listed scan lacks its connectivity file, or a split names a scan
-/// that scans.txt does not list.
+/// that scans.txt does not list. Declares the folder whole as an input of the running verb
+/// (core/io/output_policy.h): nothing in it is written but a verb's own outputs (extract's).
 DataFolder openDataFolder(const std::filesystem::path& root);
-
-/// What the verbs read from a data folder, for refusing outputs over it (core/io/output_guard.h):
-/// the scan folders and the connectivity folder as trees, scans.txt and the split lists as files.
-/// Other files of the root (a challenge file, a model) are not inputs.
-GuardedInputs dataFolderInputs(const std::filesystem::path& root);
 
 /// Throws UsageError naming the folder and listing its scans when `scan` is not one of them.
 void requireScan(const DataFolder& folder, const std::string& scan);

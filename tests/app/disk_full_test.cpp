@@ -100,6 +100,44 @@ TEST_F(DiskFull, TrainKeepsItsLastCheckpoint) {
     EXPECT_TRUE(after.empty() || after.back() == '\n') << "and ends in a whole line";
 }
 
+// Issue 26, finding 3: a fresh run (not a resume) on a full disk used to remove the previous
+// run's log before failing; its first record now replaces the log in one atomic write.
+TEST_F(DiskFull, AFreshTrainKeepsThePreviousLog) {
+    const SmallDisk disk(scratch() / "fresh_train_disk", 64 << 20);
+    SKIP_WITHOUT(disk);
+    const fs::path model = disk.path() / "m.safetensors";
+    const std::string args = "train --data " + quoted(data()) + " --val-points 24 --out " +
+                             quoted(model) + " --points 24 --max-viewpoints 6 --epochs 1";
+    ASSERT_EQ(runCli(args + " --seed 3", scratch()).exitCode, 0);
+    const std::string log = slurpFile(trainingLogPath(model)), modelBytes = slurpFile(model);
+    ASSERT_FALSE(log.empty());
+    disk.fill();
+    const CliResult r = runCli(args + " --seed 4", scratch());
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(mentionsFullDisk(r.err)) << r.err;
+    EXPECT_EQ(slurpFile(trainingLogPath(model)), log) << "the previous run's log is kept";
+    EXPECT_EQ(slurpFile(model), modelBytes);
+}
+
+// Issue 26, finding 3: PCL's writer reports no short write; the cloud is read back before it
+// replaces the previous file.
+TEST_F(DiskFull, ExportCloudKeepsThePreviousFile) {
+    const SmallDisk disk(scratch() / "cloud_disk", 8 << 20);
+    SKIP_WITHOUT(disk);
+    const fs::path ply = disk.path() / "c.ply";
+    const std::string args = "export-cloud --data " + quoted(data()) + " --out " + quoted(ply);
+    ASSERT_EQ(runCli(args, scratch()).exitCode, 0);
+    const std::string before = slurpFile(ply);
+    ASSERT_GT(before.size(), 1000u);
+    disk.fill();
+    const CliResult r = runCli(args + " --query kettle", scratch());
+    EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+    EXPECT_NE(r.err.find("c.ply"), std::string::npos) << r.err;
+    EXPECT_EQ(slurpFile(ply), before) << "the previous cloud file is intact";
+    for (const auto& e : fs::directory_iterator(disk.path()))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
 TEST_F(DiskFull, SearchKeepsItsEpisodes) {
     const SmallDisk disk(scratch() / "search_disk", 8 << 20);
     SKIP_WITHOUT(disk);

@@ -149,7 +149,9 @@ TEST_F(EvalFieldCli, BadInputIsNamed) {
     const CliResult split = evalField("--model " + quoted(model("aligned.safetensors")) +
                                       " --split nosuch --out " + quoted(dir_->path / "x.json"));
     EXPECT_NE(split.exitCode, 0);
-    EXPECT_NE(split.err.find("scenes_nosuch.txt"), std::string::npos) << split.err;
+    // Refused while parsing: a split is train, val or test.
+    EXPECT_NE(split.err.find("--split: 'nosuch' is not one of train, val, test"), std::string::npos)
+        << split.err;
     const CliResult clouds =
         evalField("--model " + quoted(model("aligned.safetensors")) +
                   " --encoder synth-clip --out " + quoted(dir_->path / "x.json"));

@@ -264,7 +264,10 @@ TEST_F(TrainCli, OutputsThatWouldOverwriteInputsAreRefused) {
                              const std::string& bytes) {
         const CliResult r = runCli(args, dir_->path);
         EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.out << r.err;
-        EXPECT_NE(r.err.find("would overwrite"), std::string::npos) << args << "\n" << r.err;
+        const bool named = r.err.find("would overwrite") != std::string::npos ||
+                           r.err.find("is also the output of") != std::string::npos ||
+                           r.err.find("lies inside the data folder") != std::string::npos;
+        EXPECT_TRUE(named) << args << "\n" << r.err;
         EXPECT_EQ(slurpFile(kept), bytes) << args;
     };
     refused("train --data " + quoted(data_) + " --val-points 24 --out " + quoted(cloudFile) +
@@ -326,7 +329,7 @@ TEST_F(TrainCli, NaNEmbeddingsAreBlamedOnTheirCloudNotOnTheLearningRate) {
                                copy.path);
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("embeddings.npy"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("non-finite embedding"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("row 0: the embedding holds NaN"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("diverged"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(model));
 }

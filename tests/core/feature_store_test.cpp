@@ -3,6 +3,8 @@
 #include "tests/common/scratch_dir.h"
 
 #include <filesystem>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/errors.h"
@@ -107,4 +109,57 @@ TEST_F(FeatureStoreTest, BadStoredFilesAreNamed) {
     const std::vector<int32_t> vp(20, 5);
     writeNpy(dir_ / "cloud" / "viewpoint.npy", DType::I32, {20}, vp.data());
     EXPECT_THROW(StoredFeatureCloud(dir_ / "cloud"), DataError);
+}
+
+/// Each bad content is refused on open with its file and its first bad row (issue 26, finding 5).
+TEST_F(FeatureStoreTest, BadContentsAreRefusedWithTheFileAndRow) {
+    const auto problem = [&]() -> std::string {
+        try {
+            StoredFeatureCloud s(dir_ / "cloud");
+        } catch (const DataError& e) {
+            return e.what();
+        }
+        return {};
+    };
+    const fs::path dir = dir_ / "cloud";
+    write(8, 2);
+    ASSERT_EQ(problem(), "");
+    const NpyArray pos = readNpy(dir / "positions.npy");
+    std::vector<float> p(pos.values<float>().begin(), pos.values<float>().end());
+    p[3 * 7 + 1] = std::nanf("");
+    writeNpy(dir / "positions.npy", {20, 3}, std::span<const float>(p));
+    EXPECT_NE(problem().find("positions.npy: row 7: position"), std::string::npos) << problem();
+    p[3 * 7 + 1] = std::numeric_limits<float>::infinity();
+    writeNpy(dir / "positions.npy", {20, 3}, std::span<const float>(p));
+    EXPECT_NE(problem().find("row 7"), std::string::npos) << problem();
+
+    write(8, 2);
+    std::vector<uint16_t> e(20 * 8, 0x3C00);  // 1.0
+    std::fill(e.begin() + 3 * 8, e.begin() + 4 * 8, uint16_t(0x8000));  // -0.0: all zeros
+    writeNpy(dir / "embeddings.npy", DType::F16, {20, 8}, e.data());
+    EXPECT_NE(problem().find("embeddings.npy: row 3: the embedding is all zeros"),
+              std::string::npos)
+        << problem();
+    std::fill(e.begin() + 3 * 8, e.begin() + 4 * 8, uint16_t(0x3C00));
+    e[11 * 8 + 5] = 0x7E00;  // NaN
+    writeNpy(dir / "embeddings.npy", DType::F16, {20, 8}, e.data());
+    EXPECT_NE(problem().find("embeddings.npy: row 11: the embedding holds NaN"), std::string::npos)
+        << problem();
+    e[11 * 8 + 5] = 0x7C00;  // +inf
+    writeNpy(dir / "embeddings.npy", DType::F16, {20, 8}, e.data());
+    EXPECT_NE(problem().find("row 11"), std::string::npos) << problem();
+
+    write(8, 2);
+    std::vector<uint8_t> cam(20, 0);
+    cam[19] = 200;  // the rig has 18 images
+    writeNpy(dir / "camera.npy", DType::U8, {20}, cam.data());
+    EXPECT_NE(problem().find("camera.npy: row 19: camera 200 outside the rig's 18 images"),
+              std::string::npos)
+        << problem();
+    write(8, 2);
+    std::vector<int32_t> vp(20, 0);
+    vp[4] = -1;
+    writeNpy(dir / "viewpoint.npy", DType::I32, {20}, vp.data());
+    EXPECT_NE(problem().find("viewpoint.npy: row 4: viewpoint index -1"), std::string::npos)
+        << problem();
 }

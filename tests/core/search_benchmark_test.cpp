@@ -407,6 +407,24 @@ TEST_F(BenchmarkTest, BadInputIsFoundBeforeAnyEpisode) {
     c.challenges.challenges[0].scan = "elsewhere";
     EXPECT_THROW(checkChallenges(root_, c.challenges), UsageError);
     EXPECT_ANY_THROW(Benchmark(config({"proreff"})));  // no model given
+    // A goal that cannot see its target: v5 lies ~9.5 m from b0's only kettle.
+    c = config({"bfs"});
+    Challenge& far = c.challenges.challenges[0];
+    far.scan = "b0";
+    far.target = "kettle";
+    far.start = "v9";
+    far.goals = {"v1", "v5"};
+    far.floorsRecorded = false;
+    expectUsage(c, "goal 'v5' is 9.");
+    try {
+        checkChallenges(root_, c.challenges);
+        ADD_FAILURE() << "the far goal passed checkChallenges";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("from the nearest kettle"), std::string::npos)
+            << e.what();
+    }
+    far.goals = {"v0", "v1"};
+    EXPECT_NO_THROW(checkChallenges(root_, c.challenges));
 }
 
 TEST(Bootstrap, PercentileIntervalOfTheMean) {

@@ -228,4 +228,5 @@ TEST_F(SearchIoTest, ChallengesRoundTripAndBadEntriesAreNamed) {
                        R"("goal_floors":[0,1]}]})",
                 "goal_floors");
     EXPECT_THROW(readChallenges(file("none.json")), DataError);
+    expectError(head + "]}", "holds no challenges");  // an empty file is an error, not 0 rows
 }
