@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/util/rng.h"
+
 namespace proreff::synth {
 
 /// One splitmix64 step: advances `state` and returns the next 64 random bits.
@@ -17,12 +19,7 @@ inline uint64_t splitmix64(uint64_t& state) {
 
 /// 64-bit FNV-1a of `text`, continued from `basis` (so hashes can be chained).
 inline uint64_t hashString(std::string_view text, uint64_t basis = 0xCBF29CE484222325ull) {
-    uint64_t h = basis;
-    for (unsigned char ch : text) {
-        h ^= ch;
-        h *= 0x100000001B3ull;
-    }
-    return h;
+    return hashText(text, basis);
 }
 
 /// Mixes an integer into a hash (order matters).

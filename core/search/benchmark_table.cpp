@@ -1,3 +1,4 @@
+#include "core/util/rng.h"
 #include "core/search/benchmark_table.h"
 
 #include <fmt/core.h>
@@ -94,7 +95,7 @@ TableRow summarise(const std::string& agent, const std::vector<const Episode*>& 
         srs.push_back(m.sr);
         spls.push_back(m.spl);
     }
-    const uint64_t seed = std::hash<std::string>{}(agent);
+    const uint64_t seed = hashText(agent);
     r.srCi = bootstrapMean(srs, seed);
     r.splCi = bootstrapMean(spls, seed + 1);
     return r;
@@ -237,7 +238,7 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
             PairedDifference p{row.agent, row.label, int(d.size()), kNaN, {}};
             if (!d.empty()) {
                 p.splDifference = meanOfValues(d);
-                p.ci = bootstrapMean(d, std::hash<std::string>{}("paired:" + row.agent));
+                p.ci = bootstrapMean(d, hashText("paired:" + row.agent));
             }
             t.paired.push_back(p);
         }
@@ -266,7 +267,7 @@ BenchmarkTables computeTables(const std::vector<Episode>& episodes,
             h.label = row.label;
             h.control = row.control;
             h.challenges = int(humanSr.size());
-            const uint64_t seed = std::hash<std::string>{}("human-paired:" + row.agent);
+            const uint64_t seed = hashText("human-paired:" + row.agent);
             uint64_t k = 0;  // one stream per figure
             auto fill = [&](const std::vector<double>& values, double& mean, Interval& ci) {
                 mean = meanOfValues(values);

@@ -5,6 +5,7 @@
 // include core/synthhouse/.
 #include <cmath>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 namespace proreff {
@@ -15,6 +16,17 @@ inline uint64_t mix64(uint64_t x) {
     x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
     x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
     return x ^ (x >> 31);
+}
+
+/// 64-bit FNV-1a of `text`, continued from `basis` (hashes chain): the same on every platform
+/// and standard library, unlike std::hash (seeds of the bootstrap, the stand-ins' streams).
+inline uint64_t hashText(std::string_view text, uint64_t basis = 0xCBF29CE484222325ull) {
+    uint64_t h = basis;
+    for (unsigned char ch : text) {
+        h ^= ch;
+        h *= 0x100000001B3ull;
+    }
+    return h;
 }
 
 class Rng {

@@ -6,6 +6,7 @@
 
 #include "core/util/parallel.h"
 #include "core/util/progress.h"
+#include "core/util/rng.h"
 
 using namespace proreff;
 
@@ -35,4 +36,13 @@ TEST(ProgressBar, LineShowsCountRateAndEta) {
     EXPECT_NE(half.find("  ok"), std::string::npos) << half;
     const std::string slow = ProgressBar::formatLine("gen", "images", 1, 7201, 1.0, false);
     EXPECT_NE(slow.find("ETA 2:00:00"), std::string::npos) << slow;
+}
+
+// The published FNV-1a 64 test vectors: the bootstrap's seeds come from this hash, not
+// std::hash, so a table's intervals are the same with every standard library (issue 22, item 4).
+TEST(HashText, IsFnv1a64) {
+    EXPECT_EQ(proreff::hashText(""), 0xcbf29ce484222325ull);
+    EXPECT_EQ(proreff::hashText("a"), 0xaf63dc4c8601ec8cull);
+    EXPECT_EQ(proreff::hashText("foobar"), 0x85944171f73967e8ull);
+    EXPECT_EQ(proreff::hashText("bar", proreff::hashText("foo")), proreff::hashText("foobar"));
 }
