@@ -22,6 +22,7 @@
 #include "core/search/benchmark_run.h"
 #include "core/search/benchmark_table.h"
 #include "core/search/challenge_io.h"
+#include "core/search/episode_protocol.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/synthhouse/world_manifest.h"
 #include "core/util/progress.h"
@@ -39,6 +40,10 @@ struct Options {
     std::string shard = "0/1";
     AgentParams params;
     EpisodeOptions episode;
+    /// The protocol's choices by name (episode_protocol.h), into `episode` when the run starts.
+    std::string step = protocolName(EpisodeOptions{}.step);
+    std::string observe = protocolName(EpisodeOptions{}.observe);
+    std::string stopTest = protocolName(EpisodeOptions{}.stopTest);
     int threads = 2;
     bool noCells = false;
     bool allowForeignField = false;
@@ -65,6 +70,9 @@ nlohmann::json settings(const Options& o, const std::string& challengeText) {
     return {{"challenges_hash", challengeHash(challengeText)},
             {"model_hash", fieldFingerprint(o)},
             {"max_steps", o.episode.maxSteps},
+            {"step", o.step},
+            {"observe", o.observe},
+            {"stop_test", o.stopTest},
             {"tau_stop", o.episode.tauStop},
             {"radii", p.radii},
             {"sphere_offsets", p.sphereOffsets},
@@ -186,6 +194,9 @@ void run(const Options& o) {
     // Episodes in parallel: each agent's own inner parallelism would oversubscribe the cores.
     if (o.threads > 1) config.params.threads = 1;
     config.episode = o.episode;
+    config.episode.step = parseProtocol<StepCount>(o.step);
+    config.episode.observe = parseProtocol<ObserveRule>(o.observe);
+    config.episode.stopTest = parseProtocol<StopTest>(o.stopTest);
     config.episode.recordCells = !o.noCells;
     config.shardIndex = shardIndex;
     config.shardCount = shardCount;
@@ -280,6 +291,18 @@ void setup(CLI::App& root) {
         ->capture_default_str();
     addReal(*cmd, "--tau-stop", o->episode.tauStop, 0, 1, true, true,
             "Similarity of a successful observation")
+        ->capture_default_str();
+    addChoice(*cmd, "--step", o->step, protocolNames<StepCount>(),
+              "What --max-steps counts: decision (one per decision) or edge (one per graph edge "
+              "moved; a move is cut when the budget runs out)")
+        ->capture_default_str();
+    addChoice(*cmd, "--observe", o->observe, protocolNames<ObserveRule>(),
+              "Which viewpoints a move observes and tests: path (every one passed) or "
+              "destination (only the one decided)")
+        ->capture_default_str();
+    addChoice(*cmd, "--stop-test", o->stopTest, protocolNames<StopTest>(),
+              "Similarity stop test: patch (best patch of the spin) or image (best rig image's "
+              "mean embedding); also the success region's")
         ->capture_default_str();
     addReal(*cmd, "--tau", o->taus, 0, 1, true, true,
             "ProReFF's exploit threshold; several (0.2,0.25,0.3,0.35) give Table II")

@@ -3,7 +3,8 @@
 // and the human-baseline mode. An episode is: reset(); then, for every newly visited viewpoint,
 // observe(node) (its 360-degree spin); then decide(current) -> the next viewpoint or stop. The
 // simulator (simulator.h) moves the agent along the graph's shortest path to the chosen viewpoint
-// and calls observe() for every new viewpoint passed on the way.
+// and calls observe() for every new viewpoint passed on the way (only for the destination under
+// EpisodeOptions::observe = Destination).
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>

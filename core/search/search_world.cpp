@@ -8,8 +8,10 @@
 
 #include "core/errors.h"
 #include "core/features/similarity.h"
+#include "core/io/float16.h"
 #include "core/search/target_categories.h"
 #include "core/synthhouse/synth_encoders.h"
+#include "core/util/parallel.h"
 #include "core/world/building.h"
 #include "core/world/data_folder.h"
 
@@ -29,6 +31,8 @@ struct SearchWorld::EncoderData {
         std::vector<float> values;
     };
     std::map<std::string, std::shared_ptr<Similarities>> similarities;
+    std::once_flag imagesOnce;
+    ImageEmbeddings images;
 };
 
 namespace {
@@ -216,6 +220,51 @@ std::span<const float> SearchWorld::similarities(const std::string& encoder,
             cosineToQueryHalf(data.cloud->embeddings().data(), data.cloud->size(), query);
     });
     return entry->values;
+}
+
+const ImageEmbeddings& SearchWorld::imageEmbeddings(const std::string& encoder) const {
+    const StoredFeatureCloud& cloud = this->cloud(encoder);
+    EncoderData& data = *encoders_.at(encoder);
+    std::call_once(data.imagesOnce, [&] {
+        const size_t dim = size_t(std::max(1, cloud.dim()));
+        const std::span<const uint16_t> embeddings = cloud.embeddings();
+        const std::span<const uint8_t> cameras = cloud.cameras();
+        std::vector<std::vector<float>> perNode(size_t(graph_.nodeCount()));
+        parallelFor(perNode.size(), [&](size_t node) {
+            const PointRange r = data.ranges[node];
+            std::vector<int> slot(256, -1);  // camera index -> its sum among this node's
+            std::vector<float> sums, row(dim);
+            for (size_t i = r.begin; i < r.end; ++i) {
+                int& s = slot[cameras[i]];
+                if (s < 0) {
+                    s = int(sums.size() / dim);
+                    sums.resize(sums.size() + dim, 0.0f);
+                }
+                halvesToFloats(embeddings.data() + i * dim, row.data(), dim);
+                float* sum = sums.data() + size_t(s) * dim;
+                for (size_t k = 0; k < dim; ++k) sum[k] += row[k];
+            }
+            std::vector<float>& out = perNode[node];
+            for (int s : slot) {  // in camera order
+                if (s < 0) continue;
+                const Eigen::Map<const Eigen::VectorXf> sum(sums.data() + size_t(s) * dim,
+                                                            Eigen::Index(dim));
+                const float norm = sum.norm();
+                if (!(norm > 0)) continue;
+                out.resize(out.size() + dim);
+                Eigen::Map<Eigen::VectorXf>(out.data() + out.size() - dim, Eigen::Index(dim)) =
+                    sum / norm;
+            }
+        });
+        ImageEmbeddings& images = data.images;
+        images.dim = int(dim);
+        images.first.assign(1, 0);
+        for (const std::vector<float>& node : perNode) {
+            images.values.insert(images.values.end(), node.begin(), node.end());
+            images.first.push_back(images.first.back() + node.size() / dim);
+        }
+    });
+    return data.images;
 }
 
 }  // namespace proreff

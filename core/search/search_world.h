@@ -24,6 +24,20 @@ struct PointRange {
     size_t size() const { return end - begin; }
 };
 
+/// The global embedding of every rig image of every viewpoint's observation in one encoder's
+/// cloud: the normalised mean of the embeddings of the image's points (those of the viewpoint's
+/// range with that camera index), images of a viewpoint in camera order.
+struct ImageEmbeddings {
+    int dim = 0;
+    std::vector<float> values;  ///< image-major, dim floats each
+    std::vector<size_t> first;  ///< per graph node its first image; first[nodeCount] = images
+    /// The indices of `node`'s images: [first[node], first[node + 1]).
+    PointRange images(int node) const {
+        return {first.at(size_t(node)), first.at(size_t(node) + 1)};
+    }
+    const float* image(size_t i) const { return values.data() + i * size_t(dim); }
+};
+
 struct SearchWorldOptions {
     /// Encoders whose clouds are opened ("synth-dino" always; "synth-clip" for qf-clip / cow).
     /// An empty list opens no cloud (enough for making challenges).
@@ -64,6 +78,11 @@ class SearchWorld {
     /// computed once per (encoder, target) on first use (multi-threaded) and cached; thread-safe.
     std::span<const float> similarities(const std::string& encoder,
                                         const std::string& target) const;
+
+    /// The rig images' global embeddings of `encoder`'s cloud, computed once per encoder on
+    /// first use (multi-threaded) and cached; thread-safe. An image whose embeddings sum to zero
+    /// is left out. Throws UsageError naming the encoder when it was not opened.
+    const ImageEmbeddings& imageEmbeddings(const std::string& encoder) const;
 
     /// Drops the resident pages of every mapped cloud (they are read from disk again when used):
     /// bounds the memory of a benchmark that visits many buildings.

@@ -47,9 +47,10 @@ EpisodeRunner::EpisodeRunner(const SearchWorld& world, const Challenge& challeng
     if (!world.hasEncoder(options.stopEncoder))
         throw UsageError(name + ": the world has no '" + options.stopEncoder +
                          "' cloud for the similarity stop test");
-    stopSimilarity_ = world.similarities(options.stopEncoder, challenge.target);
-    const std::vector<char> region =
-        successRegion(world, challenge.target, goalNodes, options.stopEncoder, options.tauStop);
+    stopScore_ = std::make_unique<SpinScorer>(world, options.stopEncoder, challenge.target,
+                                              options.stopTest);
+    const std::vector<char> region = successRegion(
+        world, challenge.target, goalNodes, options.stopEncoder, options.tauStop, options.stopTest);
     double shortestRegion = std::numeric_limits<double>::infinity();
     for (int v = 0; v < graph.nodeCount(); ++v)
         if (region[size_t(v)]) shortestRegion = std::min(shortestRegion, graph.distance(start, v));
@@ -91,8 +92,7 @@ bool EpisodeRunner::arrive(int node) {
             episode_.success = true;
             episode_.stopReason = "goal";
         } else {
-            if (observationBest(world_, options_.stopEncoder, stopSimilarity_, node) >
-                options_.tauStop) {
+            if ((*stopScore_)(node) > options_.tauStop) {
                 episode_.success = true;
                 episode_.stopReason = "similarity";
             }
@@ -101,6 +101,8 @@ bool EpisodeRunner::arrive(int node) {
     if (episode_.success) done_ = true;
     return done_;
 }
+
+EpisodeRunner::~EpisodeRunner() = default;
 
 bool EpisodeRunner::done() const {
     return done_;
@@ -123,7 +125,8 @@ void EpisodeRunner::step() {
     if (!options_.recordCells) decision.info.cells.clear();
 
     StepRecord record;
-    record.step = ++episode_.steps;
+    record.step = int(episode_.decisions.size()) + 1;
+    if (options_.step == StepCount::Decision) ++episode_.steps;  // Edge: move() counts the edges
     record.at = graph.id(current_);
     const int target = decision.target;
     const bool valid = target >= 0 && target < graph.nodeCount();
@@ -133,14 +136,9 @@ void EpisodeRunner::step() {
         done_ = true;
         episode_.stopReason = "agent_stop";
     } else if (valid && target != current_ && std::isfinite(graph.distance(current_, target))) {
-        const std::vector<int> path = graph.shortestPath(current_, target);
-        for (size_t k = 1; k < path.size(); ++k) {
-            episode_.pathLength += graph.edgeLength(path[k - 1], path[k]);
-            episode_.path.push_back(graph.id(path[k]));
-            record.passed.push_back(graph.id(path[k]));
-            if (arrive(path[k])) break;
-        }
+        move(target, record);
     }  // else: a wasted step (the current node, an unknown or an unreachable one)
+    if (options_.step == StepCount::Edge && record.passed.empty()) ++episode_.steps;  // moved none
     record.info = std::move(decision.info);
     episode_.decisions.push_back(std::move(record));
     if (!done_ && episode_.steps >= options_.maxSteps) {
@@ -148,6 +146,23 @@ void EpisodeRunner::step() {
         episode_.stopReason = "max_steps";
     }
     updateSpl();
+}
+
+void EpisodeRunner::move(int target, StepRecord& record) {
+    const NavGraph& graph = world_.graph();
+    const std::vector<int> path = graph.shortestPath(current_, target);
+    for (size_t k = 1; k < path.size(); ++k) {
+        if (options_.step == StepCount::Edge) {
+            if (episode_.steps >= options_.maxSteps) break;  // cut: step() ends the episode
+            ++episode_.steps;
+        }
+        episode_.pathLength += graph.edgeLength(path[k - 1], path[k]);
+        episode_.path.push_back(graph.id(path[k]));
+        record.passed.push_back(graph.id(path[k]));
+        current_ = path[k];
+        const bool observed = options_.observe == ObserveRule::Path || path[k] == target;
+        if (observed && arrive(path[k])) break;
+    }
 }
 
 void EpisodeRunner::updateSpl() {

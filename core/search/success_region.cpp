@@ -15,19 +15,45 @@ float observationBest(const SearchWorld& world, const std::string& encoder,
     return best;
 }
 
-std::vector<char> successRegion(const SearchWorld& world, const std::string& target,
-                                const std::vector<int>& goals, const std::string& encoder,
-                                double tauStop) {
+float imageBest(const SearchWorld& world, const std::string& encoder, const Eigen::VectorXf& query,
+                int node) {
+    const ImageEmbeddings& images = world.imageEmbeddings(encoder);
+    const PointRange r = images.images(node);
+    float best = -std::numeric_limits<float>::infinity();
+    for (size_t i = r.begin; i < r.end; ++i)
+        best = std::max(best,
+                        Eigen::Map<const Eigen::VectorXf>(images.image(i), images.dim).dot(query));
+    return best;
+}
+
+SpinScorer::SpinScorer(const SearchWorld& world, const std::string& encoder,
+                       const std::string& target, StopTest test)
+    : world_(world), encoder_(encoder), test_(test) {
     if (!world.hasEncoder(encoder))
         throw UsageError(world.scan() + ": no '" + encoder +
                          "' cloud for the similarity stop test (run proreff extract)");
+    if (test == StopTest::Patch) {
+        similarity_ = world.similarities(encoder, target);
+    } else {
+        query_ = &world.textQuery(encoder, target);
+        world.imageEmbeddings(encoder);
+    }
+}
+
+float SpinScorer::operator()(int node) const {
+    return test_ == StopTest::Patch ? observationBest(world_, encoder_, similarity_, node)
+                                    : imageBest(world_, encoder_, *query_, node);
+}
+
+std::vector<char> successRegion(const SearchWorld& world, const std::string& target,
+                                const std::vector<int>& goals, const std::string& encoder,
+                                double tauStop, StopTest test) {
+    const SpinScorer score(world, encoder, target, test);
     const int n = world.graph().nodeCount();
     std::vector<char> region(size_t(n), 0);
     for (int g : goals) region.at(size_t(g)) = 1;
-    const std::span<const float> similarity = world.similarities(encoder, target);
     for (int v = 0; v < n; ++v)
-        if (!region[size_t(v)] && observationBest(world, encoder, similarity, v) > tauStop)
-            region[size_t(v)] = 1;
+        if (!region[size_t(v)] && score(v) > tauStop) region[size_t(v)] = 1;
     return region;
 }
 

@@ -68,6 +68,36 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     EXPECT_EQ(withoutTiming(dir.path / "again" / "episodes.jsonl"),
               withoutTiming(runs / "episodes.jsonl"));
 
+    // run.json states the protocol. A folder from before those keys resumes with their defaults
+    // (the run below); another value is refused before any episode.
+    {
+        nlohmann::json stored = nlohmann::json::parse(slurpFile(runs / "run.json"));
+        EXPECT_EQ(stored.value("step", ""), "decision");
+        EXPECT_EQ(stored.value("observe", ""), "path");
+        EXPECT_EQ(stored.value("stop_test", ""), "patch");
+        for (const char* key : {"step", "observe", "stop_test"}) stored.erase(key);
+        std::ofstream(runs / "run.json") << stored.dump(1) << "\n";
+        const std::string others[] = {" --step edge", " --observe destination",
+                                      " --stop-test image"};
+        for (const std::string& other : others) {
+            r = runCli(search + other, dir.path);
+            EXPECT_EQ(r.exitCode, 1) << other;
+            EXPECT_NE(r.err.find("holds a run with another"), std::string::npos) << r.err;
+        }
+        // A folder of its own runs them all and records them.
+        const fs::path protocol = dir.path / "protocol";
+        r = runCli(search.substr(0, search.rfind(quoted(runs))) + quoted(protocol) + others[0] +
+                       others[1] + others[2],
+                   dir.path);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        stored = nlohmann::json::parse(slurpFile(protocol / "run.json"));
+        EXPECT_EQ(stored.value("step", ""), "edge");
+        EXPECT_EQ(stored.value("observe", ""), "destination");
+        EXPECT_EQ(stored.value("stop_test", ""), "image");
+        EXPECT_EQ(readEpisodeFile(protocol / "episodes.jsonl").episodes.size(),
+                  2 * set.challenges.size());
+    }
+
     // Run again: nothing left to do, the same table.
     r = runCli(search, dir.path);
     ASSERT_EQ(r.exitCode, 0) << r.err;

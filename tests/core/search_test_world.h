@@ -29,6 +29,7 @@ class SearchTestWorld {
         Eigen::Vector3f position;
         float similarity;  ///< cosine to the text embedding of `target`
         std::string target;
+        int camera;  ///< rig image (camera.npy); the background point is image 0
     };
     struct Object {
         std::string category;
@@ -45,12 +46,14 @@ class SearchTestWorld {
         return int(positions_.size()) - 1;
     }
     void link(int a, int b) { links_.emplace_back(a, b); }
-    /// A point seen from `viewpoint` in both encoders (or only `encoder` when given).
+    /// A point seen from `viewpoint` in both encoders (or only `encoder` when given), in rig
+    /// image `camera`.
     void addPoint(int viewpoint, Eigen::Vector3f position, float similarity,
-                  const std::string& target = "kettle", const std::string& encoder = "") {
+                  const std::string& target = "kettle", const std::string& encoder = "",
+                  int camera = 1) {
         for (const char* e : {"synth-dino", "synth-clip"})
             if (encoder.empty() || encoder == e)
-                points_[e].push_back({viewpoint, position, similarity, target});
+                points_[e].push_back({viewpoint, position, similarity, target, camera});
     }
     void addObject(const std::string& category, Eigen::Vector3d center, int level = 0) {
         objects_.push_back({category, center, level});
@@ -162,7 +165,7 @@ class SearchTestWorld {
                 if (p.viewpoint != int(v)) continue;
                 const Eigen::VectorXf e =
                     withSimilarity(enc->encodeText(p.target), p.similarity, rng);
-                cloud.append(p.position, e.data(), int32_t(v), 1);
+                cloud.append(p.position, e.data(), int32_t(v), uint8_t(p.camera));
             }
         }
         FeatureCloudWriter writer(featureDir(root_, scan_, encoder), meta);
