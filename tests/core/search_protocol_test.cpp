@@ -12,39 +12,13 @@
 #include "core/search/search_world.h"
 #include "core/search/simulator.h"
 #include "core/search/success_region.h"
+#include "scripted_agent.h"
 #include "search_test_world.h"
 
 using namespace proreff;
 using namespace proreff::test;
 
 namespace {
-
-/// Goes to the scripted nodes in order, then stops.
-class ScriptedAgent : public Agent {
-  public:
-    explicit ScriptedAgent(std::vector<int> script) : script_(std::move(script)) {}
-    std::string name() const override { return "scripted"; }
-    void reset(const EpisodeContext&) override {
-        observed.clear();
-        next_ = 0;
-    }
-    void observe(int node) override { observed.push_back(node); }
-    Decision decide(int) override {
-        Decision d;
-        if (next_ >= script_.size()) {
-            d.stop = true;
-            return d;
-        }
-        d.target = script_[next_++];
-        d.info.mode = "traverse";
-        return d;
-    }
-    std::vector<int> observed;
-
-  private:
-    std::vector<int> script_;
-    size_t next_ = 0;
-};
 
 EpisodeOptions protocol(StepCount step, ObserveRule observe, StopTest stopTest,
                         int maxSteps = 100) {

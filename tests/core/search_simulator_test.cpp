@@ -8,6 +8,7 @@
 #include "core/search/episode_metrics.h"
 #include "core/search/search_world.h"
 #include "core/search/simulator.h"
+#include "scripted_agent.h"
 #include "search_test_world.h"
 
 using namespace proreff;
@@ -15,36 +16,6 @@ using namespace proreff::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Goes to the scripted nodes in order, then stops (or repeats the last one when `stay`).
-class ScriptedAgent : public Agent {
-  public:
-    explicit ScriptedAgent(std::vector<int> script) : script_(std::move(script)) {}
-    std::string name() const override { return "scripted"; }
-    void reset(const EpisodeContext& context) override {
-        context_ = context;
-        observed.clear();
-        next_ = 0;
-    }
-    void observe(int node) override { observed.push_back(node); }
-    Decision decide(int current) override {
-        decisionsAt.push_back(current);
-        Decision d;
-        if (next_ >= script_.size()) {
-            d.stop = true;
-            return d;
-        }
-        d.target = script_[next_++];
-        d.info.mode = "traverse";
-        return d;
-    }
-    EpisodeContext context_;
-    std::vector<int> observed, decisionsAt;
-
-  private:
-    std::vector<int> script_;
-    size_t next_ = 0;
-};
 
 /// A line v0 - v1 - v2 - v3 - v4 (2 m apart) and an island v5; a kettle beside v4.
 class SimulatorTest : public ::testing::Test {
