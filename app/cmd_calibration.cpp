@@ -9,11 +9,11 @@
 
 #include "app/commands.h"
 #include "app/option_checks.h"
-#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/features/calibration_run.h"
 #include "core/features/language_prior.h"
 #include "core/io/file_bytes.h"
+#include "core/io/output_policy.h"
 #include "core/synthhouse/catalogue.h"
 #include "core/synthhouse/prior_agreement.h"
 #include "core/synthhouse/synth_encoders.h"

@@ -6,9 +6,9 @@
 
 #include "app/commands.h"
 #include "app/option_checks.h"
-#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/field/field_io.h"
+#include "core/io/output_policy.h"
 #include "core/synthhouse/field_provenance.h"
 
 namespace proreff::app {

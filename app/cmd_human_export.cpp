@@ -52,7 +52,8 @@ void run(const Options& o) {
     };
     const HumanSessionFile file = readHumanSession(o.session);
     if (file.actions.empty())
-        throw DataError(o.session.string(), "holds no actions (an empty session): nothing to export");
+        throw DataError(o.session.string(),
+                        "holds no actions (an empty session): nothing to export");
     if (file.badLastLine)
         fmt::print(stderr, "{}: {}: a partial last action, left out\n", o.session.string(),
                    file.lastLineProblem);

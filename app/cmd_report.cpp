@@ -12,9 +12,9 @@
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "app/run_provenance.h"
-#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/io/file_bytes.h"
+#include "core/io/output_policy.h"
 #include "core/search/benchmark_plan.h"
 #include "core/search/benchmark_table.h"
 #include "core/search/episode_io.h"
@@ -122,8 +122,7 @@ void run(const Options& o) {
                 fmt::print(stderr, "{}: {} blank line{} skipped\n", file.string(), f.blankLines,
                            f.blankLines == 1 ? "" : "s");
             if (f.episodes.empty())
-                fmt::print(stderr, "{}: holds no episodes (a shard not run yet?)\n",
-                           file.string());
+                fmt::print(stderr, "{}: holds no episodes (a shard not run yet?)\n", file.string());
             for (Episode& e : f.episodes) {
                 // Humans may play a challenge more than once (other participants).
                 if (e.agent != "human" && !seen.insert(episodeIdentity(e)).second) {

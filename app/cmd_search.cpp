@@ -4,20 +4,20 @@
 #include <sys/resource.h>
 
 #include <chrono>
-#include <set>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "app/commands.h"
 #include "app/field_fit.h"
 #include "app/option_checks.h"
 #include "app/run_provenance.h"
-#include "core/io/output_policy.h"
 #include "core/errors.h"
 #include "core/features/synth_random.h"
 #include "core/field/field_io.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_lock.h"
+#include "core/io/output_policy.h"
 #include "core/search/agent_factory.h"
 #include "core/search/benchmark_run.h"
 #include "core/search/benchmark_table.h"
@@ -214,8 +214,8 @@ void run(const Options& o) {
         for (const Challenge& c : benchmark.config().challenges.challenges) scans.insert(c.scan);
         for (const std::string& a : benchmark.config().agents)
             for (const std::string& e : agentEncoders(a)) encoders.insert(e);
-        current["data_fingerprints"] =
-            dataFingerprints(o.data, {scans.begin(), scans.end()}, {encoders.begin(), encoders.end()});
+        current["data_fingerprints"] = dataFingerprints(o.data, {scans.begin(), scans.end()},
+                                                        {encoders.begin(), encoders.end()});
     }
     checkRunSettings(o.out, current, defaults);
     const std::string stem =

@@ -88,11 +88,13 @@ void runStandIn(const Options& o) {
 
 void setup(CLI::App& root) {
     auto o = std::make_shared<Options>();
-    auto* cmd = root.add_subcommand("text-table", "The text side of an encoder role: import, "
-                                                  "stand-in, list");
+    auto* cmd = root.add_subcommand("text-table",
+                                    "The text side of an encoder role: import, "
+                                    "stand-in, list");
     cmd->require_subcommand(1);
     auto* imp = cmd->add_subcommand(
-        "import", "Check a table made for a real encoder and store it as DATA/text/ROLE.safetensors");
+        "import",
+        "Check a table made for a real encoder and store it as DATA/text/ROLE.safetensors");
     imp->add_option("file", o->file, "safetensors: \"embeddings\" [N, E], metadata \"names\"")
         ->required()
         ->check(CLI::ExistingFile);

@@ -8,8 +8,8 @@
 #include "app/option_checks.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_script.h"
-#include "core/io/output_policy.h"
 #include "core/errors.h"
+#include "core/io/output_policy.h"
 #include "core/search/agent_factory.h"
 #include "renderer/gl_context.h"
 

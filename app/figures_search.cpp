@@ -6,9 +6,9 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
-#include "core/search/challenge_check.h"
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
+#include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/path_figure.h"
 #include "core/search/simulator.h"

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
-#include "core/features/synth_random.h"
 #include "core/features/cloud_fingerprint.h"
 #include "core/features/feature_store.h"
+#include "core/features/synth_random.h"
 #include "core/io/file_bytes.h"
 #include "core/synthhouse/world_manifest.h"
 #include "core/world/data_folder.h"

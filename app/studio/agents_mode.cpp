@@ -15,9 +15,9 @@
 #include <tuple>
 
 #include "app/studio/studio.h"
-#include "core/search/challenge_check.h"
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
+#include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
 #include "core/search/episode_replay.h"
@@ -109,8 +109,8 @@ void AgentsMode::open(Studio& s) {
         for (const auto& file : episodeFiles(o.runs)) {
             EpisodeFile read = readEpisodeFile(file);
             if (read.blankLines)
-                fmt::print(stderr, "{}: {} blank line{} skipped\n", file.string(),
-                           read.blankLines, read.blankLines == 1 ? "" : "s");
+                fmt::print(stderr, "{}: {} blank line{} skipped\n", file.string(), read.blankLines,
+                           read.blankLines == 1 ? "" : "s");
             if (read.badLastLine)
                 fmt::print(stderr, "{}: {} (left out; a run still writing, or interrupted)\n",
                            file.string(), read.lastLineProblem);

@@ -38,9 +38,9 @@ void checkCloudContents(const fs::path& dir, const CloudArrays& c) {
     for (size_t i = 0; i < c.positions.size() / 3; ++i) {
         const float* p = c.positions.data() + 3 * i;
         if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
-            throw DataError((dir / "positions.npy").string(),
-                            fmt::format("row {}: position ({}, {}, {}) is not finite", i, p[0],
-                                        p[1], p[2]));
+            throw DataError(
+                (dir / "positions.npy").string(),
+                fmt::format("row {}: position ({}, {}, {}) is not finite", i, p[0], p[1], p[2]));
     }
     bool zero = false;
     const size_t bad = firstBadEmbedding(c.embeddings, size_t(c.dim), &zero);

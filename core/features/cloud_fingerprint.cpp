@@ -23,8 +23,8 @@ std::string cloudsFingerprint(const fs::path& data, const std::vector<std::strin
                               const std::string& encoder) {
     uint64_t h = synth::hashString(encoder);
     for (const std::string& scan : scans)
-        h = synth::hashString(scan + ": " + cloudFingerprint(featureDir(data, scan, encoder)) + "\n",
-                              h);
+        h = synth::hashString(
+            scan + ": " + cloudFingerprint(featureDir(data, scan, encoder)) + "\n", h);
     return fmt::format("{:016x}", h);
 }
 

@@ -17,7 +17,7 @@ std::string cloudFingerprint(const std::filesystem::path& dir);
 
 /// One 16-hex-digit hash of the fingerprints of `encoder`'s clouds of `scans` in `data`, in
 /// order (e.g. a training run's train and val scans). Throws DataError as cloudFingerprint.
-std::string cloudsFingerprint(const std::filesystem::path& data, const std::vector<std::string>& scans,
-                              const std::string& encoder);
+std::string cloudsFingerprint(const std::filesystem::path& data,
+                              const std::vector<std::string>& scans, const std::string& encoder);
 
 }  // namespace proreff

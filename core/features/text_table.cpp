@@ -83,20 +83,19 @@ TextTable readTextTable(const fs::path& file, int expectedDim) {
     try {
         t.names = nlohmann::json::parse(names->second).get<std::vector<std::string>>();
     } catch (const nlohmann::json::exception& e) {
-        throw DataError(file.string(), std::string("\"names\" is not a JSON list of strings: ") +
-                                           e.what());
+        throw DataError(file.string(),
+                        std::string("\"names\" is not a JSON list of strings: ") + e.what());
     }
     if (const auto r = meta.find("role"); r != meta.end()) t.role = r->second;
     if (const auto e = meta.find("encoder"); e != meta.end()) t.encoder = e->second;
     if (!st.has("embeddings")) throw DataError(file.string(), "no \"embeddings\" tensor");
     const TensorView view = st.tensor("embeddings");
-    if (view.shape.size() != 2)
-        throw DataError(file.string(), "\"embeddings\" must be [N, E]");
+    if (view.shape.size() != 2) throw DataError(file.string(), "\"embeddings\" must be [N, E]");
     const std::vector<float> values =
         st.floats("embeddings", {long(view.shape[0]), long(view.shape[1])});
-    t.embeddings = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic,
-                                                  Eigen::RowMajor>>(
-        values.data(), Eigen::Index(view.shape[0]), Eigen::Index(view.shape[1]));
+    t.embeddings =
+        Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            values.data(), Eigen::Index(view.shape[0]), Eigen::Index(view.shape[1]));
     if (const std::string p = problemOf(t.names, t.embeddings, expectedDim); !p.empty())
         throw DataError(file.string(), p);
     return t;
@@ -107,12 +106,9 @@ void writeTextTable(const fs::path& file, const TextTable& t) {
         throw std::invalid_argument("text table " + file.string() + " " + p);
     const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = t.embeddings;
     const std::vector<float> values(rows.data(), rows.data() + rows.size());
-    writeSafeTensors(file,
-                     {namedTensor("embeddings", {size_t(rows.rows()), size_t(rows.cols())},
-                                  values)},
-                     {{"names", nlohmann::json(t.names).dump()},
-                      {"role", t.role},
-                      {"encoder", t.encoder}});
+    writeSafeTensors(
+        file, {namedTensor("embeddings", {size_t(rows.rows()), size_t(rows.cols())}, values)},
+        {{"names", nlohmann::json(t.names).dump()}, {"role", t.role}, {"encoder", t.encoder}});
 }
 
 std::vector<std::string> nearestNames(const std::vector<std::string>& names,

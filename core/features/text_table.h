@@ -16,7 +16,7 @@ struct TextTable {
     std::string role;     ///< "dino", "clip"
     std::string encoder;  ///< what filled it ("synth-dino", "CLIP ViT-B/16 text tower" ...)
     std::vector<std::string> names;
-    Eigen::MatrixXf embeddings;  ///< N x E, unit rows
+    Eigen::MatrixXf embeddings;    ///< N x E, unit rows
     std::filesystem::path source;  ///< the file it was read from (messages)
 
     int dim() const { return int(embeddings.cols()); }

@@ -25,7 +25,8 @@ struct TrainingLogRecord {
     std::optional<double> trainLoss, valLoss, valLossWorld, valLossShuffled;
 };
 
-/// Appends one record and fsyncs (a cut write is undone). Throws DataError naming the log when it cannot.
+/// Appends one record and fsyncs (a cut write is undone). Throws DataError naming the log when it
+/// cannot.
 void appendTrainingLog(const std::filesystem::path& log, const nlohmann::json& record);
 
 /// Replaces the log with this one record (a fresh run), atomically. Throws DataError naming it.

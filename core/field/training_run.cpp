@@ -133,13 +133,13 @@ struct TrainingRun::Impl {
         lastVal = val;
         lastValWorld = world;
         lastValShuffled = shuffled;
-        log( {{"kind", "val"},
-                                      {"step", position.step},
-                                      {"epoch", epochFraction()},
-                                      {"triplets", double(position.step) * tripletsPerStep()},
-                                      {"val_loss", orNull(valSel, val)},
-                                      {"val_loss_world", orNull(valSel, world)},
-                                      {"val_loss_shuffled", orNull(valSel, shuffled)}});
+        log({{"kind", "val"},
+             {"step", position.step},
+             {"epoch", epochFraction()},
+             {"triplets", double(position.step) * tripletsPerStep()},
+             {"val_loss", orNull(valSel, val)},
+             {"val_loss_world", orNull(valSel, world)},
+             {"val_loss_shuffled", orNull(valSel, shuffled)}});
     }
 
     /// Index into the epoch order of batch b's first viewpoint.
@@ -201,12 +201,11 @@ struct TrainingRun::Impl {
                 position.windowCount += n;
                 position.trainSeconds += std::chrono::duration<double>(Clock::now() - s0).count();
                 if (position.step % options.logEvery == 0) {
-                    log(
-                                      {{"kind", "train"},
-                                       {"step", position.step},
-                                       {"epoch", epochFraction()},
-                                       {"triplets", double(position.step) * tripletsPerStep()},
-                                       {"train_loss", position.windowSum / position.windowCount}});
+                    log({{"kind", "train"},
+                         {"step", position.step},
+                         {"epoch", epochFraction()},
+                         {"triplets", double(position.step) * tripletsPerStep()},
+                         {"train_loss", position.windowSum / position.windowCount}});
                     position.windowSum = position.windowCount = 0;
                 }
                 if (bar)
@@ -231,16 +230,16 @@ struct TrainingRun::Impl {
         validationRecord();
         const double trainLoss = position.lossSum / position.lossCount;
         const double trainSeconds = position.trainSeconds;
-        log( {{"kind", "epoch"},
-                                      {"epoch", position.epoch + 1},
-                                      {"step", position.step},
-                                      {"triplets", double(position.step) * tripletsPerStep()},
-                                      {"train_loss", trainLoss},
-                                      {"train_seconds", trainSeconds},
-                                      {"triplets_per_s", double(epochTriplets) / trainSeconds},
-                                      {"val_loss", orNull(valSel, lastVal)},
-                                      {"val_loss_world", orNull(valSel, lastValWorld)},
-                                      {"val_loss_shuffled", orNull(valSel, lastValShuffled)}});
+        log({{"kind", "epoch"},
+             {"epoch", position.epoch + 1},
+             {"step", position.step},
+             {"triplets", double(position.step) * tripletsPerStep()},
+             {"train_loss", trainLoss},
+             {"train_seconds", trainSeconds},
+             {"triplets_per_s", double(epochTriplets) / trainSeconds},
+             {"val_loss", orNull(valSel, lastVal)},
+             {"val_loss_world", orNull(valSel, lastValWorld)},
+             {"val_loss_shuffled", orNull(valSel, lastValShuffled)}});
         ++position.epoch;
         position.batch = 0;
         position.lossSum = position.lossCount = position.trainSeconds = 0;

@@ -68,7 +68,8 @@ void AtomicFileWriter::writeAt(uint64_t offset, const void* data, size_t n) {
 
 void AtomicFileWriter::adoptWrittenByName() {
     struct stat st {};
-    if (fd_ < 0 || ::fstat(fd_, &st) != 0) throw DataError(path_.string(), errnoText("cannot stat"));
+    if (fd_ < 0 || ::fstat(fd_, &st) != 0)
+        throw DataError(path_.string(), errnoText("cannot stat"));
     written_ = static_cast<uint64_t>(st.st_size);
 }
 

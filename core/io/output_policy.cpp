@@ -181,8 +181,8 @@ void checkWrite(const fs::path& file) {
     if (!policy.armed) return;
     const std::string hit = touchedInput(resolved(file), /*tree=*/false);
     if (!hit.empty())
-        throw DataError(file.string(), "refusing to write: it would overwrite " + hit +
-                                           ", an input of this run");
+        throw DataError(file.string(),
+                        "refusing to write: it would overwrite " + hit + ", an input of this run");
 }
 
 void checkWriteTree(const fs::path& dir) {
@@ -209,9 +209,9 @@ bool recoverSwappedTree(const fs::path& dir) {
     fs::rename(old, dir, ec);
     if (ec && fs::exists(dir)) return true;  // another process moved it first
     if (ec)
-        throw DataError(dir.string(), "the previous folder is in " + old.string() +
-                                          " (a replacement was cut) and cannot be moved back: " +
-                                          ec.message());
+        throw DataError(dir.string(),
+                        "the previous folder is in " + old.string() +
+                            " (a replacement was cut) and cannot be moved back: " + ec.message());
     return true;
 }
 
@@ -231,7 +231,8 @@ void swapTreeIntoPlace(const fs::path& staging, const fs::path& dir) {
     fs::remove_all(old, ec);
     if (fs::exists(dir, ec)) {
         fs::rename(dir, old, ec);
-        if (ec) throw DataError(dir.string(), "cannot move the previous folder aside: " + ec.message());
+        if (ec)
+            throw DataError(dir.string(), "cannot move the previous folder aside: " + ec.message());
     }
     fs::rename(staging, dir, ec);
     if (ec) {

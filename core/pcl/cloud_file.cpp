@@ -92,17 +92,16 @@ void writeCloudFile(const fs::path& file, const CloudExport& cloud, bool ascii) 
     // policy-checked temporary file, which is read back before it replaces the previous one.
     std::error_code ec;
     if (file.has_parent_path() && !fs::is_directory(file.parent_path(), ec))
-        throw DataError(file.string(), "its folder " + file.parent_path().string() +
-                                           " does not exist");
+        throw DataError(file.string(),
+                        "its folder " + file.parent_path().string() + " does not exist");
     AtomicFileWriter out(file);
     int rc = -1;
     try {
-        rc = ext == ".pcd" ? pcl::io::savePCDFile(out.tempPath().string(), pc,
-                                                  Eigen::Vector4f::Zero(),
-                                                  Eigen::Quaternionf::Identity(), !ascii)
-                           : pcl::io::savePLYFile(out.tempPath().string(), pc,
-                                                  Eigen::Vector4f::Zero(),
-                                                  Eigen::Quaternionf::Identity(), !ascii, false);
+        rc = ext == ".pcd"
+                 ? pcl::io::savePCDFile(out.tempPath().string(), pc, Eigen::Vector4f::Zero(),
+                                        Eigen::Quaternionf::Identity(), !ascii)
+                 : pcl::io::savePLYFile(out.tempPath().string(), pc, Eigen::Vector4f::Zero(),
+                                        Eigen::Quaternionf::Identity(), !ascii, false);
     } catch (const std::exception& e) {
         throw DataError(file.string(), std::string("cannot write the cloud: ") + e.what());
     }
@@ -117,8 +116,9 @@ void writeCloudFile(const fs::path& file, const CloudExport& cloud, bool ascii) 
         read = -1;
     }
     if (read < 0 || size_t(back.width) * back.height != cloud.positions.size())
-        throw DataError(file.string(), "the cloud was not written whole (is the disk full?); the "
-                                       "previous file is kept");
+        throw DataError(file.string(),
+                        "the cloud was not written whole (is the disk full?); the "
+                        "previous file is kept");
     out.commit();
 }
 

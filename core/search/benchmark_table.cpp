@@ -1,5 +1,5 @@
-#include "core/util/rng.h"
 #include "core/search/benchmark_table.h"
+#include "core/util/rng.h"
 
 #include <fmt/core.h>
 

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-
 namespace proreff {
 
 /// Scan names, one per line, in file order. Blank lines and lines starting with '#' are skipped;

@@ -65,8 +65,8 @@ class Reliability : public ::testing::Test {
 }  // namespace
 
 TEST_F(Reliability, NoVerbWritesOverItsInputs) {
-    const std::string view = "view --data " + quoted(data_) + " --scan " + scan_ + " --model " +
-                             quoted(model_);
+    const std::string view =
+        "view --data " + quoted(data_) + " --scan " + scan_ + " --model " + quoted(model_);
     expectRefused(view + " --screenshot " + quoted(model_), "--screenshot", model_);
     const fs::path script = dir_.path / "s.txt";
     std::ofstream(script) << "query kettle\nscreenshot " << script.string() << "\n";
@@ -146,7 +146,8 @@ TEST_F(Reliability, BadCloudContentsAreRefusedByEveryVerbBeforeAnyWork) {
         const CliResult r = run(args);
         EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
         EXPECT_NE(r.err.find("positions.npy: row 0: position (nan"), std::string::npos)
-            << args << "\n" << r.err;
+            << args << "\n"
+            << r.err;
     }
     EXPECT_FALSE(fs::exists(runs / "episodes.jsonl")) << "no partial run";
     EXPECT_FALSE(fs::exists(dir_.path / "e.json"));
@@ -199,9 +200,9 @@ TEST_F(Reliability, ResumesOnOtherDataAndConcurrentWritersAreRefused) {
     const std::string train = "train --data " + quoted(data_) + " --out " + quoted(model) +
                               " --points 24 --max-viewpoints 6 --val-points 24 --seed 3";
     ASSERT_EQ(run(train + " --epochs 1").exitCode, 0);
-    ASSERT_EQ(run("extract --data " + quoted(data_) + " --encoder synth-dino --grid 6 --force")
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        run("extract --data " + quoted(data_) + " --encoder synth-dino --grid 6 --force").exitCode,
+        0);
     const CliResult s = run(search);
     EXPECT_EQ(s.exitCode, 1);
     EXPECT_NE(s.err.find("holds a run on other data"), std::string::npos) << s.err;
@@ -215,8 +216,7 @@ TEST_F(Reliability, ResumesOnOtherDataAndConcurrentWritersAreRefused) {
         const FileLock held(model.string() + ".lock", model.string(), "this test");
         const CliResult busy = run(train + " --epochs 1");
         EXPECT_EQ(busy.exitCode, 1);
-        EXPECT_NE(busy.err.find("in use by another proreff train"), std::string::npos)
-            << busy.err;
+        EXPECT_NE(busy.err.find("in use by another proreff train"), std::string::npos) << busy.err;
     }
     {
         const FileLock held(cloud().string() + ".lock", cloud().string(), "this test");
@@ -282,9 +282,9 @@ TEST_F(Reliability, EmptyInputsAreErrorsThatNameTheFile) {
     const CliResult report = run("report " + quoted(empty));
     EXPECT_EQ(report.exitCode, 1);
     EXPECT_NE(report.err.find("no episodes"), std::string::npos) << report.err;
-    const CliResult human = run("human-export " + quoted(empty) + " --data " + quoted(data_) +
-                                " --challenges " + quoted(challenges_) + " --out " +
-                                quoted(dir_.path / "h.jsonl"));
+    const CliResult human =
+        run("human-export " + quoted(empty) + " --data " + quoted(data_) + " --challenges " +
+            quoted(challenges_) + " --out " + quoted(dir_.path / "h.jsonl"));
     EXPECT_EQ(human.exitCode, 1);
     EXPECT_NE(human.err.find(empty.string() + ": holds no actions"), std::string::npos)
         << human.err;

@@ -43,16 +43,16 @@ TEST(TextTableCli, StandInImportAndList) {
               std::string::npos)
         << narrow.err;
     const CliResult long_ =
-        runCli("text-table import " + quoted(userTable("long.safetensors", 768, 3.f)) +
-                   " --data " + quoted(data) + " --role dino",
+        runCli("text-table import " + quoted(userTable("long.safetensors", 768, 3.f)) + " --data " +
+                   quoted(data) + " --role dino",
                dir.path);
     EXPECT_EQ(long_.exitCode, 1);
     EXPECT_NE(long_.err.find("row 0 ('kettle') has norm 3.0000"), std::string::npos) << long_.err;
     EXPECT_EQ(readTextTable(textTablePath(data, "dino")).names, dino.names) << "kept";
 
     const CliResult ok =
-        runCli("text-table import " + quoted(userTable("user.safetensors", 768, 1.f)) +
-                   " --data " + quoted(data) + " --role dino --encoder 'my DINOv2 + Talk2DINO'",
+        runCli("text-table import " + quoted(userTable("user.safetensors", 768, 1.f)) + " --data " +
+                   quoted(data) + " --role dino --encoder 'my DINOv2 + Talk2DINO'",
                dir.path);
     ASSERT_EQ(ok.exitCode, 0) << ok.err;
     const CliResult list = runCli("text-table list --data " + quoted(data), dir.path);
@@ -61,9 +61,9 @@ TEST(TextTableCli, StandInImportAndList) {
               std::string::npos)
         << list.out;
     // The table a verb is reading is never its own output.
-    const CliResult self = runCli("text-table import " + quoted(textTablePath(data, "dino")) +
-                                      " --data " + quoted(data),
-                                  dir.path);
+    const CliResult self = runCli(
+        "text-table import " + quoted(textTablePath(data, "dino")) + " --data " + quoted(data),
+        dir.path);
     EXPECT_EQ(self.exitCode, 1);
     EXPECT_NE(self.err.find("would overwrite"), std::string::npos) << self.err;
 }

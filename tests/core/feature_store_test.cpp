@@ -2,8 +2,8 @@
 
 #include "tests/common/scratch_dir.h"
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <random>
 
@@ -134,7 +134,7 @@ TEST_F(FeatureStoreTest, BadContentsAreRefusedWithTheFileAndRow) {
     EXPECT_NE(problem().find("row 7"), std::string::npos) << problem();
 
     write(8, 2);
-    std::vector<uint16_t> e(20 * 8, 0x3C00);  // 1.0
+    std::vector<uint16_t> e(20 * 8, 0x3C00);                            // 1.0
     std::fill(e.begin() + 3 * 8, e.begin() + 4 * 8, uint16_t(0x8000));  // -0.0: all zeros
     writeNpy(dir / "embeddings.npy", DType::F16, {20, 8}, e.data());
     EXPECT_NE(problem().find("embeddings.npy: row 3: the embedding is all zeros"),

@@ -164,7 +164,7 @@ TEST(OutputPolicy, AKilledWritersTemporaryIsRemovedByTheNextWriter) {
     fs::path leftover;
     for (const auto& e : fs::directory_iterator(dir.path()))
         if (e.path().filename().string().starts_with(file.filename().string() + ".tmp-" +
-                                                      std::to_string(child) + "-"))
+                                                     std::to_string(child) + "-"))
             leftover = e.path();
     ASSERT_FALSE(leftover.empty()) << "the child left its temporary";
     const fs::path live = file.string() + ".tmp-" + std::to_string(::getppid()) + "-7";

@@ -85,17 +85,18 @@ TEST_F(TextTableTest, BadTablesAreRefusedNamingTheProblem) {
               std::string::npos);
     std::vector<float> nan = unit;
     nan[2] = std::nanf("");
-    EXPECT_NE(problem(raw(nan, 2, 4, names)).find("row 0 ('kettle') holds NaN"),
-              std::string::npos);
+    EXPECT_NE(problem(raw(nan, 2, 4, names)).find("row 0 ('kettle') holds NaN"), std::string::npos);
     const fs::path noNames = file("nonames.safetensors");
     writeSafeTensors(noNames, {namedTensor("embeddings", {2, 4}, unit)});
     EXPECT_NE(problem(noNames).find("no \"names\" metadata"), std::string::npos);
-    EXPECT_THROW(writeTextTable(file("w.safetensors"), [] {
-                     TextTable t;
-                     t.names = {"a"};
-                     t.embeddings = Eigen::MatrixXf::Constant(1, 3, 1.f);  // norm sqrt(3)
-                     return t;
-                 }()),
+    EXPECT_THROW(writeTextTable(file("w.safetensors"),
+                                [] {
+                                    TextTable t;
+                                    t.names = {"a"};
+                                    t.embeddings =
+                                        Eigen::MatrixXf::Constant(1, 3, 1.f);  // norm sqrt(3)
+                                    return t;
+                                }()),
                  std::invalid_argument);
 }
 

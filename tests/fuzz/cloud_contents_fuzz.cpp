@@ -7,8 +7,9 @@
 // promises and goes to every consumer that takes a cloud: a SemanticMap (whose add() throws
 // UsageError for a non-finite row), cellsOfPoints, cosineToQueryHalf, and, for a 768-wide cloud
 // (the text query's width), a SearchWorld in which qf-dino and proreff-nofield run a short
-// episode (DataError, or the map's UsageError, are correct outcomes). Nothing may crash, index out of bounds or run into UB: run it under
-// ASan/UBSan (scripts/sanitize.sh runs the smoke driver so). Run:
+// episode (DataError, or the map's UsageError, are correct outcomes). Nothing may crash, index out
+// of bounds or run into UB: run it under ASan/UBSan (scripts/sanitize.sh runs the smoke driver so).
+// Run:
 //   build-fuzz/tests/cloud_contents_fuzz -max_total_time=60 -max_len=4096
 //
 // Input: byte 0 the point count n (mod 48); byte 1 flags (see kDino...); byte 2 the small dim
