@@ -151,6 +151,11 @@ void finishJob(Studio& studio, HumanState& s, bool rethrow) {
         studio.notify(e.what());
     }
     if (opening && s.study) {
+        if (s.study->session().openedEmpty())
+            studio.notify(
+                fmt::format("{}: the session file was empty (no action written); "
+                            "starting at the first challenge",
+                            s.study->session().path().string()));
         if (!s.study->session().repairedProblem().empty())
             studio.notify(fmt::format("{}: {}: a partial last action was cut off; resuming",
                                       s.study->session().path().string(),

@@ -223,6 +223,8 @@ HumanSession::HumanSession(const fs::path& file) : path_(file) {
         repaired_ = f.lastLineProblem;
     }
     actions_ = std::move(f.actions);
+    std::error_code ec;
+    openedEmpty_ = actions_.empty() && fs::exists(file, ec);
     progress_ = replayHumanSession(actions_);
     writer_.emplace(file);
 }

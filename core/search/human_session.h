@@ -100,6 +100,9 @@ class HumanSession {
     const HumanProgress& progress() const { return progress_; }
     /// "line N: why" when opening cut a partial or corrupt last line off; else "".
     const std::string& repairedProblem() const { return repaired_; }
+    /// True when the file existed but held no action (a session killed before its first one):
+    /// it starts anew, and the studio says so.
+    bool openedEmpty() const { return openedEmpty_; }
 
     /// The actions (the last one's "t" is the time it was written); each throws UsageError when out
     /// of order (see replayHumanSession) and DataError naming the file when the write or fsync
@@ -123,6 +126,7 @@ class HumanSession {
     std::vector<HumanAction> actions_;
     HumanProgress progress_;
     std::string repaired_;
+    bool openedEmpty_ = false;
 };
 
 /// The current time as ISO 8601 UTC with milliseconds.

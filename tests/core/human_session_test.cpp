@@ -548,3 +548,22 @@ TEST(HumanSummary, PerParticipantRuleBesideDeclaration) {
     EXPECT_NE(md.find("| ann | 3 | 2 | 2 | 1 | 1 | 40.0 | 20 | 4.0 |"), std::string::npos) << md;
     EXPECT_EQ(formatParticipantsMarkdown({}), "");
 }
+
+// Issue 26, finding 7: an existing session file with no action is said aloud (the studio
+// notifies), not taken silently as a new participant.
+TEST(HumanSession, AnEmptyExistingFileIsReported) {
+    TempDir dir;
+    const fs::path file = dir.path() / "p8.jsonl";
+    {
+        const HumanSession fresh(file);
+        EXPECT_FALSE(fresh.openedEmpty()) << "no file before: a new session";
+    }
+    {
+        HumanSession empty(file);  // the first run created the file and wrote nothing
+        EXPECT_TRUE(empty.openedEmpty());
+        fourActions(empty);
+    }
+    const HumanSession resumed(file);
+    EXPECT_FALSE(resumed.openedEmpty());
+    EXPECT_EQ(resumed.actions().size(), 4u);
+}
