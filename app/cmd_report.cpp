@@ -20,6 +20,7 @@
 #include "core/search/episode_io.h"
 #include "core/search/episode_metrics.h"
 #include "core/search/human_summary.h"
+#include "core/search/world_pool.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
 
@@ -32,6 +33,7 @@ struct Options {
     std::vector<fs::path> runs;
     fs::path out, data;
     double tau = NAN;
+    bool worlds = false;
 };
 
 /// Episode files of a run folder (episodes*.jsonl, sorted) or the file itself.
@@ -103,15 +105,13 @@ void requireOneChallengeFile(const std::vector<fs::path>& runs) {
                 hashes.front().file.string(), h.file.string(), hashes.front().hash, h.hash));
 }
 
-void run(const Options& o) {
-    for (const fs::path& r : o.runs) declareInputTree(r, "the run");
-    declareInputTree(o.data, "the data folder");
-    claimOutput(o.out, "--out");
-    requireOneChallengeFile(o.runs);
+/// The episodes of `runs` (one challenge file), duplicates left out, with what was odd said.
+std::vector<Episode> readRuns(const std::vector<fs::path>& runs) {
+    requireOneChallengeFile(runs);
     std::vector<Episode> episodes;
     std::set<std::string> seen;
     size_t duplicates = 0, files = 0;
-    for (const fs::path& r : o.runs)
+    for (const fs::path& r : runs)
         for (const fs::path& file : episodeFiles(r)) {
             ++files;
             EpisodeFile f = readEpisodeFile(file, false);
@@ -133,11 +133,51 @@ void run(const Options& o) {
             }
         }
     if (episodes.empty())
-        throw DataError(o.runs.front().string(),
+        throw DataError(runs.front().string(),
                         fmt::format("no episodes in the {} episode file{} given: nothing to report",
                                     files, files == 1 ? "" : "s"));
     fmt::print("{} episodes from {} files{}\n", episodes.size(), files,
                duplicates ? fmt::format(" ({} duplicates left out)", duplicates) : "");
+    return episodes;
+}
+
+/// A world's label: its run folder's name, or its parent's when the folder is called "runs".
+std::string worldLabel(const fs::path& run) {
+    fs::path p = run.lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();
+    if (p.filename() == "runs" && p.has_parent_path()) p = p.parent_path();
+    return p.filename().string();
+}
+
+/// report --worlds: each run folder one world, pooled with the hierarchical bootstrap.
+void runWorlds(const Options& o) {
+    if (!o.data.empty())
+        throw UsageError(
+            "--data recomputes one data folder's graphs; with --worlds, report each "
+            "world with its --data first");
+    std::vector<WorldEpisodes> worlds;
+    for (const fs::path& r : o.runs) {
+        fmt::print("{}: ", r.string());
+        worlds.push_back({worldLabel(r), readRuns({r})});
+    }
+    const PooledTables tables =
+        poolWorlds(worlds, std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau));
+    const std::string markdown = formatPooledMarkdown(tables);
+    fmt::print("\n{}", markdown);
+    if (!o.out.empty()) {
+        fs::create_directories(o.out);
+        writeFileAtomic(o.out / "table.md", markdown);
+        writeFileAtomic(o.out / "table.json", formatPooledJson(tables));
+        fmt::print("\ntables in {}\n", o.out.string());
+    }
+}
+
+void run(const Options& o) {
+    for (const fs::path& r : o.runs) declareInputTree(r, "the run");
+    declareInputTree(o.data, "the data folder");
+    claimOutput(o.out, "--out");
+    if (o.worlds) return runWorlds(o);
+    std::vector<Episode> episodes = readRuns(o.runs);
     if (!std::isnan(o.tau)) {
         std::set<double> taus;
         for (const Episode& e : episodes)
@@ -172,6 +212,9 @@ void setup(CLI::App& root) {
     cmd->add_option("--data", o->data, "Recompute path lengths and SPL from this data's graphs");
     addReal(*cmd, "--tau", o->tau, 0, 1, true, true,
             "ProReFF's tau for Table I (default 0.3 when present)");
+    cmd->add_flag("--worlds", o->worlds,
+                  "Each run folder is one world: pool them (hierarchical bootstrap over worlds, "
+                  "then challenges) and add the per-world table");
     cmd->callback([o] { run(*o); });
 }
 

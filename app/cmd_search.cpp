@@ -56,10 +56,10 @@ void checkFieldFits(const Options& o) {
                         o.allowForeignField);
 }
 
-/// The field's identity in run.json: a hash of the file's bytes ("" without --model).
-std::string fieldFingerprint(const Options& o) {
-    if (o.params.model.empty()) return "";
-    return fmt::format("{:016x}", synth::hashString(readFileBytes(o.params.model)));
+/// A file's identity in run.json: a hash of its bytes ("" for no file).
+std::string fileFingerprint(const std::string& file) {
+    if (file.empty()) return "";
+    return fmt::format("{:016x}", synth::hashString(readFileBytes(file)));
 }
 
 /// What must not change between a run and its resumption (agents, taus and seeds may: finished
@@ -68,7 +68,8 @@ std::string fieldFingerprint(const Options& o) {
 nlohmann::json settings(const Options& o, const std::string& challengeText) {
     const AgentParams& p = o.params;
     return {{"challenges_hash", challengeHash(challengeText)},
-            {"model_hash", fieldFingerprint(o)},
+            {"model_hash", fileFingerprint(o.params.model)},
+            {"empirical_hash", fileFingerprint(o.params.empiricalTable)},
             {"max_steps", o.episode.maxSteps},
             {"step", o.step},
             {"observe", o.observe},
@@ -136,10 +137,10 @@ void checkRunSettings(const fs::path& out, const nlohmann::json& current,
                 continue;
             }
             if (!stored.contains(key) && defaults.value(key, nlohmann::json()) == value) continue;
-            if (key == "model_hash") {
+            if (key == "model_hash" || key == "empirical_hash") {
                 const nlohmann::json& was = stored.contains(key) ? stored[key] : nlohmann::json("");
                 if (!was.is_string())
-                    throw DataError(file.string(), "\"model_hash\" is not a string");
+                    throw DataError(file.string(), "\"" + key + "\" is not a string");
                 if (value.get<std::string>().empty()) continue;  // agents without a field
                 if (was.get<std::string>().empty()) {            // the first field given
                     stored[key] = value;
@@ -179,6 +180,7 @@ void run(const Options& o) {
     declareInputTree(o.data, "the data folder");
     declareInputFile(o.challenges, "the challenge file");
     declareInputFile(o.params.model, "the model");
+    declareInputFile(o.params.empiricalTable, "the empirical ceiling's table");
     claimOutput(o.out, "--out");
     checkConsistency(o);
     checkFieldFits(o);
@@ -272,10 +274,12 @@ void setup(CLI::App& root) {
         ->required();
     addChoice(*cmd, "--agents", o->agents, knownAgentNames(),
               "Comma-separated: random,bfs,dfs,cow,qf-clip,qf-dino,proreff; the controls "
-              "proreff-blind, proreff-nofield")
+              "proreff-blind, proreff-nofield; the ceilings proreff-empirical, proreff-gt")
         ->required()
         ->delimiter(',');
     cmd->add_option("--model", o->params.model, "Trained field (.safetensors), for proreff");
+    cmd->add_option("--empirical", o->params.empiricalTable,
+                    "The empirical ceiling's table (proreff ceiling), for proreff-empirical");
     cmd->add_flag("--allow-foreign-field", o->allowForeignField,
                   "Run a field trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Run folder (episodes, tables)")->required();

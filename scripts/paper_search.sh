@@ -30,7 +30,7 @@ challenges=$WORK/challenges.json
   "$proreff" challenges --data "$DATA" --split test --seed 1 --out "$challenges"
 "$proreff" search --data "$DATA" --challenges "$challenges" --agents "$AGENTS" \
   --model "$MODEL" --tau "$TAUS" --seeds "$SEEDS" --threads "$THREADS" --out "$WORK/runs"
-"$proreff" report "$WORK/runs" --data "$DATA" --out "$WORK/runs"
+"$proreff" report "$WORK/runs" --data "$DATA" --out "$WORK/report"
 
 # The agent-path figure: the first multi-floor challenge, Query Follower (DINO) against ProReFF.
 figure_challenge=${FIGURE_CHALLENGE:-$(tr -d ' \n' <"$challenges" |
@@ -39,4 +39,4 @@ if [ -n "$figure_challenge" ]; then
   "$proreff" figures --data "$DATA" --challenges "$challenges" --challenge "$figure_challenge" \
     --agents qf-dino,proreff --model "$MODEL" --seed 1 --out "$WORK/figures"
 fi
-echo "paper search: tables in $WORK/runs/table.md (JSON: table.json); figure in $WORK/figures"
+echo "paper search: tables in $WORK/report/table.md (JSON: table.json); figure in $WORK/figures"

@@ -6,18 +6,32 @@
 
 namespace proreff {
 
+namespace {
+
+/// |p - center| along the box's three axes.
+Eigen::Vector3d boxCoordinates(const HouseObject& o, const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - o.center;
+    return {std::abs(d.dot(o.axis0)), std::abs(d.dot(o.axis1)),
+            std::abs(d.dot(o.axis0.cross(o.axis1)))};
+}
+
+}  // namespace
+
+double boxDistance(const HouseObject& object, const Eigen::Vector3d& p) {
+    return (boxCoordinates(object, p) - object.radii).cwiseMax(0.0).norm();
+}
+
+bool insideBox(const HouseObject& object, const Eigen::Vector3d& p, double margin) {
+    return ((boxCoordinates(object, p) - object.radii).array() <= margin).all();
+}
+
 int objectAt(const House& house, const Eigen::Vector3d& p, double margin) {
     int best = -1;
     double volume = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < house.objects.size(); ++i) {
         const HouseObject& o = house.objects[i];
-        const Eigen::Vector3d axis2 = o.axis0.cross(o.axis1);
-        const Eigen::Vector3d d = p - o.center;
-        const bool inside = std::abs(d.dot(o.axis0)) <= o.radii.x() + margin &&
-                            std::abs(d.dot(o.axis1)) <= o.radii.y() + margin &&
-                            std::abs(d.dot(axis2)) <= o.radii.z() + margin;
         const double v = o.radii.prod();
-        if (inside && v < volume) best = int(i), volume = v;
+        if (insideBox(o, p, margin) && v < volume) best = int(i), volume = v;
     }
     return best;
 }

@@ -8,6 +8,11 @@
 
 namespace proreff {
 
+/// Metres from `p` to the object's oriented box (0 inside it).
+double boxDistance(const HouseObject& object, const Eigen::Vector3d& p);
+/// Whether `p` lies inside the object's oriented box grown by `margin` metres on every side.
+bool insideBox(const HouseObject& object, const Eigen::Vector3d& p, double margin = 0);
+
 /// Index into house.objects of the smallest object whose oriented box, grown by `margin`
 /// metres, holds `p`; -1 when none does.
 int objectAt(const House& house, const Eigen::Vector3d& p, double margin = 0.05);

@@ -11,8 +11,17 @@
 namespace proreff {
 
 std::vector<std::string> knownAgentNames() {
-    return {"random",         "bfs", "dfs", "cow", "qf-clip", "qf-dino", "proreff", "proreff-blind",
-            "proreff-nofield"};
+    return {"random",
+            "bfs",
+            "dfs",
+            "cow",
+            "qf-clip",
+            "qf-dino",
+            "proreff",
+            "proreff-blind",
+            "proreff-nofield",
+            "proreff-empirical",
+            "proreff-gt"};
 }
 
 std::unique_ptr<Agent> createAgent(const std::string& name, const AgentParams& params) {
@@ -25,6 +34,8 @@ std::unique_ptr<Agent> createAgent(const std::string& name, const AgentParams& p
     if (name == "proreff") return createProreffAgent(params);
     if (name == "proreff-blind") return createProreffAgent(params, FieldUse::Blind);
     if (name == "proreff-nofield") return createProreffAgent(params, FieldUse::None);
+    if (name == "proreff-empirical") return createProreffAgent(params, FieldUse::Empirical);
+    if (name == "proreff-gt") return createProreffAgent(params, FieldUse::Truth);
     std::string known;
     for (const std::string& n : knownAgentNames()) known += (known.empty() ? "" : ", ") + n;
     throw UsageError("unknown agent '" + name + "' (known: " + known + ")");

@@ -15,12 +15,14 @@ struct AgentParams {
     int clusters = 10;                    ///< K for predictions and for every cell
     double epsilon = 0.05;                ///< running-best tolerance across levels
     std::string model;                    ///< trained field (.safetensors), required by proreff
-    size_t clusterSampleCap = 4096;       ///< K-means subsample cap per cell / prediction set
-    int clusterIterations = 50;           ///< K-means iteration cap per cell / prediction set
-    double clusterTolerance = 0.01;       ///< K-means stops when <= this share of points move
-    bool warmStart = true;                ///< recluster a changed cell from its last centroids
-    double cameraHeight = 1.5;  ///< camera above its floor; floor z = median camera z - it
-    double floorSlack = 0.3;    ///< points this far below a floor's ground are on it
+    /// The empirical ceiling's table (`proreff ceiling`), required by proreff-empirical.
+    std::string empiricalTable;
+    size_t clusterSampleCap = 4096;  ///< K-means subsample cap per cell / prediction set
+    int clusterIterations = 50;      ///< K-means iteration cap per cell / prediction set
+    double clusterTolerance = 0.01;  ///< K-means stops when <= this share of points move
+    bool warmStart = true;           ///< recluster a changed cell from its last centroids
+    double cameraHeight = 1.5;       ///< camera above its floor; floor z = median camera z - it
+    double floorSlack = 0.3;         ///< points this far below a floor's ground are on it
     /// Worker threads inside one agent (cell K-means, prediction K-means, the map's similarity
     /// scan); 0 = all hardware threads. `search` sets 1 when it runs episodes in parallel.
     int threads = 0;

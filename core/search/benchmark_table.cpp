@@ -38,26 +38,6 @@ std::vector<const Episode*> canonical(const std::vector<Episode>& episodes) {
     return out;
 }
 
-/// The mean success and SPL of one challenge's episodes (several seeds or participants).
-struct ChallengeMean {
-    double sr = 0, spl = 0;
-};
-
-/// Per challenge, the means of a list's episodes: the unit the intervals resample and the paired
-/// figures compare. Sums in the list's order (canonical), so bit-identical for the same set.
-std::map<std::string, ChallengeMean> byChallenge(const std::vector<const Episode*>& list) {
-    std::map<std::string, std::pair<ChallengeMean, int>> sums;
-    for (const Episode* e : list) {
-        auto& [m, n] = sums[e->challenge];
-        m.sr += e->success ? 1.0 : 0.0;
-        m.spl += e->spl;
-        ++n;
-    }
-    std::map<std::string, ChallengeMean> out;
-    for (const auto& [c, s] : sums) out[c] = {s.first.sr / s.second, s.first.spl / s.second};
-    return out;
-}
-
 /// The mean of `values`; NaN when empty.
 double meanOfValues(const std::vector<double>& values) {
     double sum = 0;
@@ -160,6 +140,21 @@ nlohmann::json rowJson(const TableRow& r) {
 
 }  // namespace
 
+std::map<std::string, ChallengeMean> byChallenge(const std::vector<const Episode*>& list) {
+    std::map<std::string, std::pair<ChallengeMean, int>> sums;
+    for (const Episode* e : list) {
+        auto& [m, n] = sums[e->challenge];
+        m.sr += e->success ? 1.0 : 0.0;
+        m.spl += e->spl;
+        m.multiFloor = e->multiFloor;
+        ++n;
+    }
+    std::map<std::string, ChallengeMean> out;
+    for (const auto& [c, s] : sums)
+        out[c] = {s.first.sr / s.second, s.first.spl / s.second, s.first.multiFloor};
+    return out;
+}
+
 std::string agentLabel(const std::string& agent) {
     static const std::map<std::string, std::string> labels = {
         {"random", "Random"},
@@ -171,6 +166,8 @@ std::string agentLabel(const std::string& agent) {
         {"proreff", "ProReFF"},
         {"proreff-blind", "ProReFF, query-blind field"},
         {"proreff-nofield", "ProReFF planner, no field"},
+        {"proreff-empirical", "Ceiling: the train split's empirical field"},
+        {"proreff-gt", "Ceiling: the test building's own field (cheating)"},
         {"human", "Human Participants"},
         {"mean", "Mean"}};
     const auto it = labels.find(agent);
@@ -312,8 +309,8 @@ std::string formatTablesMarkdown(const BenchmarkTables& t) {
         if (!r.control) continue;
         if (!rule)
             out +=
-                "| *controls: the same planner without what the field learned* | | | | | | | | | "
-                "|\n";
+                "| *controls and ceilings: the same planner without what the field learned, or "
+                "with what a perfect field would predict* | | | | | | | | | |\n";
         rule = true;
         out += markdownRow(r, r.label);
     }

@@ -7,6 +7,7 @@
 // has no such episode. The result depends only on the set of episodes, not on their order.
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,6 +70,17 @@ struct BenchmarkTables {
     /// empty when there is no human episode.
     std::vector<HumanPaired> humanPaired;
 };
+
+/// The mean success and SPL of one challenge's episodes (several seeds or participants): the unit
+/// the intervals resample and the paired figures compare.
+struct ChallengeMean {
+    double sr = 0, spl = 0;
+    bool multiFloor = false;
+};
+
+/// Per challenge id, the means of a list's episodes. Sums in the list's order, so bit-identical
+/// for the same list.
+std::map<std::string, ChallengeMean> byChallenge(const std::vector<const Episode*>& list);
 
 /// `tableTau`: ProReFF's tau for Table I; default 0.3 when present, else the smallest present.
 BenchmarkTables computeTables(const std::vector<Episode>& episodes,

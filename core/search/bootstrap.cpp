@@ -9,8 +9,7 @@ namespace proreff {
 
 Interval bootstrapMean(const std::vector<double>& values, uint64_t seed, int resamples,
                        double level) {
-    Interval out;
-    if (values.empty() || resamples < 1) return out;
+    if (values.empty() || resamples < 1) return {};
     Rng rng(seed);
     const int n = int(values.size());
     std::vector<double> means(static_cast<size_t>(resamples));
@@ -19,10 +18,18 @@ Interval bootstrapMean(const std::vector<double>& values, uint64_t seed, int res
         for (int i = 0; i < n; ++i) sum += values[size_t(rng.uniformInt(0, n - 1))];
         m = sum / n;
     }
-    std::sort(means.begin(), means.end());
+    return percentileInterval(std::move(means), level);
+}
+
+Interval percentileInterval(std::vector<double> statistics, double level) {
+    Interval out;
+    std::erase_if(statistics, [](double v) { return !std::isfinite(v); });
+    if (statistics.empty()) return out;
+    std::sort(statistics.begin(), statistics.end());
     const double tail = (1.0 - level) / 2.0;
+    const long last = long(statistics.size()) - 1;
     const auto at = [&](double q) {
-        return means[size_t(std::clamp(std::lround(q * (resamples - 1)), 0L, long(resamples - 1)))];
+        return statistics[size_t(std::clamp(std::lround(q * double(last)), 0L, last))];
     };
     out.lo = at(tail);
     out.hi = at(1.0 - tail);

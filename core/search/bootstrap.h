@@ -18,4 +18,8 @@ struct Interval {
 Interval bootstrapMean(const std::vector<double>& values, uint64_t seed, int resamples = 2000,
                        double level = 0.95);
 
+/// The `level` percentile interval of bootstrap statistics (non-finite ones left out; NaN bounds
+/// when none remains).
+Interval percentileInterval(std::vector<double> statistics, double level = 0.95);
+
 }  // namespace proreff

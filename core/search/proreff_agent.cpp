@@ -10,16 +10,21 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <mutex>
 #include <optional>
+#include <set>
 
 #include "core/errors.h"
 #include "core/field/field_io.h"
+#include "core/search/ceiling_table.h"
 #include "core/search/floor_grounds.h"
 #include "core/search/map_options.h"
 #include "core/search/proreff_agent.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
+#include "core/search/shell_samples.h"
 #include "core/synthhouse/catalogue.h"
 
 namespace proreff {
@@ -30,15 +35,26 @@ constexpr int kDinoDim = 768;
 
 class ProreffAgent final : public Agent {
   public:
-    ProreffAgent(const AgentParams& params, FieldUse use, std::optional<LoadedField> loaded)
-        : params_(params), use_(use), planner_(params) {
+    ProreffAgent(const AgentParams& params, FieldUse use, std::optional<LoadedField> loaded,
+                 std::optional<CeilingTable> ceiling = std::nullopt)
+        : params_(params), use_(use), planner_(params), ceiling_(std::move(ceiling)) {
         if (loaded) field_ = std::move(loaded->field);
     }
 
     std::string name() const override {
-        return use_ == FieldUse::Query   ? "proreff"
-               : use_ == FieldUse::Blind ? "proreff-blind"
-                                         : "proreff-nofield";
+        switch (use_) {
+            case FieldUse::Query:
+                return "proreff";
+            case FieldUse::Blind:
+                return "proreff-blind";
+            case FieldUse::None:
+                return "proreff-nofield";
+            case FieldUse::Empirical:
+                return "proreff-empirical";
+            case FieldUse::Truth:
+                return "proreff-gt";
+        }
+        return "proreff";
     }
 
     void reset(const EpisodeContext& context) override {
@@ -60,7 +76,7 @@ class ProreffAgent final : public Agent {
         AgentParams episode = params_;
         episode.seed = context.seed;
         planner_ = ProreffPlanner(episode);
-        planner_.reset(levels(q));
+        planner_.reset(levels(q, context.challenge->target, episode.seed));
     }
 
     void observe(int node) override {
@@ -91,15 +107,56 @@ class ProreffAgent final : public Agent {
     }
 
   private:
-    std::vector<ClusterSummary> levels(const Eigen::VectorXf& q) {
+    std::vector<ClusterSummary> levels(const Eigen::VectorXf& q, const std::string& target,
+                                       uint64_t seed) {
         if (use_ == FieldUse::None)
             return std::vector<ClusterSummary>(params_.radii.size(),
                                                queryOnlySummary(q.normalized(), params_.clusters));
         if (use_ == FieldUse::Query) return predictions_.levels(*field_, q, params_);
+        if (use_ == FieldUse::Empirical || use_ == FieldUse::Truth)
+            return ceilingLevels(q, target, seed);
         Eigen::VectorXf blind = Eigen::VectorXf::Zero(q.size());
         for (const std::string& t : synthCatalogue().targetCategories())
             blind += world_->textQuery(kEncoder, t);
         return predictions_.levels(*field_, blind.normalized(), params_);
+    }
+
+    /// The ceilings' summaries of `target`; proreff-nofield's when there is nothing measured of
+    /// it (a field trained there never saw it in context), said once per process and target.
+    std::vector<ClusterSummary> ceilingLevels(const Eigen::VectorXf& q, const std::string& target,
+                                              uint64_t seed) {
+        std::string missing;
+        if (use_ == FieldUse::Empirical) {
+            const auto it = ceiling_->levels.find(target);
+            if (it != ceiling_->levels.end()) return it->second;
+            missing = ceiling_->file.string() + " (measured on " + ceiling_->source + ")";
+        } else {
+            const std::pair<std::string, std::string> key{world_->scan(), target};
+            if (truthKey_ != key) {
+                ShellOptions o;
+                o.radii = params_.radii;
+                truthSamples_.emplace(world_->cloud(kEncoder).dim(), o);
+                truthSamples_->addWorld(*world_, kEncoder, {target});
+                truthKey_ = key;
+            }
+            std::vector<ClusterSummary> out;
+            const KMeansOptions kmeans = clusterOptions(params_, seed, params_.threads);
+            for (size_t l = 0; l < params_.radii.size(); ++l)
+                if (truthSamples_->pairs(target, l) >= size_t(params_.clusters))
+                    out.push_back(truthSamples_->summary(target, l, kmeans));
+            if (out.size() == params_.radii.size()) return out;
+            missing = world_->scan() + "'s own cloud";
+        }
+        static std::mutex mutex;
+        static std::set<std::string> said;
+        std::lock_guard lock(mutex);
+        if (said.insert(name() + ":" + target).second)
+            std::fprintf(stderr,
+                         "warning: %s: too few samples of '%s' in %s: it uses the query alone, "
+                         "as proreff-nofield\n",
+                         name().c_str(), target.c_str(), missing.c_str());
+        return std::vector<ClusterSummary>(params_.radii.size(),
+                                           queryOnlySummary(q.normalized(), params_.clusters));
     }
 
     Eigen::Vector3f position(int node) const {
@@ -157,6 +214,9 @@ class ProreffAgent final : public Agent {
     std::optional<FieldModel> field_;
     PredictionCache predictions_;
     ProreffPlanner planner_;
+    std::optional<CeilingTable> ceiling_;
+    std::optional<ShellSampler> truthSamples_;
+    std::pair<std::string, std::string> truthKey_;
     const SearchWorld* world_ = nullptr;
     std::optional<SemanticMap> map_;
     std::vector<double> floorGround_;
@@ -174,7 +234,24 @@ ClusterSummary queryOnlySummary(const Eigen::VectorXf& q, int k) {
 }
 
 std::unique_ptr<Agent> createProreffAgent(const AgentParams& params, FieldUse use) {
-    if (use == FieldUse::None) return std::make_unique<ProreffAgent>(params, use, std::nullopt);
+    if (use == FieldUse::None || use == FieldUse::Truth)
+        return std::make_unique<ProreffAgent>(params, use, std::nullopt);
+    if (use == FieldUse::Empirical) {
+        if (params.empiricalTable.empty())
+            throw UsageError(
+                "proreff-empirical needs the ceiling's table (--empirical FILE, "
+                "written by `proreff ceiling`)");
+        CeilingTable table = readCeilingTable(params.empiricalTable);
+        if (table.dim != kDinoDim)
+            throw DataError(params.empiricalTable, "its embedding width " +
+                                                       std::to_string(table.dim) + " is not the " +
+                                                       kEncoder + " encoder's");
+        if (table.radii != params.radii || table.clusters != params.clusters)
+            throw UsageError(params.empiricalTable +
+                             " was measured at other level radii or K than this search's "
+                             "(--radii, --clusters): measure it again with `proreff ceiling`");
+        return std::make_unique<ProreffAgent>(params, use, std::nullopt, std::move(table));
+    }
     if (params.model.empty())
         throw UsageError("the proreff agent needs a trained field (--model MODEL.safetensors)");
     LoadedField loaded = loadField(params.model, kDinoDim, "the synth-dino encoder");

@@ -22,7 +22,8 @@ uint64_t cellSeed(uint64_t seed, const Eigen::Vector3i& key) {
     return h;
 }
 
-/// The agent's K-means options (K, subsample cap, iteration cap, tolerance).
+}  // namespace
+
 KMeansOptions clusterOptions(const AgentParams& p, uint64_t seed, int threads) {
     KMeansOptions o;
     o.k = p.clusters;
@@ -33,8 +34,6 @@ KMeansOptions clusterOptions(const AgentParams& p, uint64_t seed, int threads) {
     o.threads = threads;
     return o;
 }
-
-}  // namespace
 
 Eigen::Matrix3Xf fibonacciSphere(int n, double radius) {
     if (n < 1) throw UsageError("fibonacci sphere: needs at least one offset");

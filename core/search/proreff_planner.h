@@ -41,6 +41,9 @@ namespace proreff {
 Eigen::Matrix3Xf fibonacciSphere(int n, double radius);
 
 /// The field's prediction summaries P_l, computed once per (query, radius).
+/// The agent's K-means options: K, subsample cap, iteration cap and tolerance from params.
+KMeansOptions clusterOptions(const AgentParams& params, uint64_t seed, int threads);
+
 class PredictionCache {
   public:
     /// K-means summary (K = params.clusters, seed params.seed) of f(q, v) over

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/features/similarity.h"
 #include "core/io/float16.h"
+#include "core/matterport/house_lookup.h"
 #include "core/search/target_categories.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/util/parallel.h"
@@ -106,12 +107,18 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
     hasHouse_ = hasHouse;
     for (int n = 0; n < graph_.nodeCount(); ++n)
         nodePositions_.push_back(viewpoints[size_t(graph_.fileIndex(n))].position());
+    const bool synth = fs::exists(root / "synthhouse.json");
+    std::set<std::string> targets;
     for (const HouseObject& o : house.objects)
-        if (o.category >= 0 && size_t(o.category) < house.categories.size())
-            objectsByCategory_[house.categories[size_t(o.category)].name].push_back(o);
+        if (o.category >= 0 && size_t(o.category) < house.categories.size()) {
+            const HouseCategory& category = house.categories[size_t(o.category)];
+            objectsByCategory_[category.name].push_back(o);
+            if (isTargetCategory(category, synth)) targets.insert(category.name);
+        }
+    targets.erase("");
+    targetCategories_.assign(targets.begin(), targets.end());
 
     if (hasHouse && options.goals) {
-        const bool synth = fs::exists(root / "synthhouse.json");
         const auto perObject = goalViewpoints(root, scan, viewpoints, house, options.goalOptions);
         for (size_t o = 0; o < house.objects.size(); ++o) {
             const int c = house.objects[o].category;
@@ -169,15 +176,14 @@ double SearchWorld::distanceToCategory(const std::string& category, int node) co
     double best = std::numeric_limits<double>::infinity();
     if (it == objectsByCategory_.end()) return best;
     const Eigen::Vector3d p = nodePositions_.at(size_t(node));
-    for (const HouseObject& o : it->second) {
-        const Eigen::Vector3d d = p - o.center;
-        const Eigen::Vector3d axis2 = o.axis0.cross(o.axis1);
-        const Eigen::Vector3d outside(std::max(std::abs(d.dot(o.axis0)) - o.radii.x(), 0.0),
-                                      std::max(std::abs(d.dot(o.axis1)) - o.radii.y(), 0.0),
-                                      std::max(std::abs(d.dot(axis2)) - o.radii.z(), 0.0));
-        best = std::min(best, outside.norm());
-    }
+    for (const HouseObject& o : it->second) best = std::min(best, boxDistance(o, p));
     return best;
+}
+
+const std::vector<HouseObject>& SearchWorld::objects(const std::string& category) const {
+    static const std::vector<HouseObject> none;
+    const auto it = objectsByCategory_.find(category);
+    return it == objectsByCategory_.end() ? none : it->second;
 }
 
 void SearchWorld::dropResidentPages() const noexcept {

@@ -91,6 +91,12 @@ class SearchWorld {
     /// Every category name an object of the .house carries (sorted; empty without a .house).
     const std::vector<std::string>& categories() const { return categories_; }
 
+    /// The target categories among them (core/search/target_categories.h), sorted.
+    const std::vector<std::string>& targetCategories() const { return targetCategories_; }
+
+    /// The .house objects of `category` (empty when it has none).
+    const std::vector<HouseObject>& objects(const std::string& category) const;
+
     /// Metres from node's viewpoint to the nearest object box of `category` (+inf when the
     /// building has none; NaN without a .house).
     double distanceToCategory(const std::string& category, int node) const;
@@ -105,7 +111,7 @@ class SearchWorld {
     NavGraph graph_;
     std::vector<int> floors_;
     std::map<std::string, std::vector<int>> goals_;
-    std::vector<std::string> categories_;
+    std::vector<std::string> categories_, targetCategories_;
     bool hasHouse_ = false;
     std::vector<Eigen::Vector3d> nodePositions_;
     std::map<std::string, std::vector<HouseObject>> objectsByCategory_;

@@ -249,3 +249,73 @@ TEST(SearchCli, TinyWorldChallengesSearchReport) {
     // run.json records the world's encoder knobs (the sensitivity figure reads them).
     EXPECT_NE(slurpFile(runs / "run.json").find("\"distractor_rate\""), std::string::npos);
 }
+
+// The ceilings from the command line: `ceiling` measures the tiny world's train split, search
+// runs proreff-empirical (with the table) and proreff-gt beside the no-field control, and
+// `report --worlds` pools two run folders with the reachable-gain line and the per-world table.
+TEST(SearchCli, CeilingsAndTheManyWorldReport) {
+    TempDir dir("search_ceiling");
+    const fs::path data = dir.path / "data";
+    makeTinyWorld(data, dir.path);
+    if (HasFatalFailure()) return;
+    const fs::path challenges = dir.path / "c.json";
+    makeTinyChallenges(data, challenges, dir.path);
+    if (HasFatalFailure()) return;
+    const fs::path table = dir.path / "ceiling.safetensors";
+    CliResult r = runCli("ceiling --data " + quoted(data) + " --split train --out " + quoted(table),
+                         dir.path);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("pairs per level"), std::string::npos) << r.out;
+    ASSERT_TRUE(fs::exists(table));
+    // The table may not be written into the data folder.
+    r = runCli("ceiling --data " + quoted(data) + " --out " + quoted(data / "c.safetensors"),
+               dir.path);
+    EXPECT_EQ(r.exitCode, 1);
+
+    const fs::path field = dir.path / "field.safetensors";
+    writeRandomField(field);
+    const std::string search =
+        "search --data " + quoted(data) + " --challenges " + quoted(challenges) +
+        " --agents proreff,proreff-nofield,proreff-empirical,proreff-gt --model " + quoted(field) +
+        " --allow-foreign-field --empirical " + quoted(table) + " --seed 1 --out ";
+    // proreff-empirical without its table is refused before any episode.
+    r = runCli("search --data " + quoted(data) + " --challenges " + quoted(challenges) +
+                   " --agents proreff-empirical --seed 1 --out " + quoted(dir.path / "none"),
+               dir.path);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("--empirical"), std::string::npos) << r.err;
+    for (const char* world : {"w1", "w2"}) {
+        r = runCli(search + quoted(dir.path / world / "runs"), dir.path);
+        ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+        EXPECT_NE(r.out.find("Ceiling: the train split's empirical field"), std::string::npos)
+            << r.out;
+        EXPECT_NE(r.out.find("Ceiling: the test building's own field"), std::string::npos);
+    }
+    const nlohmann::json run =
+        nlohmann::json::parse(slurpFile(dir.path / "w1" / "runs" / "run.json"));
+    EXPECT_EQ(run.value("empirical_hash", "").size(), 16u);
+    const ChallengeSet set = readChallenges(challenges);
+    EXPECT_EQ(readEpisodeFile(dir.path / "w1" / "runs" / "episodes.jsonl").episodes.size(),
+              4 * set.challenges.size());
+
+    const fs::path pooled = dir.path / "pooled";
+    r = runCli("report --worlds " + quoted(dir.path / "w1" / "runs") + " " +
+                   quoted(dir.path / "w2" / "runs") + " --out " + quoted(pooled),
+               dir.path);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    const std::string md = slurpFile(pooled / "table.md");
+    EXPECT_NE(md.find("Table I over 2 worlds (w1, w2)"), std::string::npos) << md;
+    EXPECT_NE(md.find("share of the reachable gain"), std::string::npos) << md;
+    EXPECT_NE(md.find("| w2 |"), std::string::npos) << md;
+    const nlohmann::json j = nlohmann::json::parse(slurpFile(pooled / "table.json"));
+    EXPECT_EQ(j.at("worlds").size(), 2u);
+    EXPECT_EQ(j.at("rows").size(), 4u);
+    // Two copies of one world: the pooled SPL is that world's.
+    const nlohmann::json single =
+        nlohmann::json::parse(slurpFile(dir.path / "w1" / "runs" / "table.json"));
+    EXPECT_NEAR(j.at("rows")[0].at("spl").at("value").get<double>(),
+                single.at("table1").at("rows")[0].at("spl").get<double>(), 1e-9);
+    r = runCli("report --worlds " + quoted(dir.path / "w1" / "runs") + " --data " + quoted(data),
+               dir.path);
+    EXPECT_EQ(r.exitCode, 1);
+}
