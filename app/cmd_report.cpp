@@ -36,20 +36,6 @@ struct Options {
     bool worlds = false;
 };
 
-/// Episode files of a run folder (episodes*.jsonl, sorted) or the file itself.
-std::vector<fs::path> episodeFiles(const fs::path& run) {
-    if (!fs::exists(run)) throw UsageError("no such run folder or file: " + run.string());
-    if (!fs::is_directory(run)) return {run};
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(run)) {
-        const std::string name = entry.path().filename().string();
-        if (name.starts_with("episodes") && name.ends_with(".jsonl")) files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw UsageError(run.string() + " holds no episodes*.jsonl");
-    return files;
-}
-
 bool near(double a, double b) {
     if (!std::isfinite(a) || !std::isfinite(b)) return std::isinf(a) == std::isinf(b);
     return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
@@ -95,7 +81,7 @@ void recompute(std::vector<Episode>& episodes, const fs::path& data) {
 void requireOneChallengeFile(const std::vector<fs::path>& runs) {
     std::vector<fs::path> files;
     for (const fs::path& r : runs)
-        for (const fs::path& f : episodeFiles(r)) files.push_back(f);
+        for (const fs::path& f : runEpisodeFiles(r)) files.push_back(f);
     const std::vector<RecordedHash> hashes = recordedChallengeHashes(files);
     for (const RecordedHash& h : hashes)
         if (h.hash != hashes.front().hash)
@@ -112,7 +98,7 @@ std::vector<Episode> readRuns(const std::vector<fs::path>& runs) {
     std::set<std::string> seen;
     size_t duplicates = 0, files = 0;
     for (const fs::path& r : runs)
-        for (const fs::path& file : episodeFiles(r)) {
+        for (const fs::path& file : runEpisodeFiles(r)) {
             ++files;
             EpisodeFile f = readEpisodeFile(file, false);
             if (f.badLastLine)

@@ -1,5 +1,6 @@
 #include "core/search/episode_io.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -274,11 +275,26 @@ Episode parseEpisode(std::string_view line) {
     return e;
 }
 
-EpisodeFile readEpisodeFile(const fs::path& file, bool withDecisions) {
+std::vector<fs::path> runEpisodeFiles(const fs::path& run) {
+    if (!fs::exists(run)) throw UsageError("no such run folder or file: " + run.string());
+    if (!fs::is_directory(run)) return {run};
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(run)) {
+        const std::string name = entry.path().filename().string();
+        if (name.starts_with("episodes") && name.ends_with(".jsonl")) files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw UsageError(run.string() + " holds no episodes*.jsonl");
+    return files;
+}
+
+EpisodeFile readEpisodeFile(const fs::path& file, bool withDecisions, bool withCells) {
     EpisodeFile out;
     const JsonLinesRead r = readJsonLines(file, [&](std::string_view line, size_t) {
         Episode e = parseEpisode(line);
         if (!withDecisions) e.decisions.clear();
+        if (!withCells)
+            for (StepRecord& s : e.decisions) std::vector<CellScore>().swap(s.info.cells);
         out.episodes.push_back(std::move(e));
     });
     out.badLastLine = r.badLastLine;

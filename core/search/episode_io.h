@@ -35,9 +35,15 @@ struct EpisodeFile {
 };
 
 /// Reads an episode file (a missing file reads as empty). `withDecisions` false drops each
-/// episode's decisions after parsing (saves memory). Throws DataError naming the file and the
-/// line for a corrupt line that is not the last one.
-EpisodeFile readEpisodeFile(const std::filesystem::path& file, bool withDecisions = true);
+/// episode's decisions after parsing (saves memory); `withCells` false keeps the decisions but
+/// drops each one's DecisionInfo::cells (most of a line's bytes). Throws DataError naming the
+/// file and the line for a corrupt line that is not the last one.
+EpisodeFile readEpisodeFile(const std::filesystem::path& file, bool withDecisions = true,
+                            bool withCells = true);
+
+/// The episode files of a run folder (episodes*.jsonl, sorted: its shards) or `run` itself when it
+/// is a file. Throws UsageError when it does not exist or holds no episode file.
+std::vector<std::filesystem::path> runEpisodeFiles(const std::filesystem::path& run);
 
 /// readEpisodeFile(), then cuts a bad last line off the file (so appending resumes cleanly).
 EpisodeFile resumeEpisodeFile(const std::filesystem::path& file, bool withDecisions = true);

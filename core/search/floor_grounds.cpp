@@ -25,4 +25,11 @@ std::vector<double> floorGrounds(const std::vector<double>& cameraZ, const std::
     return ground;
 }
 
+int floorAtHeight(const std::vector<double>& grounds, double z, double slack) {
+    int floor = 0;
+    for (size_t f = 0; f < grounds.size(); ++f)
+        if (z >= grounds[f] - slack) floor = static_cast<int>(f);
+    return floor;
+}
+
 }  // namespace proreff

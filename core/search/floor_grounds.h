@@ -12,4 +12,9 @@ namespace proreff {
 std::vector<double> floorGrounds(const std::vector<double>& cameraZ, const std::vector<int>& floors,
                                  double cameraHeight);
 
+/// The floor a height `z` lies on: the highest floor f with z >= grounds[f] - slack (`grounds`
+/// ascending, as floorGrounds() returns them), as the semantic map assigns its points to floors;
+/// 0 when z lies below every floor, `grounds` is empty or z is NaN.
+int floorAtHeight(const std::vector<double>& grounds, double z, double slack);
+
 }  // namespace proreff

@@ -1,5 +1,7 @@
 #include "core/search/semantic_map.h"
 
+#include "core/search/floor_grounds.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -60,11 +62,7 @@ SemanticMap::SemanticMap(int dim, SemanticMapOptions options)
 }
 
 int SemanticMap::floorOf(double z) const {
-    const auto& h = options_.floorHeights;
-    int floor = 0;
-    for (size_t k = 0; k < h.size(); ++k)
-        if (z >= h[k] - options_.floorSlack) floor = static_cast<int>(k);
-    return floor;
+    return floorAtHeight(options_.floorHeights, z, options_.floorSlack);
 }
 
 Eigen::Vector3i SemanticMap::cellKey(const Eigen::Vector3f& p) const {

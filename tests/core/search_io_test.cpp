@@ -149,6 +149,19 @@ TEST_F(SearchIoTest, APartialLastLineIsReportedAndCutOnResume) {
     EXPECT_EQ(after.episodes[0].decisions.size(), 2u);
 }
 
+TEST_F(SearchIoTest, ReadingWithoutCellsKeepsTheDecisions) {
+    const fs::path f = file("episodes.jsonl");
+    writeBytes("episodes.jsonl", formatEpisode(sampleEpisode("proreff", "a", true)) + "\n");
+    ASSERT_EQ(readEpisodeFile(f).episodes.at(0).decisions.at(0).info.cells.size(), 1u);
+    const EpisodeFile r = readEpisodeFile(f, true, false);
+    ASSERT_EQ(r.episodes.at(0).decisions.size(), 2u);
+    const DecisionInfo& info = r.episodes[0].decisions[0].info;
+    EXPECT_TRUE(info.cells.empty());
+    EXPECT_EQ(info.mode, "explore");
+    EXPECT_EQ(info.level, 1);
+    EXPECT_EQ(info.goalPoint, Eigen::Vector3f(1, 2, 3));
+}
+
 TEST_F(SearchIoTest, ACompleteLastLineWithoutItsNewlineIsKeptAndEnded) {
     const fs::path f = file("episodes.jsonl");
     writeBytes("episodes.jsonl", formatEpisode(sampleEpisode("dfs", "a", true)));
