@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include <nlohmann/json.hpp>
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "app/run_provenance.h"
@@ -17,9 +18,12 @@
 #include "core/io/output_policy.h"
 #include "core/search/benchmark_plan.h"
 #include "core/search/benchmark_table.h"
+#include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
 #include "core/search/episode_metrics.h"
 #include "core/search/human_summary.h"
+#include "core/search/protocol_table.h"
+#include "core/search/simulator.h"
 #include "core/search/world_pool.h"
 #include "core/world/connectivity.h"
 #include "core/world/data_folder.h"
@@ -34,6 +38,8 @@ struct Options {
     fs::path out, data;
     double tau = NAN;
     bool worlds = false;
+    bool protocols = false;
+    fs::path challenges;
 };
 
 bool near(double a, double b) {
@@ -158,11 +164,71 @@ void runWorlds(const Options& o) {
     }
 }
 
+/// A run folder's run.json (an empty object when it has none).
+nlohmann::json runSettings(const fs::path& run) {
+    const fs::path file = (fs::is_directory(run) ? run : run.parent_path()) / "run.json";
+    if (!fs::exists(file)) return nlohmann::json::object();
+    try {
+        return nlohmann::json::parse(readFileBytes(file));
+    } catch (const nlohmann::json::exception& e) {
+        throw DataError(file.string(), std::string("not valid JSON: ") + e.what());
+    }
+}
+
+/// report --protocols: each run folder one protocol of the same world and challenges.
+void runProtocols(const Options& o) {
+    if (o.challenges.empty() != o.data.empty())
+        throw UsageError(
+            "--protocols takes --data and --challenges together (for the success "
+            "region) or neither");
+    std::optional<ChallengeSet> challenges;
+    std::string challengeText;
+    if (!o.challenges.empty()) {
+        declareInputFile(o.challenges, "the challenge file");
+        challengeText = readFileBytes(o.challenges);
+        challenges = parseChallenges(challengeText, o.challenges.string());
+    }
+    std::vector<ProtocolRun> runs;
+    const EpisodeOptions defaults;
+    for (const fs::path& r : o.runs) {
+        fmt::print("{}: ", r.string());
+        const nlohmann::json settings = runSettings(r);
+        if (challenges && settings.contains("challenges_hash") &&
+            settings["challenges_hash"] != challengeHash(challengeText))
+            throw UsageError(r.string() + " ran other challenges than " + o.challenges.string());
+        ProtocolRun run;
+        run.step = settings.value("step", protocolName(defaults.step));
+        run.observe = settings.value("observe", protocolName(defaults.observe));
+        run.stopTest = settings.value("stop_test", protocolName(defaults.stopTest));
+        run.tauStop = settings.value("tau_stop", defaults.tauStop);
+        std::vector<Episode> episodes = readRuns({r});
+        if (!o.data.empty()) {
+            recompute(episodes, o.data);
+            run.regionShare = meanSuccessShare(o.data, *challenges, defaults.stopEncoder,
+                                               run.tauStop, parseProtocol<StopTest>(run.stopTest));
+        }
+        run.tables = computeTables(episodes,
+                                   std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau));
+        runs.push_back(std::move(run));
+    }
+    const std::string markdown = formatProtocolMarkdown(runs);
+    fmt::print("\n{}", markdown);
+    if (!o.out.empty()) {
+        fs::create_directories(o.out);
+        writeFileAtomic(o.out / "table.md", markdown);
+        writeFileAtomic(o.out / "table.json", formatProtocolJson(runs));
+        fmt::print("\ntables in {}\n", o.out.string());
+    }
+}
+
 void run(const Options& o) {
     for (const fs::path& r : o.runs) declareInputTree(r, "the run");
     declareInputTree(o.data, "the data folder");
     claimOutput(o.out, "--out");
+    if (o.worlds && o.protocols) throw UsageError("--worlds and --protocols exclude each other");
     if (o.worlds) return runWorlds(o);
+    if (o.protocols) return runProtocols(o);
+    if (!o.challenges.empty()) throw UsageError("--challenges goes with --protocols");
     std::vector<Episode> episodes = readRuns(o.runs);
     if (!std::isnan(o.tau)) {
         std::set<double> taus;
@@ -201,6 +267,11 @@ void setup(CLI::App& root) {
     cmd->add_flag("--worlds", o->worlds,
                   "Each run folder is one world: pool them (hierarchical bootstrap over worlds, "
                   "then challenges) and add the per-world table");
+    cmd->add_flag("--protocols", o->protocols,
+                  "Each run folder is one protocol (search --step/--observe/--stop-test) of the "
+                  "same world and challenges: the sensitivity table");
+    cmd->add_option("--challenges", o->challenges,
+                    "With --protocols and --data: the challenge file, for the success region");
     cmd->callback([o] { run(*o); });
 }
 

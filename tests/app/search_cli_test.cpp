@@ -318,4 +318,34 @@ TEST(SearchCli, CeilingsAndTheManyWorldReport) {
     r = runCli("report --worlds " + quoted(dir.path / "w1" / "runs") + " --data " + quoted(data),
                dir.path);
     EXPECT_EQ(r.exitCode, 1);
+
+    // The protocol sensitivity table: w1 (the default protocol) beside another reading.
+    r = runCli("search --data " + quoted(data) + " --challenges " + quoted(challenges) +
+                   " --agents bfs,proreff-nofield --observe destination --stop-test image "
+                   "--seed 1 --out " +
+                   quoted(dir.path / "dest"),
+               dir.path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const fs::path sensitivity = dir.path / "sensitivity";
+    r = runCli("report --protocols " + quoted(dir.path / "w1" / "runs") + " " +
+                   quoted(dir.path / "dest") + " --data " + quoted(data) + " --challenges " +
+                   quoted(challenges) + " --out " + quoted(sensitivity),
+               dir.path);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    const std::string protocols = slurpFile(sensitivity / "table.md");
+    EXPECT_NE(protocols.find("| decision / path / patch | decision / destination / image |"),
+              std::string::npos)
+        << protocols;
+    EXPECT_NE(protocols.find("success region"), std::string::npos);
+    const nlohmann::json pj = nlohmann::json::parse(slurpFile(sensitivity / "table.json"));
+    ASSERT_EQ(pj.size(), 2u);
+    EXPECT_GT(pj[0].at("region_share").get<double>(), 0.0);
+    EXPECT_EQ(pj[1].at("stop_test"), "image");
+    // Another challenge file than the runs ran is refused.
+    const fs::path other = dir.path / "other.json";
+    std::ofstream(other) << slurpFile(challenges) << "\n";
+    r = runCli("report --protocols " + quoted(dir.path / "dest") + " --data " + quoted(data) +
+                   " --challenges " + quoted(other),
+               dir.path);
+    EXPECT_EQ(r.exitCode, 1);
 }
