@@ -1,4 +1,4 @@
-// proreff ceiling: the empirical ceiling's table (core/search/ceiling_table.h): what a perfect
+// proreff ceiling: the empirical ceiling's table (core/field/ceiling_table.h): what a perfect
 // field trained on a split's buildings would predict for each target category at each level's
 // radius, measured from their DINO clouds (core/search/shell_samples.h). `search --agents
 // proreff-empirical --empirical FILE` reads it.
@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "core/io/output_policy.h"
 #include "core/search/agent_params.h"
-#include "core/search/ceiling_table.h"
+#include "core/field/ceiling_table.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
 #include "core/search/shell_samples.h"

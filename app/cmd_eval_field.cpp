@@ -37,6 +37,7 @@ void run(Options o) {
     declareInputTree(o.eval.data, "the data folder");
     declareInputFile(o.eval.model, "the model");
     declareInputFile(o.eval.base, "the base model");
+    declareInputFile(o.eval.empirical, "the empirical ceiling's table");
     claimOutput(o.out, "--out");
     claimOutput(md, "--markdown");
     for (const fs::path& field : {o.eval.model, o.eval.base})
@@ -85,6 +86,9 @@ void setup(CLI::App& root) {
                     "model, without one the base model")
         ->required();
     cmd->add_option("--base", e.base, "The base model (trained with --no-align)");
+    cmd->add_option("--empirical", e.empirical,
+                    "The empirical ceiling's table (proreff ceiling): the query-dependence "
+                    "ceiling \"empirical\"");
     cmd->add_flag("--allow-foreign-field", o->allowForeignField,
                   "Evaluate fields trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Report (.json)")->required();

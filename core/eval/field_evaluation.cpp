@@ -227,6 +227,17 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
             if (aligned)
                 predictors.push_back({"aligned-sphere", fieldSpherePredictor(aligned->field)});
             predictors.push_back({"query", echoPredictor()});
+            std::optional<CeilingTable> ceiling;
+            if (!o.empirical.empty()) {
+                ceiling = readCeilingTable(o.empirical);
+                if (ceiling->dim != int(probes.front().text.size()))
+                    throw DataError(o.empirical.string(),
+                                    "its embedding width " + std::to_string(ceiling->dim) +
+                                        " is not the clouds' " +
+                                        std::to_string(probes.front().text.size()));
+                predictors.push_back(
+                    {"empirical", empiricalPredictor(*ceiling, probes, qo.radius)});
+            }
             report.queryDependence = queryDependence(std::move(probes), predictors, qo);
             report.queryDependence->leftOut = leftOut;
         }

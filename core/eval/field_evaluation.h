@@ -20,6 +20,9 @@ namespace proreff {
 
 struct FieldEvaluationOptions {
     std::filesystem::path data, model, base;  ///< base: empty when not given
+    /// The empirical ceiling's table (`proreff ceiling`): adds the query-dependence
+    /// configuration "empirical". Empty (default): left out.
+    std::filesystem::path empirical;
     std::string split = "val";
     std::string encoder = "synth-dino";
     PointwiseOptions pointwise;

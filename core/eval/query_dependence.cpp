@@ -245,6 +245,37 @@ SpherePredictor echoPredictor() {
     };
 }
 
+SpherePredictor empiricalPredictor(const CeilingTable& table,
+                                   const std::vector<CategoryProbe>& probes, float radius) {
+    size_t level = 0;
+    for (size_t l = 1; l < table.radii.size(); ++l)
+        if (std::abs(table.radii[l] - radius) < std::abs(table.radii[level] - radius)) level = l;
+    return [&table, probes, level](const Eigen::VectorXf& q, const Eigen::Matrix3Xf& offsets) {
+        const CategoryProbe* probe = nullptr;
+        for (const CategoryProbe& p : probes)
+            if ((p.text.size() == q.size() && p.text.isApprox(q)) ||
+                (p.image.size() == q.size() && p.image.isApprox(q)))
+                probe = &p;
+        if (!probe) throw UsageError("empirical predictor: the query is no probe's");
+        const Eigen::Index n = offsets.cols();
+        const auto it = table.levels.find(probe->category);
+        if (it == table.levels.end()) return Eigen::MatrixXf(q.replicate(1, n));
+        const ClusterSummary& s = it->second.at(level);
+        double total = 0;
+        for (int size : s.sizes) total += size;
+        Eigen::MatrixXf out(q.size(), n);
+        // Column t takes the cluster whose cumulative size share covers (t + 0.5) / n.
+        size_t k = 0;
+        double upTo = s.sizes.empty() ? 0 : s.sizes[0] / total;
+        for (Eigen::Index t = 0; t < n; ++t) {
+            const double at = (double(t) + 0.5) / double(n);
+            while (at > upTo && k + 1 < s.sizes.size()) upTo += s.sizes[++k] / total;
+            out.col(t) = s.centroids.row(Eigen::Index(k)).transpose();
+        }
+        return out;
+    };
+}
+
 QueryDependenceResult queryDependence(std::vector<CategoryProbe> probes,
                                       const std::vector<NamedPredictor>& predictors,
                                       const QueryDependenceOptions& o) {

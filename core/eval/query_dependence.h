@@ -9,7 +9,9 @@
 //        `offsets` offsets uniform on the sphere of `radius` (seeded, the same for every query).
 // Configurations: "base-sphere" and "aligned-sphere" (each field at the sphere offsets, the
 // aligned one without g, as the agent queries it) and the reference "query" (m(q) = q: what the
-// raw query gives, i.e. a field that echoes its query). Per configuration and query kind:
+// raw query gives, i.e. a field that echoes its query), and, given the empirical ceiling's table,
+// "empirical" (what a perfect field trained on the train split predicts for the probe's
+// category: the field's ceiling). Per configuration and query kind:
 //   (a) the mean pairwise cosine of m(q_c) over pairs of categories (1 for a field that ignores
 //       its query), beside the same figure for the queries and for the neighbourhoods;
 //   (b) neighbourhood retrieval: c is retrieved at rank r when n_c is the r-th most similar of
@@ -28,6 +30,7 @@
 #include <vector>
 
 #include "core/eval/cluster_eval.h"
+#include "core/field/ceiling_table.h"
 #include "core/field/field_model.h"
 #include "core/matterport/house.h"
 
@@ -95,6 +98,12 @@ struct NamedPredictor {
 SpherePredictor fieldSpherePredictor(const FieldModel& field);
 /// The reference "query": every prediction is q itself.
 SpherePredictor echoPredictor();
+/// The ceiling "empirical": for the probe whose text or image query q is, the empirical field's
+/// summary (core/field/ceiling_table.h) at the table's level nearest to `radius`: its centroids,
+/// each repeated in proportion to its cluster size over the n predictions; q itself (as
+/// "query") for a category the table lacks. Throws UsageError when q is no probe's query.
+SpherePredictor empiricalPredictor(const CeilingTable& table,
+                                   const std::vector<CategoryProbe>& probes, float radius);
 
 /// The figures above for the probes, a row per predictor and query kind (text, image). Throws
 /// UsageError for fewer than 2 probes, or a prediction of the wrong shape.

@@ -18,7 +18,7 @@
 
 #include "core/errors.h"
 #include "core/field/field_io.h"
-#include "core/search/ceiling_table.h"
+#include "core/field/ceiling_table.h"
 #include "core/search/floor_grounds.h"
 #include "core/search/map_options.h"
 #include "core/search/proreff_agent.h"

@@ -175,3 +175,41 @@ TEST_F(QueryDependenceTest, TooFewProbesAreRefused) {
     EXPECT_THROW(queryDependence(p, {{"query", echoPredictor()}}, QueryDependenceOptions{}),
                  UsageError);
 }
+
+// The ceiling "empirical": a probe's category is looked up by its text or image query, the
+// table's level nearest to the radius gives centroids in proportion to their cluster sizes, an
+// unmeasured category echoes its query, and a query of no probe is refused.
+TEST(QueryDependence, TheEmpiricalPredictorFollowsTheTable) {
+    CeilingTable table;
+    table.radii = {0.1, 1.0};
+    table.dim = 3;
+    table.clusters = 2;
+    ClusterSummary near, far;
+    near.centroids = Eigen::MatrixXf::Identity(2, 3);
+    near.sigma = Eigen::VectorXf::Zero(2);
+    near.sizes = {1, 1};
+    far.centroids.resize(2, 3);
+    far.centroids << 0, 0, 1, 0, 1, 0;
+    far.sigma = Eigen::VectorXf::Zero(2);
+    far.sizes = {3, 1};
+    table.levels["kettle"] = {near, far};
+    std::vector<CategoryProbe> probes(2);
+    probes[0].category = "kettle";
+    probes[0].text = Eigen::Vector3f(1, 0, 0);
+    probes[0].image = Eigen::Vector3f(0.6f, 0.8f, 0);
+    probes[1].category = "towel";
+    probes[1].text = Eigen::Vector3f(0, 1, 0);
+    probes[1].image = Eigen::Vector3f(0, 0.6f, 0.8f);
+    const SpherePredictor predict = empiricalPredictor(table, probes, 0.9f);
+    const Eigen::Matrix3Xf offsets = Eigen::Matrix3Xf::Zero(3, 8);
+    for (const Eigen::VectorXf& q : {probes[0].text, probes[0].image}) {
+        const Eigen::MatrixXf mu = predict(q, offsets);
+        ASSERT_EQ(mu.cols(), 8);
+        int first = 0;
+        for (Eigen::Index t = 0; t < 8; ++t) first += mu(2, t) == 1.0f;
+        EXPECT_EQ(first, 6);  // sizes 3 : 1 of the 1 m level
+    }
+    const Eigen::MatrixXf echo = predict(probes[1].text, offsets);
+    EXPECT_TRUE(echo.col(5).isApprox(probes[1].text));
+    EXPECT_THROW(predict(Eigen::Vector3f(0, 0, 1), offsets), UsageError);
+}

@@ -6,7 +6,7 @@
 #include "core/errors.h"
 #include "core/io/safetensors.h"
 #include "core/search/agent_factory.h"
-#include "core/search/ceiling_table.h"
+#include "core/field/ceiling_table.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
 #include "core/search/shell_samples.h"

@@ -1,7 +1,8 @@
 #pragma once
-// The empirical ceiling's level summaries (proreff-empirical, DESIGN.md 1.8): per target category
-// and level, the K-means summary of the embeddings a perfect field trained on a split would
-// predict (core/search/shell_samples.h), measured once by `proreff ceiling` and read by the agent.
+// The empirical ceiling's level summaries (DESIGN.md 1.8; proreff-empirical and eval-field's
+// "empirical" read them): per target category and level, the K-means summary of the embeddings a
+// perfect field trained on a split would predict (core/search/shell_samples.h), measured once by
+// `proreff ceiling`.
 // On disk, a safetensors file: per category c and level l the tensors "c/l/centroids" [K, E],
 // "c/l/sigma" [K] and "c/l/sizes" [K] (float32); metadata "categories" and "radii" (JSON lists),
 // "pairs" (JSON: category -> pairs per level), "dim", "clusters", "encoder", "source" (which data

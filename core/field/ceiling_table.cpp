@@ -1,4 +1,4 @@
-#include "core/search/ceiling_table.h"
+#include "core/field/ceiling_table.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
