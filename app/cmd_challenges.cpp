@@ -13,6 +13,7 @@
 #include "core/search/challenge_io.h"
 #include "core/search/make_challenges.h"
 #include "core/world/data_folder.h"
+#include "core/world/goal_viewpoints.h"
 
 namespace proreff::app {
 namespace {
@@ -22,15 +23,20 @@ namespace fs = std::filesystem;
 struct Options {
     fs::path data, out;
     std::string split = "test";
+    std::string goals = goalSourceName(GoalSource::Auto);
     ChallengeOptions challenge;
 };
 
-void run(const Options& o) {
+void run(Options& o) {
+    o.challenge.goals.source = parseGoalSource(o.goals);
     declareInputTree(o.data, "the data folder");
     claimOutput(o.out, "--out");
-    const ChallengeSet set = makeChallenges(o.data, o.split, o.challenge, [](const std::string& s) {
-        fmt::print(stderr, "goals of {} derived\n", s);
-    });
+    const GoalSource source = o.challenge.goals.source;
+    const ChallengeSet set =
+        makeChallenges(o.data, o.split, o.challenge, [&](const std::string& s) {
+            fmt::print(stderr, "goals of {} derived ({})\n", s,
+                       goalSourceName(resolvedGoalSource(o.data, s, source)));
+        });
     if (set.challenges.empty())
         throw DataError(o.data.string(), "no challenge could be made in split '" + o.split +
                                              "' (no target with a goal viewpoint and a start)");
@@ -81,6 +87,10 @@ void setup(CLI::App& root) {
         ->capture_default_str();
     addReal(*cmd, "--goal-distance", o->challenge.goals.maxDistance, 0, 1000, true, false,
             "A goal viewpoint sees the target within this distance, metres")
+        ->capture_default_str();
+    addChoice(*cmd, "--goals", o->goals, goalSourceNames(),
+              "Goal rule: instances (instance images + depth, SynthHouse), boxes (.house "
+              "object boxes + depth, any data) or auto (instances where the images exist)")
         ->capture_default_str();
     addReal(*cmd, "--tau-stop", o->challenge.tauStop, 0, 1, true, true,
             "Starts fail this stop test (use the value `search` runs with)")

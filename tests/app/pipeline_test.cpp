@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 #include <random>
+#include <set>
 
 #include <opencv2/imgcodecs.hpp>
 #include "core/features/feature_store.h"
@@ -14,6 +17,7 @@
 #include "core/matterport/camera_conf.h"
 #include "core/matterport/house_file.h"
 #include "core/matterport/images.h"
+#include "core/search/challenge_io.h"
 #include "core/synthhouse/generate_building.h"
 #include "core/synthhouse/presets.h"
 #include "core/synthhouse/synth_encoders.h"
@@ -325,7 +329,7 @@ TEST_F(TinyWorld, GoalViewpointsFromImagesAgreeWithTheGeneratorsLineOfSight) {
     EXPECT_LT(double(imageGoals), 3.0 * double(generatorGoals));
 }
 
-TEST(GoalViewpoints, WithoutInstanceImagesTheDistanceRuleOnTheObjectsFloorApplies) {
+TEST(GoalViewpoints, WithoutRigImagesTheDistanceRuleOnTheObjectsFloorApplies) {
     House house;
     house.levels = {{0, "", {}, {-10, -10, 0}, {10, 10, 2.5}},
                     {1, "", {}, {-10, -10, 3}, {10, 10, 5.5}}};
@@ -345,7 +349,123 @@ TEST(GoalViewpoints, WithoutInstanceImagesTheDistanceRuleOnTheObjectsFloorApplie
     TempDir dir("goals_real");
     GoalOptions options;
     options.maxDistance = 5.0;  // the one upstairs is 3.6 m away, but on another floor
+    EXPECT_EQ(resolvedGoalSource(dir.path, "scan", GoalSource::Auto), GoalSource::Distance);
     const auto goals = goalViewpoints(dir.path, "scan", viewpoints, house, options);
     ASSERT_EQ(goals.size(), 1u);
     EXPECT_EQ(goals[0], (std::vector<int>{0, 1, 3}));
+}
+
+namespace {
+
+/// Agreement of the box rule with the instance rule over the target objects of the tiny world.
+struct GoalAgreement {
+    size_t objects = 0, identical = 0, both = 0, either = 0, onlyBoxes = 0;
+    double jaccardSum = 0;
+};
+
+}  // namespace
+
+TEST_F(TinyWorld, GoalsFromBoxesAgreeWithGoalsFromInstanceImages) {
+    GoalAgreement a;
+    for (const BuildingPlan& plan : presetPlan("tiny", 5)) {
+        const SynthBuilding b = generateBuilding(plan.spec, plan.seed);
+        const auto viewpoints = readConnectivity(connectivityPath(data_, b.scan));
+        const House house = readHouseFile(houseFilePath(data_, b.scan));
+        GoalOptions options;
+        options.source = GoalSource::Instances;
+        const auto instances = goalViewpoints(data_, b.scan, viewpoints, house, options);
+        options.source = GoalSource::Boxes;
+        const auto boxes = goalViewpoints(data_, b.scan, viewpoints, house, options);
+        ASSERT_EQ(boxes.size(), house.objects.size());
+        for (size_t o = 0; o < house.objects.size(); ++o) {
+            if (!b.objectInfo[o].target) continue;
+            std::vector<int> both;
+            std::set_intersection(instances[o].begin(), instances[o].end(), boxes[o].begin(),
+                                  boxes[o].end(), std::back_inserter(both));
+            const size_t either = instances[o].size() + boxes[o].size() - both.size();
+            ++a.objects;
+            a.identical += instances[o] == boxes[o];
+            a.both += both.size();
+            a.either += either;
+            a.onlyBoxes += boxes[o].size() - both.size();
+            a.jaccardSum += either == 0 ? 1.0 : double(both.size()) / double(either);
+        }
+    }
+    ASSERT_GT(a.objects, 20u);
+    ASSERT_GT(a.either, 50u);
+    const double pairs = double(a.both) / double(a.either);
+    const double jaccard = a.jaccardSum / double(a.objects);
+    const double identical = double(a.identical) / double(a.objects);
+    std::printf(
+        "box vs instance goals over %zu target objects: mean Jaccard %.3f, goal pairs in "
+        "both / in either %zu / %zu = %.3f (%zu of the others from boxes only), "
+        "identical sets %.3f\n",
+        a.objects, jaccard, a.both, a.either, pairs, a.onlyBoxes, identical);
+    // Measured (seed 5, 160 x 128): Jaccard 0.981, pairs 450 / 461 = 0.976, identical 0.950, every
+    // other pair from boxes only (README "Challenges"). The thresholds leave a margin of about 0.08
+    // to 0.1 below them (some 13 more objects with differing sets fail the last).
+    EXPECT_GT(pairs, 0.9) << a.both << " of " << a.either;
+    EXPECT_GT(jaccard, 0.9);
+    EXPECT_GT(identical, 0.85);
+}
+
+TEST_F(TinyWorld, ChallengesWithGoalsFromBoxesHaveTheBoxRulesGoals) {
+    TempDir scratch("pipeline_box_challenges");
+    const fs::path file = scratch.path / "challenges.json";
+    const CliResult r = runCli("challenges --data " + quoted(data_) +
+                                   " --split test --seed 2 --goals boxes --out " + quoted(file),
+                               scratch.path);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("derived (boxes)"), std::string::npos) << r.err;
+    const ChallengeSet set = readChallenges(file);
+    ASSERT_FALSE(set.challenges.empty());
+    // Per challenge, the goals the rule gives its target: every included viewpoint that is a goal
+    // of an object of the target's category.
+    auto goalsOf = [&](const Challenge& c, GoalSource source) {
+        const auto viewpoints = readConnectivity(connectivityPath(data_, c.scan));
+        const House house = readHouseFile(houseFilePath(data_, c.scan));
+        GoalOptions options;
+        options.source = source;
+        const auto goals = goalViewpoints(data_, c.scan, viewpoints, house, options);
+        std::set<std::string> ids;
+        for (size_t o = 0; o < house.objects.size(); ++o) {
+            const int k = house.objects[o].category;
+            if (k >= 0 && house.categories[size_t(k)].name == c.target)
+                for (int v : goals[o]) ids.insert(viewpoints[size_t(v)].id);
+        }
+        return ids;
+    };
+    for (const Challenge& c : set.challenges) {
+        const std::set<std::string> goals(c.goals.begin(), c.goals.end());
+        EXPECT_EQ(goals, goalsOf(c, GoalSource::Boxes)) << c.id;
+    }
+    // The rules agree on most goals, so the option's arrival is shown where they cannot both
+    // run: without instance images, auto is the box rule and `--goals instances` fails.
+    const fs::path root = copyOfData(scratch);
+    for (const std::string& scan : openDataFolder(root).scans)
+        fs::remove_all(root / scan / "synth_instance_images");
+    const fs::path autoFile = scratch.path / "auto.json";
+    const CliResult automatic = runCli(
+        "challenges --data " + quoted(root) + " --split test --seed 2 --out " + quoted(autoFile),
+        scratch.path);
+    ASSERT_EQ(automatic.exitCode, 0) << automatic.err;
+    EXPECT_NE(automatic.err.find("derived (boxes)"), std::string::npos) << automatic.err;
+    const ChallengeSet same = readChallenges(autoFile);
+    ASSERT_EQ(same.challenges.size(), set.challenges.size());
+    for (size_t i = 0; i < set.challenges.size(); ++i) {
+        EXPECT_EQ(same.challenges[i].target, set.challenges[i].target) << i;
+        EXPECT_EQ(same.challenges[i].start, set.challenges[i].start) << i;
+        EXPECT_EQ(same.challenges[i].goals, set.challenges[i].goals) << i;
+    }
+    const CliResult instances = runCli("challenges --data " + quoted(root) +
+                                           " --split test --seed 2 --goals instances --out " +
+                                           quoted(scratch.path / "instances.json"),
+                                       scratch.path);
+    EXPECT_NE(instances.exitCode, 0);
+    EXPECT_NE(instances.err.find("synth_instance_images"), std::string::npos) << instances.err;
+    const CliResult bad = runCli("challenges --data " + quoted(data_) + " --goals distance --out " +
+                                     quoted(scratch.path / "x.json"),
+                                 scratch.path);
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("--goals"), std::string::npos) << bad.err;
 }
