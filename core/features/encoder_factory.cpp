@@ -22,6 +22,12 @@ void registerTorchScriptFactory(TorchScriptFactory factory) {
     torchFactory() = std::move(factory);
 }
 
+std::string encoderRole(const std::string& encoder) {
+    if (encoder == "synth-dino") return "dino";
+    if (encoder == "synth-clip") return "clip";
+    return "";
+}
+
 std::vector<std::string> knownEncoderSpecs() {
     return {"synth-dino", "synth-clip", std::string(kTorchPrefix) + "PATH"};
 }

@@ -28,6 +28,10 @@ using TorchScriptFactory = std::function<std::unique_ptr<Encoder>(const std::str
 /// Sets (or, with an empty function, clears) the maker of "torchscript:PATH" encoders.
 void registerTorchScriptFactory(TorchScriptFactory factory);
 
+/// The role a cloud of this encoder fills (DESIGN.md section 2): "dino" for synth-dino, "clip"
+/// for synth-clip; "" when the name does not say (a TorchScript spec).
+std::string encoderRole(const std::string& encoder);
+
 /// The spec forms createEncoder accepts: {"synth-dino", "synth-clip", "torchscript:PATH"}.
 std::vector<std::string> knownEncoderSpecs();
 

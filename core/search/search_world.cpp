@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "core/errors.h"
+#include "core/features/encoder_factory.h"
 #include "core/features/similarity.h"
+#include "core/features/text_table.h"
 #include "core/io/float16.h"
 #include "core/matterport/house_lookup.h"
 #include "core/search/target_categories.h"
@@ -25,7 +28,9 @@ struct SearchWorld::EncoderData {
     fs::path dir;
     std::unique_ptr<StoredFeatureCloud> cloud;
     std::vector<PointRange> ranges;    ///< per graph node
-    std::unique_ptr<Encoder> encoder;  ///< created on the first text query
+    std::unique_ptr<Encoder> encoder;  ///< created on the first text query without a table
+    std::optional<TextTable> table;    ///< DATA/text/<role>.safetensors, read on the first query
+    bool tableLooked = false;
     std::map<std::string, Eigen::VectorXf> texts;
     struct Similarities {
         std::once_flag once;
@@ -197,8 +202,19 @@ const Eigen::VectorXf& SearchWorld::textQuery(const std::string& encoder,
     std::lock_guard lock(textMutex_);
     const auto it = data.texts.find(target);
     if (it != data.texts.end()) return it->second;
-    if (!data.encoder) data.encoder = createDataEncoder(root_, data.cloud->meta().encoder);
-    Eigen::VectorXf text = data.encoder->encodeText(target);
+    if (!data.tableLooked) {
+        data.tableLooked = true;
+        const std::string role = encoderRole(data.cloud->meta().encoder);
+        const fs::path file = textTablePath(root_, role);
+        if (!role.empty() && fs::exists(file)) data.table = readTextTable(file, data.cloud->dim());
+    }
+    Eigen::VectorXf text;
+    if (data.table) {
+        text = data.table->query(target);
+    } else {
+        if (!data.encoder) data.encoder = createDataEncoder(root_, data.cloud->meta().encoder);
+        text = data.encoder->encodeText(target);
+    }
     if (text.size() != data.cloud->dim())
         throw DataError((data.dir / "meta.json").string(),
                         "the " + encoder + " text embedding has width " +

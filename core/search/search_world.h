@@ -70,8 +70,11 @@ class SearchWorld {
     /// The points the 360-degree spin at `node` observes in `encoder`'s cloud.
     PointRange observation(const std::string& encoder, int node) const;
 
-    /// Unit text embedding of `target` in `encoder`'s space (computed once, cached).
-    /// Throws UsageError when the encoder cannot embed text.
+    /// Unit text embedding of `target` in `encoder`'s space (computed once, cached): the row of
+    /// the role's text table DATA/text/<role>.safetensors when the folder has one
+    /// (core/features/text_table.h; an unknown word is a UsageError naming the nearest names),
+    /// else the encoder's own text side. Throws DataError for a bad table (naming it),
+    /// UsageError when the encoder cannot embed text.
     const Eigen::VectorXf& textQuery(const std::string& encoder, const std::string& target) const;
 
     /// Cosine similarity of every stored point of `encoder`'s cloud to textQuery(encoder, target),

@@ -184,15 +184,18 @@ TEST_F(StarTest, CowGoesToFrontierPointsAboveItsThresholdElseExploresRandomly) {
 TEST(AgentFactory, NamesEncodersAndErrors) {
     EXPECT_EQ(knownAgentNames(),
               (std::vector<std::string>{"random", "bfs", "dfs", "cow", "qf-clip", "qf-dino",
-                                        "proreff", "proreff-blind", "proreff-nofield"}));
+                                        "proreff", "proreff-blind", "proreff-nofield",
+                                        "proreff-empirical", "proreff-gt"}));
     for (const std::string& name : knownAgentNames()) {
-        if (name == "proreff" || name == "proreff-blind") continue;  // need a field
+        // A field, or the empirical ceiling's table.
+        if (name == "proreff" || name == "proreff-blind" || name == "proreff-empirical") continue;
         EXPECT_EQ(createAgent(name, {})->name(), name);
     }
     EXPECT_EQ(agentEncoders("qf-dino"), std::vector<std::string>{"synth-dino"});
     EXPECT_EQ(agentEncoders("cow"), std::vector<std::string>{"synth-clip"});
     EXPECT_TRUE(agentEncoders("bfs").empty());
     EXPECT_EQ(agentEncoders("proreff-nofield"), std::vector<std::string>{"synth-dino"});
+    EXPECT_EQ(agentEncoders("proreff-gt"), std::vector<std::string>{"synth-dino"});
     try {
         createAgent("astar", {});
         FAIL();
