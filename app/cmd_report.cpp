@@ -133,6 +133,21 @@ std::vector<Episode> readRuns(const std::vector<fs::path>& runs) {
     return episodes;
 }
 
+/// ProReFF's Table I tau: --tau, or the tables' default when not given.
+std::optional<double> tableTau(const Options& o) {
+    return std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau);
+}
+
+/// Prints the markdown and, with an --out folder, writes it as table.md beside table.json.
+void printTables(const fs::path& out, const std::string& markdown, const std::string& json) {
+    fmt::print("\n{}", markdown);
+    if (out.empty()) return;
+    fs::create_directories(out);
+    writeFileAtomic(out / "table.md", markdown);
+    writeFileAtomic(out / "table.json", json);
+    fmt::print("\ntables in {}\n", out.string());
+}
+
 /// A world's label: its run folder's name, or its parent's when the folder is called "runs".
 std::string worldLabel(const fs::path& run) {
     fs::path p = run.lexically_normal();
@@ -152,16 +167,8 @@ void runWorlds(const Options& o) {
         fmt::print("{}: ", r.string());
         worlds.push_back({worldLabel(r), readRuns({r})});
     }
-    const PooledTables tables =
-        poolWorlds(worlds, std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau));
-    const std::string markdown = formatPooledMarkdown(tables);
-    fmt::print("\n{}", markdown);
-    if (!o.out.empty()) {
-        fs::create_directories(o.out);
-        writeFileAtomic(o.out / "table.md", markdown);
-        writeFileAtomic(o.out / "table.json", formatPooledJson(tables));
-        fmt::print("\ntables in {}\n", o.out.string());
-    }
+    const PooledTables tables = poolWorlds(worlds, tableTau(o));
+    printTables(o.out, formatPooledMarkdown(tables), formatPooledJson(tables));
 }
 
 /// A run folder's run.json (an empty object when it has none).
@@ -207,18 +214,10 @@ void runProtocols(const Options& o) {
             run.regionShare = meanSuccessShare(o.data, *challenges, defaults.stopEncoder,
                                                run.tauStop, parseProtocol<StopTest>(run.stopTest));
         }
-        run.tables = computeTables(episodes,
-                                   std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau));
+        run.tables = computeTables(episodes, tableTau(o));
         runs.push_back(std::move(run));
     }
-    const std::string markdown = formatProtocolMarkdown(runs);
-    fmt::print("\n{}", markdown);
-    if (!o.out.empty()) {
-        fs::create_directories(o.out);
-        writeFileAtomic(o.out / "table.md", markdown);
-        writeFileAtomic(o.out / "table.json", formatProtocolJson(runs));
-        fmt::print("\ntables in {}\n", o.out.string());
-    }
+    printTables(o.out, formatProtocolMarkdown(runs), formatProtocolJson(runs));
 }
 
 void run(const Options& o) {
@@ -243,8 +242,7 @@ void run(const Options& o) {
         }
     }
     if (!o.data.empty()) recompute(episodes, o.data);
-    const BenchmarkTables tables =
-        computeTables(episodes, std::isnan(o.tau) ? std::nullopt : std::optional<double>(o.tau));
+    const BenchmarkTables tables = computeTables(episodes, tableTau(o));
     fmt::print("\n{}", formatTablesMarkdown(tables));
     const std::string humans = formatParticipantsMarkdown(summariseParticipants(episodes));
     if (!humans.empty()) fmt::print("\n{}", humans);
