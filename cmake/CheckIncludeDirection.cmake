@@ -1,11 +1,16 @@
 # cmake -DROOT=<repo> -P CheckIncludeDirection.cmake
 # Fails when a file includes a header of a module it must not depend on: the layers (core never
 # includes renderer/ or app/, renderer never app/) and core's inner order (core/matterport/ reads
-# the Matterport3D files and knows nothing of core/world/, which builds on it).
+# the Matterport3D files and knows nothing of core/world/, which builds on it; the method's
+# modules never name the generated world, DESIGN.md section 2's dataset seam; core/search still
+# does in three files, its DataProfile is issue 22's next step).
 set(rules
     "core|renderer/,app/"
     "renderer|app/"
-    "core/matterport|core/world/,core/search/,core/field/")
+    "core/matterport|core/world/,core/search/,core/field/"
+    "core/field|core/synthhouse/"
+    "core/eval|core/synthhouse/"
+    "core/features|core/synthhouse/")
 foreach(rule ${rules})
   string(REPLACE "|" ";" parts "${rule}")
   list(GET parts 0 dir)
