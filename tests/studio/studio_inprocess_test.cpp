@@ -4,6 +4,8 @@
 #include <fmt/core.h>
 #include <gtest/gtest.h>
 
+#include <csignal>
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -283,7 +285,11 @@ TEST_F(StudioInProcess, TheViewKeepsDrawingWhileABuildingLoads) {
     for (int i = 0; i < 3; ++i) s.frame();
     EXPECT_EQ(s.frameCount(), 3u);
     EXPECT_NE(s.busyWith().find("loading scan " + world_.scan), std::string::npos) << s.busyWith();
-    { std::ofstream(meta) << "{"; }  // unblocks the reader: not a cloud's meta.json
+    // Unblocks the reader: not a cloud's meta.json. The reader may close its end before the
+    // write lands (it sizes the file first): then the write fails instead of raising SIGPIPE,
+    // and the reader has read nothing, which is no cloud's meta.json either.
+    std::signal(SIGPIPE, SIG_IGN);
+    { std::ofstream(meta) << "{"; }
     try {
         s.settle();
         ADD_FAILURE() << "a broken meta.json loaded";
