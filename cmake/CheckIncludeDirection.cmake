@@ -2,15 +2,16 @@
 # Fails when a file includes a header of a module it must not depend on: the layers (core never
 # includes renderer/ or app/, renderer never app/) and core's inner order (core/matterport/ reads
 # the Matterport3D files and knows nothing of core/world/, which builds on it; the method's
-# modules never name the generated world, DESIGN.md section 2's dataset seam; core/search still
-# does in three files, its DataProfile is issue 22's next step).
+# modules never name the generated world: they reach the data through core/data/data_profile.h,
+# DESIGN.md section 2's dataset seam).
 set(rules
     "core|renderer/,app/"
     "renderer|app/"
     "core/matterport|core/world/,core/search/,core/field/"
     "core/field|core/synthhouse/"
     "core/eval|core/synthhouse/"
-    "core/features|core/synthhouse/")
+    "core/features|core/synthhouse/"
+    "core/search|core/synthhouse/")
 foreach(rule ${rules})
   string(REPLACE "|" ";" parts "${rule}")
   list(GET parts 0 dir)

@@ -17,15 +17,14 @@
 #include <set>
 
 #include "core/errors.h"
-#include "core/field/field_io.h"
 #include "core/field/ceiling_table.h"
+#include "core/field/field_io.h"
 #include "core/search/floor_grounds.h"
 #include "core/search/map_options.h"
 #include "core/search/proreff_agent.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
 #include "core/search/shell_samples.h"
-#include "core/synthhouse/catalogue.h"
 
 namespace proreff {
 namespace {
@@ -116,7 +115,8 @@ class ProreffAgent final : public Agent {
         if (use_ == FieldUse::Empirical || use_ == FieldUse::Truth)
             return ceilingLevels(q, target, seed);
         Eigen::VectorXf blind = Eigen::VectorXf::Zero(q.size());
-        for (const std::string& t : synthCatalogue().targetCategories())
+        const std::vector<std::string>& own = world_->profile().targetNames();
+        for (const std::string& t : own.empty() ? world_->targetCategories() : own)
             blind += world_->textQuery(kEncoder, t);
         return predictions_.levels(*field_, blind.normalized(), params_);
     }

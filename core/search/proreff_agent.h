@@ -3,7 +3,8 @@
 // earns: the same agent and planner with only the level summaries P_l changed.
 //   proreff          P_l = the field's predictions for the text query q (the method);
 //   proreff-blind    P_l = the field's predictions for one query-blind q-bar, the normalised mean
-//                    text embedding of the catalogue's target categories: the field's context
+//                    text embedding of the data's own target names (DataProfile::targetNames;
+//                    on Matterport data the building's target categories): the field's context
 //                    prior without the query (what a field that ignores its query would give);
 //   proreff-nofield  P_l = K copies of q itself with sigma 0, at every level: a cell's cost is the
 //                    mean angle of its clusters to the query plus their mean spread, i.e. cells

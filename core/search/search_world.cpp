@@ -7,14 +7,13 @@
 #include <optional>
 #include <set>
 
+#include "core/data/data_profile.h"
 #include "core/errors.h"
 #include "core/features/encoder_factory.h"
 #include "core/features/similarity.h"
 #include "core/features/text_table.h"
 #include "core/io/float16.h"
 #include "core/matterport/house_lookup.h"
-#include "core/search/target_categories.h"
-#include "core/synthhouse/synth_encoders.h"
 #include "core/util/parallel.h"
 #include "core/world/building.h"
 #include "core/world/data_folder.h"
@@ -92,7 +91,7 @@ std::vector<PointRange> pointRanges(const StoredFeatureCloud& cloud, const fs::p
 
 SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
                          const SearchWorldOptions& options)
-    : root_(root), scan_(scan) {
+    : root_(root), scan_(scan), profile_(root) {
     const Building building = loadBuilding(root, scan);
     const std::vector<Viewpoint>& viewpoints = building.viewpoints;
     const House& house = building.house;
@@ -112,13 +111,12 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
     hasHouse_ = hasHouse;
     for (int n = 0; n < graph_.nodeCount(); ++n)
         nodePositions_.push_back(viewpoints[size_t(graph_.fileIndex(n))].position());
-    const bool synth = fs::exists(root / "synthhouse.json");
     std::set<std::string> targets;
     for (const HouseObject& o : house.objects)
         if (o.category >= 0 && size_t(o.category) < house.categories.size()) {
             const HouseCategory& category = house.categories[size_t(o.category)];
             objectsByCategory_[category.name].push_back(o);
-            if (isTargetCategory(category, synth)) targets.insert(category.name);
+            if (profile_.isTarget(category)) targets.insert(category.name);
         }
     targets.erase("");
     targetCategories_.assign(targets.begin(), targets.end());
@@ -129,7 +127,7 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
             const int c = house.objects[o].category;
             if (c < 0 || size_t(c) >= house.categories.size()) continue;
             const HouseCategory& category = house.categories[size_t(c)];
-            if (!isTargetCategory(category, synth)) continue;
+            if (!profile_.isTarget(category)) continue;
             for (int v : perObject[o]) {
                 const int node = graph_.nodeOfFileIndex(v);
                 if (node >= 0) goals_[category.name].push_back(node);
@@ -212,7 +210,7 @@ const Eigen::VectorXf& SearchWorld::textQuery(const std::string& encoder,
     if (data.table) {
         text = data.table->query(target);
     } else {
-        if (!data.encoder) data.encoder = createDataEncoder(root_, data.cloud->meta().encoder);
+        if (!data.encoder) data.encoder = profile_.textEncoder(data.cloud->meta().encoder);
         text = data.encoder->encodeText(target);
     }
     if (text.size() != data.cloud->dim())

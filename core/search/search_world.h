@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data/data_profile.h"
 #include "core/features/feature_store.h"
 #include "core/world/goal_viewpoints.h"
 #include "core/world/nav_graph.h"
@@ -61,6 +62,8 @@ class SearchWorld {
     const std::string& scan() const { return scan_; }
     const std::filesystem::path& root() const { return root_; }
     const NavGraph& graph() const { return graph_; }
+    /// What kind of data the folder holds, its targets and text encoders (read once).
+    const DataProfile& profile() const { return profile_; }
     /// Floor of each graph node (0 = lowest).
     const std::vector<int>& floors() const { return floors_; }
 
@@ -94,7 +97,7 @@ class SearchWorld {
     /// Every category name an object of the .house carries (sorted; empty without a .house).
     const std::vector<std::string>& categories() const { return categories_; }
 
-    /// The target categories among them (core/search/target_categories.h), sorted.
+    /// The target categories among them (the data profile's rule), sorted.
     const std::vector<std::string>& targetCategories() const { return targetCategories_; }
 
     /// The .house objects of `category` (empty when it has none).
@@ -111,6 +114,7 @@ class SearchWorld {
     struct EncoderData;
     std::filesystem::path root_;
     std::string scan_;
+    DataProfile profile_;
     NavGraph graph_;
     std::vector<int> floors_;
     std::map<std::string, std::vector<int>> goals_;

@@ -1,4 +1,4 @@
-#include "core/search/target_categories.h"
+#include "core/data/target_categories.h"
 
 #include <array>
 #include <string_view>
