@@ -15,6 +15,7 @@
 #include "core/io/file_bytes.h"
 #include "core/search/agent_factory.h"
 #include "core/search/benchmark_plan.h"
+#include "core/search/table_format.h"
 
 namespace proreff {
 
@@ -87,19 +88,6 @@ double meanOf(const std::vector<TableRow>& rows, double TableRow::*field) {
     for (const TableRow& r : rows)
         if (std::isfinite(r.*field)) sum += r.*field, ++n;
     return n > 0 ? sum / n : kNaN;
-}
-
-std::string percent(double v) {
-    return std::isfinite(v) ? fmt::format("{:.1f}", 100 * v) : "-";
-}
-
-/// A difference in points with its sign ("+12.5"); "-" for NaN.
-std::string signedPoints(double v) {
-    return std::isfinite(v) ? fmt::format("{:+.1f}", 100 * v) : "-";
-}
-
-std::string interval(const Interval& i) {
-    return std::isfinite(i.lo) ? fmt::format("[{:.1f}, {:.1f}]", 100 * i.lo, 100 * i.hi) : "-";
 }
 
 std::string markdownRow(const TableRow& r, const std::string& first) {

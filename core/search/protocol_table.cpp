@@ -11,14 +11,11 @@
 #include "core/errors.h"
 #include "core/search/search_world.h"
 #include "core/search/success_region.h"
+#include "core/search/table_format.h"
 
 namespace proreff {
 
 namespace {
-
-std::string pct(double v) {
-    return std::isfinite(v) ? fmt::format("{:.1f}", 100 * v) : "-";
-}
 
 const TableRow* rowOf(const BenchmarkTables& t, const std::string& agent) {
     for (const TableRow& r : t.table1)
@@ -97,13 +94,13 @@ std::string formatProtocolMarkdown(const std::vector<ProtocolRun>& runs) {
         rule += "---|";
     }
     out += "\n" + rule + "\n| *success region, % of a building* | ";
-    for (const ProtocolRun& run : runs) out += pct(run.regionShare) + " | ";
+    for (const ProtocolRun& run : runs) out += percent(run.regionShare) + " | ";
     out += "\n";
     for (const std::string& agent : agents) {
         out += "| " + agentLabel(agent) + " | ";
         for (const ProtocolRun& run : runs) {
             const TableRow* r = rowOf(run.tables, agent);
-            out += r ? fmt::format("{} ({})", pct(r->spl), pct(r->sr)) : std::string("-");
+            out += r ? fmt::format("{} ({})", percent(r->spl), percent(r->sr)) : std::string("-");
             out += " | ";
         }
         out += "\n";
@@ -119,8 +116,7 @@ std::string formatProtocolMarkdown(const std::vector<ProtocolRun>& runs) {
             std::string cell = "-";
             for (const PairedDifference& p : run.tables.paired)
                 if (p.agent == agent && std::isfinite(p.splDifference))
-                    cell = fmt::format("{:+.1f} [{:.1f}, {:.1f}]", 100 * p.splDifference,
-                                       100 * p.ci.lo, 100 * p.ci.hi);
+                    cell = signedPoints(p.splDifference) + " " + interval(p.ci);
             out += cell + " | ";
         }
         out += "\n";

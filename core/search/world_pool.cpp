@@ -14,6 +14,7 @@
 #include "core/search/agent_factory.h"
 #include "core/search/benchmark_plan.h"
 #include "core/search/benchmark_table.h"
+#include "core/search/table_format.h"
 #include "core/util/rng.h"
 
 namespace proreff {
@@ -278,21 +279,9 @@ PooledTables poolWorlds(const std::vector<WorldEpisodes>& worlds, std::optional<
 
 namespace {
 
-std::string pct(double v) {
-    return std::isfinite(v) ? fmt::format("{:.1f}", 100 * v) : "-";
-}
-
-std::string points(double v) {
-    return std::isfinite(v) ? fmt::format("{:+.1f}", 100 * v) : "-";
-}
-
-std::string ci(const Interval& i) {
-    return std::isfinite(i.lo) ? fmt::format("[{:.1f}, {:.1f}]", 100 * i.lo, 100 * i.hi) : "-";
-}
-
 std::string withCi(const PooledValue& v, bool signedValue = false) {
     if (!std::isfinite(v.value)) return "-";
-    return (signedValue ? points(v.value) : pct(v.value)) + " " + ci(v.ci);
+    return (signedValue ? signedPoints(v.value) : percent(v.value)) + " " + interval(v.ci);
 }
 
 nlohmann::json valueJson(const PooledValue& v) {
