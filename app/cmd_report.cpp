@@ -196,6 +196,7 @@ void runProtocols(const Options& o) {
         challenges = parseChallenges(challengeText, o.challenges.string());
     }
     std::vector<ProtocolRun> runs;
+    std::map<std::pair<std::string, double>, double> regionShares;
     const EpisodeOptions defaults;
     for (const fs::path& r : o.runs) {
         fmt::print("{}: ", r.string());
@@ -211,8 +212,13 @@ void runProtocols(const Options& o) {
         std::vector<Episode> episodes = readRuns({r});
         if (!o.data.empty()) {
             recompute(episodes, o.data);
-            run.regionShare = meanSuccessShare(o.data, *challenges, defaults.stopEncoder,
-                                               run.tauStop, parseProtocol<StopTest>(run.stopTest));
+            // The region depends on the stop test and tau_stop only: once per pair.
+            const auto key = std::make_pair(run.stopTest, run.tauStop);
+            if (!regionShares.count(key))
+                regionShares[key] =
+                    meanSuccessShare(o.data, *challenges, defaults.stopEncoder, run.tauStop,
+                                     parseProtocol<StopTest>(run.stopTest));
+            run.regionShare = regionShares.at(key);
         }
         run.tables = computeTables(episodes, tableTau(o));
         runs.push_back(std::move(run));
