@@ -9,14 +9,15 @@
 
 #include "app/commands.h"
 #include "app/option_checks.h"
+#include "core/data/data_profile.h"
 #include "core/errors.h"
 #include "core/features/calibration_run.h"
+#include "core/features/encoder_factory.h"
 #include "core/features/language_prior.h"
 #include "core/io/file_bytes.h"
 #include "core/io/output_policy.h"
 #include "core/synthhouse/catalogue.h"
 #include "core/synthhouse/prior_agreement.h"
-#include "core/synthhouse/synth_encoders.h"
 #include "core/util/progress.h"
 
 namespace proreff::app {
@@ -177,7 +178,7 @@ void run(const CalibrationVerbOptions& o) {
     if (!(o.tau > 0 && o.tau < 1) || !(o.tauStop > 0 && o.tauStop < 1))
         throw UsageError("--tau and --tau-stop must lie in (0, 1)");
     if (o.spins < -1) throw UsageError("--spins must be -1 (no table), 0 (all) or a count");
-    const auto encoder = createDataEncoder(o.data, o.encoder, o.grid);
+    const auto encoder = DataProfile(o.data).encoder(o.encoder, o.grid);
     CalibrationRunOptions options;
     options.scans = o.scans;
     options.targetCategories = synthCatalogue().targetCategories();
@@ -266,7 +267,7 @@ void setup(CLI::App& root) {
         "share) and the language prior's agreement with the generator on a data folder");
     cmd->add_option("--data", o->data, "Data folder with instance images (proreff generate)")
         ->required();
-    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(),
+    addChoice(*cmd, "--encoder", o->encoder, knownEncoderSpecs(),
               "synth-dino | synth-clip | torchscript:PATH")
         ->capture_default_str();
     addInt(*cmd, "--grid", o->grid, 0, 1024, "Patch grid side (0 = the encoder's default)");

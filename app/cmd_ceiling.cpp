@@ -9,9 +9,10 @@
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
+#include "core/field/ceiling_table.h"
 #include "core/io/output_policy.h"
 #include "core/search/agent_params.h"
-#include "core/field/ceiling_table.h"
 #include "core/search/proreff_planner.h"
 #include "core/search/search_world.h"
 #include "core/search/shell_samples.h"
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 struct Options {
     fs::path data, out;
     std::string split = "train";
-    std::string encoder = "synth-dino";
+    std::string encoder = kDinoRole;
     AgentParams params;  ///< radii, K and the K-means caps, as search takes them
     ShellOptions shells;
 };
@@ -108,7 +109,8 @@ void setup(CLI::App& root) {
     addChoice(*cmd, "--split", o->split, splitChoices(), "Split whose buildings it is measured on")
         ->capture_default_str();
     cmd->add_option("--out", o->out, "Table file (.safetensors)")->required();
-    cmd->add_option("--encoder", o->encoder, "The cloud it is measured on")->capture_default_str();
+    addCloudChoice(*cmd, "--encoder", o->encoder, "The cloud it is measured on, by role")
+        ->capture_default_str();
     addReal(*cmd, "--radii", o->params.radii, 0, 1000, true, false,
             "Level radii, m (those search runs with)")
         ->delimiter(',')

@@ -9,12 +9,11 @@
 #include "app/commands.h"
 #include "app/field_fit.h"
 #include "app/option_checks.h"
+#include "core/data/text_side.h"
 #include "core/errors.h"
 #include "core/eval/field_evaluation.h"
 #include "core/io/atomic_file.h"
 #include "core/io/output_policy.h"
-#include "core/synthhouse/catalogue.h"
-#include "core/synthhouse/synth_encoders.h"
 #include "core/world/data_folder.h"
 
 namespace proreff::app {
@@ -56,10 +55,21 @@ void run(Options o) {
     o.eval.queryDependence.radius = o.queryRadius;
     o.eval.queryDependence.seed = o.eval.cluster.seed;
     o.eval.queryDependence.k = o.eval.cluster.k;
-    if (fs::exists(o.eval.data / "synthhouse.json")) {
-        o.eval.categories = synthCatalogue().targetCategories();
-        const auto encoder = createDataEncoder(o.eval.data, o.eval.encoder);
-        for (const std::string& c : o.eval.categories) o.eval.texts[c] = encoder->encodeText(c);
+    // The query-dependence configurations ask the role's text side for the data's targets (its
+    // table's names on data without a catalogue); left out when the role has no text side.
+    const DataProfile profile(o.eval.data);
+    const DataFolder folder = openDataFolder(o.eval.data);
+    const auto split = folder.splits.find(o.eval.split);
+    if (split != folder.splits.end() && !split->second.empty()) {
+        const fs::path meta =
+            featureDir(o.eval.data, split->second.front(), o.eval.encoder) / "meta.json";
+        if (fs::exists(meta)) {
+            const TextSide text(profile, readFeatureMeta(meta));
+            o.eval.categories = profile.targetNames();
+            if (o.eval.categories.empty() && text.table()) o.eval.categories = text.table()->names;
+            if (!text.available()) o.eval.categories.clear();
+            for (const std::string& c : o.eval.categories) o.eval.texts[c] = text.embed(c);
+        }
     }
     const EvalReport report = evaluateField(o.eval);
     writeEvalReport(o.out, report);
@@ -95,7 +105,7 @@ void setup(CLI::App& root) {
     cmd->add_option("--markdown", o->markdown, "Markdown table (default: beside --out, .md)");
     addChoice(*cmd, "--split", e.split, splitChoices(), "Split to evaluate on")
         ->capture_default_str();
-    addChoice(*cmd, "--encoder", e.encoder, encoderChoices(), "Feature clouds")
+    addCloudChoice(*cmd, "--encoder", e.encoder, "Feature clouds, by role (default dino)")
         ->capture_default_str();
     addChoice(*cmd, "--protocol", o->protocol, {"viewpoint", "building"},
               "Scenes of the distance evaluation: viewpoint (the paper's: one val "

@@ -10,12 +10,13 @@
 #include "app/field_fit.h"
 #include "app/option_checks.h"
 #include "app/studio/scene_export.h"
+#include "core/data/text_side.h"
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/features/point_image_colors.h"
 #include "core/features/similarity.h"
 #include "core/field/prediction_heatmap.h"
 #include "core/io/output_policy.h"
-#include "core/synthhouse/synth_encoders.h"
 
 namespace proreff::app {
 namespace {
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 struct Options {
     fs::path data, out, model, base;
-    std::string scan, encoder = "synth-dino", query;
+    std::string scan, encoder = kDinoRole, query;
     long long pick = -1;
     float radius = 3.f;
     bool ascii = false, noColor = false, allowForeignField = false;
@@ -58,8 +59,7 @@ void run(const Options& o) {
 
     std::vector<CloudScalar> scalars;
     if (!o.query.empty()) {
-        const auto encoder = createDataEncoder(o.data, o.encoder, cloud.meta().gridRows);
-        const Eigen::VectorXf q = encoder->encodeText(o.query);
+        const Eigen::VectorXf q = TextSide(DataProfile(o.data), cloud.meta()).embed(o.query);
         scalars.push_back(
             {"similarity", cosineToQueryHalf(cloud.embeddings().data(), cloud.size(), q)});
         if (!fields.empty()) {
@@ -102,7 +102,7 @@ void setup(CLI::App& root) {
     cmd->add_option("--out", o->out, "Cloud file: .pcd or .ply (binary unless --ascii)")
         ->required();
     cmd->add_option("--scan", o->scan, "Scan (default: the folder's first)");
-    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(), "Feature cloud")
+    addCloudChoice(*cmd, "--encoder", o->encoder, "Feature cloud, by role (default dino)")
         ->capture_default_str();
     cmd->add_option("--query", o->query,
                     "Text query: a similarity scalar and, with --model, the cells' D per level");

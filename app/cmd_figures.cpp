@@ -16,7 +16,9 @@
 #include "app/figures_training.h"
 #include "app/figures_umap.h"
 #include "app/option_checks.h"
+#include "core/data/text_side.h"
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/features/feature_store.h"
 #include "core/features/pca.h"
 #include "core/features/similarity.h"
@@ -25,7 +27,6 @@
 #include "core/matterport/images.h"
 #include "core/search/agent_factory.h"
 #include "core/synthhouse/building_mesh.h"
-#include "core/synthhouse/synth_encoders.h"
 #include "core/viz/colormap.h"
 #include "core/viz/image_ops.h"
 #include "core/world/connectivity.h"
@@ -42,7 +43,7 @@ namespace fs = std::filesystem;
 
 struct FiguresOptions {
     fs::path data, out = "screenshots";
-    std::string scan, query = "kettle", encoder = "synth-dino";
+    std::string scan, query = "kettle", encoder = kDinoRole;
     int width = 1280, height = 800;
     fs::path eval, model, base;
     bool qualitative = false;
@@ -253,12 +254,10 @@ void run(const FiguresOptions& o) {
                                        cloud.meta().encoder, fc.index.size())));
         written.push_back(pcaPath);
 
-        const bool learned = o.encoder.rfind("torchscript:", 0) == 0;  // its grid is the model's
-        const auto encoder =
-            createDataEncoder(o.data, o.encoder, learned ? 0 : cloud.meta().gridRows);
+        const TextSide text(DataProfile(o.data), cloud.meta());
         CloudStyle heat;
         heat.scalars =
-            cosineToQueryHalf(fc.embeddings.data(), fc.index.size(), encoder->encodeText(o.query));
+            cosineToQueryHalf(fc.embeddings.data(), fc.index.size(), text.embed(o.query));
         heat.lo = 0.f;
         heat.hi = 0.7f;
         cv::Mat image =
@@ -291,7 +290,7 @@ void setup(CLI::App& root) {
     cmd->add_option("--scan", o->scan, "Scan to show (default: the first of scans.txt)");
     cmd->add_option("--query", o->query, "Object name for the similarity heatmap")
         ->capture_default_str();
-    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(), "Feature cloud to show")
+    addCloudChoice(*cmd, "--encoder", o->encoder, "Feature cloud to show, by role (default dino)")
         ->capture_default_str();
     addInt(*cmd, "--width", o->width, 16, 8192, "Cloud figure width")->capture_default_str();
     addInt(*cmd, "--height", o->height, 16, 8192, "Cloud figure height")->capture_default_str();

@@ -106,6 +106,12 @@ bool mergeDataFingerprints(const fs::path& out, nlohmann::json& stored,
     if (stored.value("world", nlohmann::json()) != current.at("world"))
         refuse("the world", stored.value("world", nlohmann::json()), current.at("world"));
     bool grown = false;
+    const nlohmann::json filled = current.value("encoders", nlohmann::json::object());
+    for (const auto& [role, encoder] : filled.items())
+        if (!stored["encoders"].contains(role)) {  // informative: the clouds' fingerprints decide
+            stored["encoders"][role] = encoder;
+            grown = true;
+        }
     nlohmann::json& clouds = stored["clouds"];
     for (const auto& [key, fingerprint] : current.at("clouds").items()) {
         if (!clouds.contains(key)) {

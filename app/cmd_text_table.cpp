@@ -9,11 +9,12 @@
 
 #include "app/commands.h"
 #include "app/option_checks.h"
+#include "core/data/data_profile.h"
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/features/feature_store.h"
 #include "core/features/text_table.h"
 #include "core/io/output_policy.h"
-#include "core/synthhouse/synth_encoders.h"
 #include "core/world/building.h"
 #include "core/world/data_folder.h"
 
@@ -22,21 +23,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kRoles{"dino", "clip"};
-
 struct Options {
     fs::path file, data;
     std::string role = "dino", encoder;
 };
 
-/// The width of the role's clouds in `data` (the role's folder, else its stand-in's), 0 when the
-/// data holds none yet.
+/// The width of the role's clouds in `data` (core/features/feature_store.h featureDir), 0 when
+/// the data holds none yet.
 int roleCloudDim(const fs::path& data, const std::string& role) {
-    for (const std::string& scan : openDataFolder(data).scans)
-        for (const std::string& name : {role, "synth-" + role}) {
-            const fs::path meta = featureDir(data, scan, name) / "meta.json";
-            if (fs::exists(meta)) return readFeatureMeta(meta).dim;
-        }
+    for (const std::string& scan : openDataFolder(data).scans) {
+        const fs::path meta = featureDir(data, scan, role) / "meta.json";
+        if (fs::exists(meta)) return readFeatureMeta(meta).dim;
+    }
     return 0;
 }
 
@@ -67,7 +65,7 @@ void runStandIn(const Options& o) {
     declareInputTree(o.data, "the data folder");
     const fs::path out = textTablePath(o.data, o.role);
     declareOwnedOutput(out);
-    const auto encoder = createDataEncoder(o.data, "synth-" + o.role);
+    const auto encoder = DataProfile(o.data).encoder(standInEncoder(o.role));
     std::set<std::string> names;
     for (const std::string& scan : openDataFolder(o.data).scans)
         for (const HouseCategory& c : loadBuilding(o.data, scan).house.categories)
@@ -99,20 +97,20 @@ void setup(CLI::App& root) {
         ->required()
         ->check(CLI::ExistingFile);
     imp->add_option("--data", o->data, "Data folder")->required()->check(CLI::ExistingDirectory);
-    addChoice(*imp, "--role", o->role, kRoles, "Encoder role (default dino)");
+    addChoice(*imp, "--role", o->role, encoderRoles(), "Encoder role (default dino)");
     imp->add_option("--encoder", o->encoder, "What made the table (recorded)");
     imp->callback([o] { runImport(*o); });
 
     auto* stand = cmd->add_subcommand(
         "stand-in", "Write the SynthHouse stand-in's table for every object category of DATA");
     stand->add_option("--data", o->data, "Data folder")->required()->check(CLI::ExistingDirectory);
-    addChoice(*stand, "--role", o->role, kRoles, "Encoder role (default dino)");
+    addChoice(*stand, "--role", o->role, encoderRoles(), "Encoder role (default dino)");
     stand->callback([o] { runStandIn(*o); });
 
     auto* list = cmd->add_subcommand("list", "What a table holds (a file, or --data with --role)");
     list->add_option("file", o->file, "A table file")->check(CLI::ExistingFile);
     list->add_option("--data", o->data, "Data folder")->check(CLI::ExistingDirectory);
-    addChoice(*list, "--role", o->role, kRoles, "Encoder role (default dino)");
+    addChoice(*list, "--role", o->role, encoderRoles(), "Encoder role (default dino)");
     list->callback([o] {
         if (o->file.empty() && o->data.empty())
             throw UsageError("text-table list: give a table file or --data");

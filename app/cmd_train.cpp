@@ -12,6 +12,7 @@
 #include "app/option_checks.h"
 #include "core/errors.h"
 #include "core/features/cloud_fingerprint.h"
+#include "core/features/encoder_role.h"
 #include "core/features/feature_store.h"
 #include "core/field/field_io.h"
 #include "core/field/training_run.h"
@@ -28,7 +29,7 @@ using Clouds = std::vector<std::shared_ptr<const StoredFeatureCloud>>;
 
 struct TrainOptions {
     fs::path data, out;
-    std::string encoder = "synth-dino";
+    std::string encoder = kDinoRole;
     int epochs = 10;
     int points = 200;
     float lr = 1e-3f;  // the README's training study (lowest val loss per triplet)
@@ -110,10 +111,10 @@ RunConfig configFromCheckpoint(const TrainOptions& o, const CLI::App& cmd,
     RunConfig c;
     c.training = info.training;
     c.training.epochs = o.epochs;
-    c.encoder = info.encoder.empty() ? o.encoder : info.encoder;
+    c.encoder = info.encoderRole.empty() ? o.encoder : info.encoderRole;
     c.align = info.align;
     const TrainingConfig& t = info.training;
-    requireSame(cmd, "--encoder", o.encoder, info.encoder);
+    requireSame(cmd, "--encoder", o.encoder, info.encoderRole);
     requireSame(cmd, "--seed", o.seed, t.seed);
     requireSame(cmd, "--lr", o.lr, t.lr);
     requireSame(cmd, "--points", o.points, t.points);
@@ -169,7 +170,10 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     info.training = t;
     const Clouds trainClouds = openClouds(o.data, t.scans, cfg.encoder);
     info.encoder = trainClouds.front()->meta().encoder;
+    info.encoderRole = cfg.encoder;
     stampFieldProvenance(info, o.data);
+    if (info.encoderFingerprint.empty())  // real data: the encoder's own fingerprint
+        info.encoderFingerprint = trainClouds.front()->meta().encoderFingerprint;
     std::vector<std::string> trainedOn = t.scans;
     for (const std::string& s : splitScans(folder, "val")) trainedOn.push_back(s);
     info.cloudFingerprint = cloudsFingerprint(o.data, trainedOn, cfg.encoder);
@@ -227,8 +231,8 @@ void setup(CLI::App& root) {
                     "Model file (.safetensors); rewritten at every checkpoint, beside M.ckpt."
                     "safetensors (what --resume reads) and the log M.log.jsonl")
         ->required();
-    addChoice(*cmd, "--encoder", o->encoder, encoderChoices(),
-              "Feature clouds to train on (default synth-dino)");
+    addCloudChoice(*cmd, "--encoder", o->encoder,
+                   "Feature clouds to train on, by role (default dino)");
     addInt(*cmd, "--epochs", o->epochs, 1, 1000000,
            "Epochs (each train viewpoint once; default 10)");
     addInt(*cmd, "--points", o->points, 2, 1000000,

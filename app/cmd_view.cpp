@@ -71,7 +71,7 @@ void setup(CLI::App& root) {
     StudioOptions& o = a->options;
     cmd->add_option("--data", o.data, "Data folder");
     cmd->add_option("--scan", o.scan, "Scan to open (default: the first of scans.txt)");
-    addChoice(*cmd, "--encoder", o.encoder, featureCloudChoices(), "Feature cloud to show")
+    addCloudChoice(*cmd, "--encoder", o.encoder, "Feature cloud to show, by role (default dino)")
         ->capture_default_str();
     cmd->add_option("--model", o.model, "Trained field (.safetensors)");
     cmd->add_option("--base", o.base, "A second field shown beside --model (e.g. --no-align)");

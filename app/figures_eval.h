@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/features/encoder_role.h"
+
 namespace proreff::app {
 
 /// eval_cosine_distributions.png and eval_distance_bars.png in `outDir` from the report's
@@ -16,7 +18,7 @@ std::vector<std::filesystem::path> writeEvalCharts(const std::filesystem::path& 
 
 struct QualitativeFigureOptions {
     std::filesystem::path data, model, base, outDir;
-    std::string split = "val", scan, encoder = "synth-dino";  ///< scan: default the split's first
+    std::string split = "val", scan, encoder = kDinoRole;  ///< scan: default the split's first
     float radius = 3.f;
     uint64_t seed = 0;
     int panelWidth = 640, panelHeight = 480;

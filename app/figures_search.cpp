@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/search/agent_factory.h"
 #include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
@@ -186,7 +187,7 @@ fs::path writeSearchPathFigure(const SearchPathFigureOptions& o) {
     AgentParams params;
     params.model = o.model;
     params.seed = o.seed;
-    std::set<std::string> encoders{"synth-dino"};
+    std::set<std::string> encoders{kDinoRole};
     std::vector<std::unique_ptr<Agent>> agents;
     for (const std::string& name : o.agents) {
         agents.push_back(createAgent(name, params));

@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/features/encoder_factory.h"
+#include "core/features/encoder_role.h"
 
 namespace proreff::app {
 namespace {
@@ -171,11 +172,26 @@ CLI::Option* addBool(CLI::App& cmd, const std::string& name, bool& var, const st
 }
 
 std::vector<std::string> encoderChoices() {
-    return knownEncoderSpecs();
+    std::vector<std::string> c = roleChoices();
+    for (const std::string& role : encoderRoles())
+        for (const std::string& spec : knownEncoderSpecs()) c.push_back(role + "=" + spec);
+    return c;
 }
 
 std::vector<std::string> featureCloudChoices() {
-    return {"synth-dino", "synth-clip", "torchscript"};
+    return roleChoices();
+}
+
+CLI::Option* addCloudChoice(CLI::App& cmd, const std::string& name, std::string& var,
+                            const std::string& help) {
+    CLI::Option* o = addChoice(cmd, name, var, featureCloudChoices(), help);
+    o->transform(CLI::Validator(
+        [](std::string& text) {  // (runs before the choice check: unknown text passes on)
+            if (!roleOf(text).empty()) text = roleOf(text);
+            return std::string();
+        },
+        ""));
+    return o;
 }
 
 std::vector<std::string> splitChoices() {

@@ -158,11 +158,15 @@ CLI::Option* addChoice(CLI::App& cmd, const std::string& name, std::vector<std::
 /// or 0 (oneOf those; CLI11 alone would also read "" as false).
 CLI::Option* addBool(CLI::App& cmd, const std::string& name, bool& var, const std::string& help);
 
-/// Encoders a verb that makes features accepts: synth-dino, synth-clip, torchscript:PATH.
+/// What extract's --encoder accepts: a role or stand-in (dino, clip, synth-dino, synth-clip) and
+/// ROLE=SPEC for every role and spec (dino=torchscript:PATH ...).
 std::vector<std::string> encoderChoices();
-/// Stored feature clouds by name (DATA/<scan>/features/<name>): synth-dino, synth-clip and
-/// torchscript (where a torchscript:PATH encoder's cloud is stored).
+/// Stored feature clouds by role (core/features/encoder_role.h): dino, clip, and the stand-ins'
+/// names for their roles.
 std::vector<std::string> featureCloudChoices();
+/// Adds `name` choosing a stored cloud (featureCloudChoices); the value is stored as its role.
+CLI::Option* addCloudChoice(CLI::App& cmd, const std::string& name, std::string& var,
+                            const std::string& help);
 /// Splits of a data folder: train, val, test.
 std::vector<std::string> splitChoices();
 

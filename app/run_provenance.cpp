@@ -25,13 +25,19 @@ nlohmann::json dataFingerprints(const fs::path& data, const std::vector<std::str
     uint64_t world = synth::hashString(readFileBytes(scanListPath(data)));
     if (fs::exists(worldManifestPath(data)))
         world = synth::hashString(readFileBytes(worldManifestPath(data)), world);
-    nlohmann::json clouds = nlohmann::json::object();
+    nlohmann::json clouds = nlohmann::json::object(), filled = nlohmann::json::object();
     for (const std::string& scan : scans) {
         world = synth::hashString(readFileBytes(connectivityPath(data, scan)), world);
-        for (const std::string& encoder : encoders)
-            clouds[scan + "/" + encoder] = cloudFingerprint(featureDir(data, scan, encoder));
+        for (const std::string& encoder : encoders) {
+            const fs::path dir = featureDir(data, scan, encoder);
+            clouds[scan + "/" + encoder] = cloudFingerprint(dir);
+            if (filled.contains(encoder)) continue;
+            const FeatureMeta m = readFeatureMeta(dir / "meta.json");
+            filled[encoder] = {
+                {"encoder", m.encoder}, {"fingerprint", m.encoderFingerprint}, {"dim", m.dim}};
+        }
     }
-    return {{"world", fmt::format("{:016x}", world)}, {"clouds", clouds}};
+    return {{"world", fmt::format("{:016x}", world)}, {"clouds", clouds}, {"encoders", filled}};
 }
 
 fs::path exportRunFile(const fs::path& episodes) {

@@ -16,8 +16,9 @@ std::string challengeHash(std::string_view fileBytes);
 
 /// What a run read from its data folder, for run.json: {"world": 16 hex digits over scans.txt,
 /// the world manifest when present and the connectivity file of each scan, "clouds": {"<scan>/
-/// <encoder>": cloudFingerprint}} for the given scans and encoders. A resume on a data folder
-/// with any difference is refused. Throws DataError naming a missing cloud's meta.json.
+/// <encoder>": cloudFingerprint}, "encoders": {"<role>": {"encoder", "fingerprint", "dim"}} (of the
+/// first scan's cloud: what filled each role)} for the given scans and encoders. A resume on a data
+/// folder with any difference is refused. Throws DataError naming a missing cloud's meta.json.
 nlohmann::json dataFingerprints(const std::filesystem::path& data,
                                 const std::vector<std::string>& scans,
                                 const std::vector<std::string>& encoders);

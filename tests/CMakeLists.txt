@@ -37,6 +37,10 @@ target_include_directories(proreff_studio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_D
 proreff_test_binary(proreff_cli_tests cli proreff_cli)
 if(TARGET proreff_torch)
   proreff_test_binary(proreff_torch_tests torch WHOLE proreff_torch)
+  # Every verb on a Matterport3D-layout folder with TorchScript encoders made by the test.
+  proreff_test_binary(proreff_matterport_tests matterport WHOLE proreff_torch proreff_core)
+  target_include_directories(proreff_matterport_tests PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR}/torch)
 endif()
 # The PCD / PLY export, read back with PCL's own io (PCL's headers only in tests/pcl/).
 proreff_test_binary(proreff_pcl_tests pcl proreff_pcl ${PCL_LIBRARIES})

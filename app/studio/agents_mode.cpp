@@ -16,6 +16,7 @@
 
 #include "app/studio/studio.h"
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/search/agent_factory.h"
 #include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
@@ -173,7 +174,7 @@ std::pair<std::vector<std::string>, std::string> AgentsMode::worldKey(const Stud
                                      c.scan, s.data().scan));
     if (s.data().encoder.empty())
         throw UsageError(fmt::format("scan {} has no feature cloud to show", c.scan));
-    std::vector<std::string> encoders{"synth-dino", s.data().encoder};
+    std::vector<std::string> encoders{kDinoRole, s.data().encoder};
     if (!replay_)
         for (const std::string& a : agentNames_)
             for (const std::string& e : agentEncoders(a)) encoders.push_back(e);

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/synthhouse/building_mesh.h"
 #include "core/world/building.h"
 #include "core/world/floors.h"
@@ -50,14 +51,12 @@ void splitMesh(SceneData& d, const TriangleMesh& full) {
         if (notCeiling(t)) d.meshTriangleFloor.push_back(labels[t]);
 }
 
+/// The roles whose clouds the scan has (core/features/feature_store.h featureDir).
 std::vector<std::string> presentEncoders(const fs::path& root, const std::string& scan) {
     std::vector<std::string> out;
-    const fs::path dir = root / scan / "features";
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return out;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-        if (fs::exists(e.path() / "meta.json")) out.push_back(e.path().filename().string());
-    std::sort(out.begin(), out.end());
+    for (const std::string& role : encoderRoles())
+        if (fs::exists(featureDir(root, scan, role) / "meta.json", ec)) out.push_back(role);
     return out;
 }
 
@@ -77,13 +76,14 @@ void loadScan(SceneData& d, const fs::path& root, const std::string& scan,
     n.encoders = presentEncoders(root, n.scan);
     if (!n.encoders.empty()) {
         const bool wanted =
-            std::find(n.encoders.begin(), n.encoders.end(), encoder) != n.encoders.end();
-        loadCloud(n, wanted ? encoder : n.encoders.front());
+            std::find(n.encoders.begin(), n.encoders.end(), roleOf(encoder)) != n.encoders.end();
+        loadCloud(n, wanted ? roleOf(encoder) : n.encoders.front());
     }
     d = std::move(n);
 }
 
-void loadCloud(SceneData& d, const std::string& encoder) {
+void loadCloud(SceneData& d, const std::string& name) {
+    const std::string encoder = roleOf(name).empty() ? name : roleOf(name);
     if (std::find(d.encoders.begin(), d.encoders.end(), encoder) == d.encoders.end()) {
         std::string known;
         for (const auto& e : d.encoders) known += (known.empty() ? "" : ", ") + e;

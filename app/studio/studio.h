@@ -18,7 +18,7 @@
 #include "app/studio/studio_mode.h"
 #include "app/studio/studio_options.h"
 #include "app/studio/studio_state.h"
-#include "core/features/encoder.h"
+#include "core/data/text_side.h"
 #include "core/field/field_io.h"
 #include "core/search/cell_score_map.h"
 #include "renderer/gl_context.h"
@@ -265,7 +265,7 @@ class Studio {
     std::string renderer_;
     SceneData data_;
     std::unique_ptr<SceneView> view_;
-    std::unique_ptr<Encoder> encoder_;
+    std::unique_ptr<TextSide> textSide_;  ///< the loaded cloud's, made on the first query
     std::vector<StudioField> fields_;
     StudioState state_;
     std::vector<std::unique_ptr<StudioMode>> modes_;

@@ -4,13 +4,14 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+#include "core/features/encoder_role.h"
 
 namespace proreff::app {
 
 struct StudioOptions {
     std::filesystem::path data;  ///< data folder; empty: an empty studio
     std::string scan;            ///< default: the first of scans.txt
-    std::string encoder = "synth-dino";
+    std::string encoder = kDinoRole;
     std::filesystem::path model;  ///< trained field (optional)
     std::filesystem::path base;   ///< a second field shown beside it (optional)
     std::filesystem::path runs;   ///< run folder of `proreff search`: replayed in the agents mode

@@ -10,11 +10,11 @@
 #include "app/studio/background_job.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
+#include "core/data/text_side.h"
 #include "core/errors.h"
 #include "core/features/similarity.h"
 #include "core/field/prediction_heatmap.h"
 #include "core/geometry/picking.h"
-#include "core/synthhouse/synth_encoders.h"
 
 namespace proreff::app {
 
@@ -34,13 +34,9 @@ std::pair<size_t, float> best(const std::vector<float>& s) {
 void Studio::setQuery(const std::string& text) {
     if (!data_.hasCloud()) throw UsageError("no feature cloud loaded: nothing to query");
     if (text.empty()) throw UsageError("empty query");
-    if (!encoder_) {
-        const std::string spec = data_.cloud->meta().encoder;
-        const bool learned = spec.rfind("torchscript", 0) == 0;
-        encoder_ =
-            createDataEncoder(data_.folder.root, spec, learned ? 0 : data_.cloud->meta().gridRows);
-    }
-    const Eigen::VectorXf q = encoder_->encodeText(text);
+    if (!textSide_)
+        textSide_ = std::make_unique<TextSide>(DataProfile(data_.folder.root), data_.cloud->meta());
+    const Eigen::VectorXf q = textSide_->embed(text);
     quantities_.similarity.setScalars(
         cosineToQueryHalf(data_.cloud->embeddings().data(), data_.cloud->size(), q));
     state_.queryText = text;

@@ -82,7 +82,7 @@ void Studio::uploadScene() {
     for (PointQuantity* q :
          {&quantities_.rgb, &quantities_.pca, &quantities_.height, &quantities_.similarity})
         q->clear();
-    encoder_.reset();
+    textSide_.reset();
     queryVector_.resize(0);
     state_.queryText.clear();
     cellMap_.reset();

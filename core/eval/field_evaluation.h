@@ -15,6 +15,7 @@
 #include "core/eval/eval_report.h"
 #include "core/eval/pointwise_eval.h"
 #include "core/eval/query_dependence.h"
+#include "core/features/encoder_role.h"
 
 namespace proreff {
 
@@ -24,7 +25,7 @@ struct FieldEvaluationOptions {
     /// configuration "empirical". Empty (default): left out.
     std::filesystem::path empirical;
     std::string split = "val";
-    std::string encoder = "synth-dino";
+    std::string encoder = kDinoRole;
     PointwiseOptions pointwise;
     ClusterEvalOptions cluster;
     int bins = 100;  ///< histogram bins over [-1, 1]. Default 100.

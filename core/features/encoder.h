@@ -42,6 +42,9 @@ class Encoder {
     virtual int dim() const = 0;
     virtual int gridRows() const = 0;
     virtual int gridCols() const = 0;
+    /// What identifies the encoder's output (weights, input size, knobs) beyond its name: two
+    /// encoders with equal fingerprints make equal clouds. Default: the name.
+    virtual std::string fingerprint() const { return name(); }
     /// Throws DataError / std::invalid_argument on an input it cannot encode.
     virtual PatchGrid encode(const EncoderInput& input) const = 0;
     /// Unit text embedding of an object name. Throws UsageError if the encoder has no text side.

@@ -22,12 +22,6 @@ void registerTorchScriptFactory(TorchScriptFactory factory) {
     torchFactory() = std::move(factory);
 }
 
-std::string encoderRole(const std::string& encoder) {
-    if (encoder == "synth-dino") return "dino";
-    if (encoder == "synth-clip") return "clip";
-    return "";
-}
-
 std::vector<std::string> knownEncoderSpecs() {
     return {"synth-dino", "synth-clip", std::string(kTorchPrefix) + "PATH"};
 }
@@ -39,10 +33,11 @@ std::unique_ptr<Encoder> createEncoder(const std::string& spec, const EncoderOpt
     if (spec.rfind(kTorchPrefix, 0) == 0) {
         const std::string path = spec.substr(std::char_traits<char>::length(kTorchPrefix));
         if (path.empty()) throw UsageError("torchscript encoder needs a path: torchscript:PATH");
-        if (options.gridRows || options.gridCols)
-            throw UsageError("a torchscript encoder's grid comes from its model, not an option");
+        if (options.gridRows != options.gridCols)
+            throw UsageError(fmt::format("a torchscript encoder's grid is square, got {}x{}",
+                                         options.gridCols, options.gridRows));
         if (!torchFactory()) throw UsageError("torchscript encoder not built");
-        return torchFactory()(path);
+        return torchFactory()(path, options.gridRows);
     }
     SynthEncoderConfig config;
     if (spec == "synth-dino")

@@ -23,20 +23,18 @@ struct EncoderOptions {
     std::vector<std::string> distractorCategories;
 };
 
-using TorchScriptFactory = std::function<std::unique_ptr<Encoder>(const std::string& path)>;
+/// Makes a "torchscript:PATH" encoder with a grid x grid patch grid (0: the module's default).
+using TorchScriptFactory =
+    std::function<std::unique_ptr<Encoder>(const std::string& path, int grid)>;
 
 /// Sets (or, with an empty function, clears) the maker of "torchscript:PATH" encoders.
 void registerTorchScriptFactory(TorchScriptFactory factory);
-
-/// The role a cloud of this encoder fills (DESIGN.md section 2): "dino" for synth-dino, "clip"
-/// for synth-clip; "" when the name does not say (a TorchScript spec).
-std::string encoderRole(const std::string& encoder);
 
 /// The spec forms createEncoder accepts: {"synth-dino", "synth-clip", "torchscript:PATH"}.
 std::vector<std::string> knownEncoderSpecs();
 
 /// Throws UsageError for an unknown spec (listing the known ones), a negative grid, a knob out of
-/// range, a grid override on a TorchScript encoder, or "torchscript encoder not built" when no
+/// range, a non-square grid for a TorchScript encoder, or "torchscript encoder not built" when no
 /// TorchScript factory is registered.
 std::unique_ptr<Encoder> createEncoder(const std::string& spec, const EncoderOptions& options = {});
 

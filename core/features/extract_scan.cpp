@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/features/feature_store.h"
 #include "core/features/instance_infos.h"
 #include "core/features/unproject.h"
@@ -55,7 +56,8 @@ size_t countScanImages(const fs::path& root, const std::string& scan) {
 }
 
 ExtractResult extractScan(const fs::path& root, const std::string& scan, const Encoder& encoder,
-                          const std::function<void()>& onImage, int threads) {
+                          const std::function<void()>& onImage, int threads,
+                          const std::string& role) {
     const std::vector<Viewpoint> viewpoints = readConnectivity(connectivityPath(root, scan));
     const CameraConf conf = readCameraConf(cameraConfPath(root, scan));
     std::vector<InstanceInfo> infos;
@@ -63,12 +65,17 @@ ExtractResult extractScan(const fs::path& root, const std::string& scan, const E
         infos = instanceInfos(readHouseFile(houseFilePath(root, scan)), scan);
 
     FeatureMeta meta;
+    meta.role = roleOf(role.empty() ? encoder.name() : role);
+    if (meta.role.empty())
+        throw UsageError("extract: say which role the " + encoder.name() +
+                         " cloud fills (dino, clip)");
     meta.encoder = encoder.name();
+    meta.encoderFingerprint = encoder.fingerprint();
     meta.dim = encoder.dim();
     meta.gridRows = encoder.gridRows();
     meta.gridCols = encoder.gridCols();
     for (const Viewpoint& v : viewpoints) meta.viewpoints.push_back(v.id);
-    FeatureCloudWriter writer(featureDir(root, scan, encoder.name()), meta);
+    FeatureCloudWriter writer(roleFeatureDir(root, scan, meta.role), meta);
 
     ExtractResult result;
     std::mutex progressMutex;

@@ -19,11 +19,13 @@ struct ExtractResult {
 
 /// Reads DATA/connectivity (viewpoint order), the scan's .conf, depth images and either colour
 /// images or, for stand-in encoders, instance images + the .house (instance categories and rooms).
-/// `onImage` is called after each image (for progress). `threads` 0 = all cores.
+/// `onImage` is called after each image (for progress). `threads` 0 = all cores. The cloud is
+/// stored under `role` (core/features/encoder_role.h; "" = the role the encoder's name implies,
+/// a UsageError for an encoder whose name implies none).
 /// Throws DataError naming the file on any bad input; nothing is left under the final names then.
 ExtractResult extractScan(const std::filesystem::path& root, const std::string& scan,
                           const Encoder& encoder, const std::function<void()>& onImage = {},
-                          int threads = 0);
+                          int threads = 0, const std::string& role = "");
 
 /// Number of rig images extractScan will read for the scan (for progress bars).
 size_t countScanImages(const std::filesystem::path& root, const std::string& scan);

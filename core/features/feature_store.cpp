@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/features/cloud_check.h"
+#include "core/features/encoder_role.h"
 #include "core/io/file_bytes.h"
 #include "core/io/float16.h"
 #include "core/io/output_policy.h"
@@ -12,9 +13,23 @@ namespace proreff {
 
 namespace fs = std::filesystem;
 
-fs::path featureDir(const fs::path& root, const std::string& scan, const std::string& encoder) {
-    const std::string name = encoder.rfind("torchscript:", 0) == 0 ? "torchscript" : encoder;
-    return root / scan / "features" / name;
+fs::path roleFeatureDir(const fs::path& root, const std::string& scan, const std::string& role) {
+    const std::string r = roleOf(role);
+    if (r.empty())
+        throw UsageError("'" + role +
+                         "' is not an encoder role; clouds are stored by role (dino, "
+                         "clip)");
+    return root / scan / "features" / r;
+}
+
+fs::path featureDir(const fs::path& root, const std::string& scan, const std::string& role) {
+    const fs::path dir = roleFeatureDir(root, scan, role);
+    std::error_code ec;
+    if (fs::exists(dir, ec) || fs::exists(dir.string() + ".old", ec)) return dir;
+    const fs::path legacy = dir.parent_path() / legacyFeatureFolder(dir.filename().string());
+    const bool old =
+        fs::exists(legacy / "meta.json", ec) || fs::exists(legacy.string() + ".old", ec);
+    return old ? legacy : dir;
 }
 
 bool recoverCutSwap(const fs::path& dir) {
@@ -24,6 +39,7 @@ bool recoverCutSwap(const fs::path& dir) {
 
 FeatureCloudWriter::FeatureCloudWriter(const fs::path& dir, FeatureMeta meta)
     : dir_(dir), staging_(dir.string() + ".partial"), meta_(std::move(meta)) {
+    if (meta_.role.empty()) meta_.role = roleOf(meta_.encoder);
     recoverCutSwap(dir_);
     checkWriteTree(staging_);
     fs::remove_all(staging_);
@@ -78,7 +94,9 @@ void FeatureCloudWriter::finish() {
     camera_->finish();
     nlohmann::ordered_json j;
     j["format"] = "proreff-features-1";
+    j["role"] = meta_.role;
     j["encoder"] = meta_.encoder;
+    j["encoder_fingerprint"] = meta_.encoderFingerprint;
     j["dim"] = meta_.dim;
     j["grid"] = {meta_.gridRows, meta_.gridCols};
     j["points"] = meta_.points;
@@ -94,6 +112,9 @@ FeatureMeta readFeatureMeta(const fs::path& file) {
     try {
         const auto j = nlohmann::json::parse(text);
         m.encoder = j.at("encoder").get<std::string>();
+        m.role = j.contains("role") ? j.at("role").get<std::string>() : roleOf(m.encoder);
+        if (j.contains("encoder_fingerprint"))
+            m.encoderFingerprint = j.at("encoder_fingerprint").get<std::string>();
         m.dim = j.at("dim").get<int>();
         m.gridRows = j.at("grid").at(0).get<int>();
         m.gridCols = j.at("grid").at(1).get<int>();
@@ -103,6 +124,8 @@ FeatureMeta readFeatureMeta(const fs::path& file) {
         throw DataError(file.string(), std::string("malformed feature metadata: ") + e.what());
     }
     if (m.dim <= 0) throw DataError(file.string(), "dim must be positive");
+    if (!m.role.empty() && roleOf(m.role) != m.role)
+        throw DataError(file.string(), "unknown encoder role '" + m.role + "' (roles: dino, clip)");
     return m;
 }
 

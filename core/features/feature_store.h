@@ -1,10 +1,12 @@
 #pragma once
-// Feature point clouds on disk, one folder per scan and encoder:
-//   DATA/<scan>/features/<encoder>/positions.npy   float32 [n, 3]   world frame, metres
+// Feature point clouds on disk, one folder per scan and encoder role
+// (core/features/encoder_role.h):
+//   DATA/<scan>/features/<role>/positions.npy   float32 [n, 3]   world frame, metres
 //                                  embeddings.npy  float16 [n, E]   unit patch embeddings
 //                                  viewpoint.npy   int32   [n]      index into meta.viewpoints
 //                                  camera.npy      uint8   [n]      rig image (camera * 6 + yaw)
-//                                  meta.json       encoder, dim, grid, viewpoint order, points
+//                                  meta.json       role, encoder, its fingerprint, dim, grid,
+//                                                  viewpoint order, points
 // Written streaming (bounded memory) and atomically; read back memory-mapped (zero copy).
 #include <cstdint>
 #include <filesystem>
@@ -24,14 +26,25 @@ struct FeatureMeta {
     int gridRows = 0, gridCols = 0;
     std::vector<std::string> viewpoints;  ///< viewpoint ids, in the order viewpoint.npy indexes
     size_t points = 0;
+    /// "dino", "clip"; the writer fills it from the encoder's name when empty (an old cloud
+    /// without one reads as its stand-in's role).
+    std::string role;
+    std::string encoderFingerprint;  ///< Encoder::fingerprint(); "" in an old cloud
 };
 
 /// A cloud's meta.json. Throws DataError naming the file when it is missing or malformed.
 FeatureMeta readFeatureMeta(const std::filesystem::path& file);
 
-/// DATA/<scan>/features/<encoder name> (a "torchscript:PATH" spec is stored as "torchscript").
+/// The cloud of a role to read: DATA/<scan>/features/<role>, or the folder the role's clouds had
+/// before roles (features/synth-dino, features/synth-clip) when only that one exists. `role` may
+/// be a role or a stand-in's name. Throws UsageError for a name that says no role.
 std::filesystem::path featureDir(const std::filesystem::path& root, const std::string& scan,
-                                 const std::string& encoder);
+                                 const std::string& role);
+
+/// Where a new cloud of `role` is written: always DATA/<scan>/features/<role>. Throws as
+/// featureDir.
+std::filesystem::path roleFeatureDir(const std::filesystem::path& root, const std::string& scan,
+                                     const std::string& role);
 
 /// A kill between finish()'s two renames leaves `dir` missing and the previous complete cloud in
 /// "<dir>.old": this moves it back (the writer and extraction's up-to-date test call it; a

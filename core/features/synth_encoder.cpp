@@ -1,5 +1,7 @@
 #include "core/features/synth_encoder.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +11,7 @@
 #include "core/features/look_alikes.h"
 #include "core/features/patch_cells.h"
 #include "core/features/synth_random.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 
@@ -81,6 +84,21 @@ void SynthEncoderConfig::applyKnobs(const SynthEncoderKnobs& knobs) {
     noiseWeight *= knobs.noiseScale;
     priorStrength = knobs.priorStrength;
     distractorRate = knobs.distractorRate;
+}
+
+std::string SynthEncoder::fingerprint() const {
+    const SynthEncoderConfig& c = config_;
+    std::string text = fmt::format(
+        "{} {} {}x{} {} {} {} {} {} {} {} {} {} {} {} {} {} {}", c.name, c.dim, c.rows, c.cols,
+        c.familyShare, c.instanceWeight, c.roomWeight, c.noiseWeight, c.typicalitySpread,
+        c.viewJitter, c.textConcept, c.textRoom, c.textGap, c.textNoise, c.priorStrength,
+        c.distractorRate, c.distractorMin, c.distractorMax);
+    for (const std::string& d : c.distractorCategories) text += " d:" + d;
+    for (const auto& [category, rooms] : categoryRooms_) {
+        text += " p:" + category;
+        for (const auto& [room, w] : rooms) text += fmt::format(",{}={}", room, w);
+    }
+    return fmt::format("{} {:016x}", c.name, hashText(text));
 }
 
 SynthEncoder::SynthEncoder(SynthEncoderConfig config, CategoryRooms categoryRooms)

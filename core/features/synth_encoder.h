@@ -106,6 +106,8 @@ class SynthEncoder : public Encoder {
     int gridRows() const override { return config_.rows; }
     int gridCols() const override { return config_.cols; }
     const SynthEncoderConfig& config() const { return config_; }
+    /// "<name> <16 hex digits>": a hash of the whole configuration and the language prior.
+    std::string fingerprint() const override;
 
     /// Reads input.instance (CV_16UC1, at least gridRows x gridCols pixels) and input.instances
     /// (must cover every id in the image). Throws DataError naming "instance image" otherwise.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/io/float16.h"
 #include "core/io/safetensors.h"
 
@@ -142,6 +143,7 @@ Metadata fieldMetadata(const FieldFileInfo& info) {
         {"format_version", std::to_string(info.formatVersion)},
         {"embedding_dim", std::to_string(info.embeddingDim)},
         {"encoder", info.encoder},
+        {"encoder_role", info.encoderRole},
         {"align", info.align ? "true" : "false"},
         {"epochs", std::to_string(t.epochs)},
         {"seed", std::to_string(t.seed)},
@@ -237,6 +239,7 @@ LoadedField readField(const SafeTensors& file, int expectedDim, const std::strin
                             " but " + expectedWhat + " gives E=" + std::to_string(expectedDim));
     }
     info.encoder = meta.text("encoder");
+    info.encoderRole = meta.has("encoder_role") ? meta.text("encoder_role") : roleOf(info.encoder);
     info.align = meta.has("align") ? meta.flag("align", false) : hasPrefix(file, "align.");
     TrainingConfig& t = info.training;
     t.epochs = meta.number<int>("epochs", 0);

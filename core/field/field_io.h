@@ -57,14 +57,18 @@ struct FieldFileInfo {
     int formatVersion = kFieldFormatVersion;
     int embeddingDim = 0;
     std::string encoder;  ///< empty when the file does not say (e.g. a plain PyTorch export)
-    bool align = false;   ///< whether the file holds the alignment network
+    /// The role of the clouds it was trained on ("dino"); an older file: its encoder's role.
+    std::string encoderRole;
+    bool align = false;  ///< whether the file holds the alignment network
     TrainingConfig training;
-    int epoch = 0;                   ///< epochs completed when it was written
-    long step = 0;                   ///< optimiser steps completed
-    std::string world;               ///< "synthhouse:default:1"; empty when not SynthHouse
-    std::string worldFingerprint;    ///< worldFingerprint() of that world
-    std::string encoderFingerprint;  ///< encoderFingerprint() of `encoder`
-    std::string cloudFingerprint;    ///< cloudsFingerprint() of the train + val clouds trained on
+    int epoch = 0;                 ///< epochs completed when it was written
+    long step = 0;                 ///< optimiser steps completed
+    std::string world;             ///< "synthhouse:default:1"; empty when not SynthHouse
+    std::string worldFingerprint;  ///< worldFingerprint() of that world
+    /// On SynthHouse data encoderFingerprint() of `encoder` and the world's knobs, else the
+    /// clouds' Encoder::fingerprint() (weights, grid).
+    std::string encoderFingerprint;
+    std::string cloudFingerprint;  ///< cloudsFingerprint() of the train + val clouds trained on
 };
 
 struct LoadedField {

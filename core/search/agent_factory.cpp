@@ -1,6 +1,7 @@
 #include "core/search/agent_factory.h"
 
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/search/bfs_agent.h"
 #include "core/search/cow_agent.h"
 #include "core/search/dfs_agent.h"
@@ -29,8 +30,8 @@ std::unique_ptr<Agent> createAgent(const std::string& name, const AgentParams& p
     if (name == "bfs") return createBfsAgent();
     if (name == "dfs") return createDfsAgent();
     if (name == "cow") return createCowAgent(params);
-    if (name == "qf-clip") return createQueryFollowerAgent(name, "synth-clip", params);
-    if (name == "qf-dino") return createQueryFollowerAgent(name, "synth-dino", params);
+    if (name == "qf-clip") return createQueryFollowerAgent(name, kClipRole, params);
+    if (name == "qf-dino") return createQueryFollowerAgent(name, kDinoRole, params);
     if (name == "proreff") return createProreffAgent(params);
     if (name == "proreff-blind") return createProreffAgent(params, FieldUse::Blind);
     if (name == "proreff-nofield") return createProreffAgent(params, FieldUse::None);
@@ -42,8 +43,8 @@ std::unique_ptr<Agent> createAgent(const std::string& name, const AgentParams& p
 }
 
 std::vector<std::string> agentEncoders(const std::string& name) {
-    if (name.rfind("proreff", 0) == 0 || name == "qf-dino") return {"synth-dino"};
-    if (name == "qf-clip" || name == "cow") return {"synth-clip"};
+    if (name.rfind("proreff", 0) == 0 || name == "qf-dino") return {kDinoRole};
+    if (name == "qf-clip" || name == "cow") return {kClipRole};
     return {};
 }
 

@@ -17,7 +17,7 @@ std::vector<std::string> knownAgentNames();
 /// DINO encoder's.
 std::unique_ptr<Agent> createAgent(const std::string& name, const AgentParams& params);
 
-/// Encoders the agent reads ("synth-dino" for proreff / qf-dino, "synth-clip" for qf-clip / cow).
+/// Encoder roles the agent reads ("dino" for proreff / qf-dino, "clip" for qf-clip / cow).
 std::vector<std::string> agentEncoders(const std::string& name);
 
 }  // namespace proreff

@@ -4,6 +4,7 @@
 #include <limits>
 #include <utility>
 
+#include "core/features/encoder_role.h"
 #include "core/search/agent_util.h"
 #include "core/search/point_owners.h"
 #include "core/search/search_world.h"
@@ -12,7 +13,7 @@
 namespace proreff {
 namespace {
 
-constexpr const char* kEncoder = "synth-clip";
+constexpr const char* kEncoder = kClipRole;
 
 class CowAgent : public Agent {
   public:

@@ -1,5 +1,5 @@
 #pragma once
-// "cow", CLIP on Wheels: every observed synth-clip point's cosine similarity to the target's text
+// "cow", CLIP on Wheels: every observed clip-role point's cosine similarity to the target's text
 // query. Frontier points: observed points farther than AgentParams::visitRadius (3D) from every
 // visited viewpoint whose owner (the nearest viewpoint on the observer's floor, point_owners.h)
 // is unvisited and reachable. When the best frontier similarity exceeds cowThreshold (default

@@ -18,6 +18,7 @@
 #include <functional>
 #include <string>
 
+#include "core/features/encoder_role.h"
 #include "core/search/challenge.h"
 #include "core/world/goal_viewpoints.h"
 
@@ -26,10 +27,10 @@ namespace proreff {
 struct ChallengeOptions {
     int perBuilding = 5;  ///< Default 5.
     uint64_t seed = 0;
-    double multiFloorShare = 0.4;            ///< Default 0.4.
-    double minStartDistance = 3.0;           ///< metres along the graph. Default 3.
-    double tauStop = 0.55;                   ///< the stop test the starts must fail. Default 0.55.
-    std::string stopEncoder = "synth-dino";  ///< its cloud must be extracted
+    double multiFloorShare = 0.4;         ///< Default 0.4.
+    double minStartDistance = 3.0;        ///< metres along the graph. Default 3.
+    double tauStop = 0.55;                ///< the stop test the starts must fail. Default 0.55.
+    std::string stopEncoder = kDinoRole;  ///< role; its cloud must be extracted
     GoalOptions goals;
 };
 

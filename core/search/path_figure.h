@@ -7,14 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "core/features/encoder_role.h"
 #include "core/search/episode.h"
 #include "core/search/search_world.h"
 
 namespace proreff {
 
 struct PathFigureOptions {
-    std::string encoder = "synth-dino";  ///< cloud and similarity space. Default synth-dino.
-    double cellSize = 3.0;               ///< the map's cell side (AgentParams::cellSize), m
+    std::string encoder = kDinoRole;  ///< role of the cloud and similarity space. Default dino.
+    double cellSize = 3.0;            ///< the map's cell side (AgentParams::cellSize), m
     /// Points higher than this above the observing camera are left out (ceilings), m. Default 0.6.
     double ceilingCut = 0.6;
 };

@@ -1,4 +1,4 @@
-// The ProReFF agent: a SemanticMap of the synth-dino observations, the ProreffPlanner's decision
+// The ProReFF agent: a SemanticMap of the dino role's observations, the ProreffPlanner's decision
 // (proreff_planner.h documents the rule), and the mapping of its goal point to a graph node:
 //  - floors: floor k's ground is the median camera z of the world's floor-k viewpoints minus
 //    params.cameraHeight; the map's cells are per floor (semantic_map.h);
@@ -17,6 +17,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/field/ceiling_table.h"
 #include "core/field/field_io.h"
 #include "core/search/floor_grounds.h"
@@ -29,8 +30,7 @@
 namespace proreff {
 namespace {
 
-constexpr const char* kEncoder = "synth-dino";
-constexpr int kDinoDim = 768;
+constexpr const char* kEncoder = kDinoRole;
 
 class ProreffAgent final : public Agent {
   public:
@@ -66,6 +66,11 @@ class ProreffAgent final : public Agent {
                                                std::to_string(field_->embeddingDim()) +
                                                " differs from the " + kEncoder + " cloud's " +
                                                std::to_string(cloud.dim()));
+        if (ceiling_ && cloud.dim() != ceiling_->dim)
+            throw DataError(params_.empiricalTable, "its embedding width " +
+                                                        std::to_string(ceiling_->dim) +
+                                                        " differs from the " + kEncoder +
+                                                        " cloud's " + std::to_string(cloud.dim()));
         const NavGraph& graph = world_->graph();
         visited_.assign(static_cast<size_t>(graph.nodeCount()), 0);
         floorGround_ = floorGrounds();
@@ -242,10 +247,6 @@ std::unique_ptr<Agent> createProreffAgent(const AgentParams& params, FieldUse us
                 "proreff-empirical needs the ceiling's table (--empirical FILE, "
                 "written by `proreff ceiling`)");
         CeilingTable table = readCeilingTable(params.empiricalTable);
-        if (table.dim != kDinoDim)
-            throw DataError(params.empiricalTable, "its embedding width " +
-                                                       std::to_string(table.dim) + " is not the " +
-                                                       kEncoder + " encoder's");
         if (table.radii != params.radii || table.clusters != params.clusters)
             throw UsageError(params.empiricalTable +
                              " was measured at other level radii or K than this search's "
@@ -254,7 +255,7 @@ std::unique_ptr<Agent> createProreffAgent(const AgentParams& params, FieldUse us
     }
     if (params.model.empty())
         throw UsageError("the proreff agent needs a trained field (--model MODEL.safetensors)");
-    LoadedField loaded = loadField(params.model, kDinoDim, "the synth-dino encoder");
+    LoadedField loaded = loadField(params.model);  // its width is checked against the cloud's
     return std::make_unique<ProreffAgent>(params, use, std::move(loaded));
 }
 

@@ -8,10 +8,10 @@
 #include <set>
 
 #include "core/data/data_profile.h"
+#include "core/data/text_side.h"
 #include "core/errors.h"
-#include "core/features/encoder_factory.h"
+#include "core/features/encoder_role.h"
 #include "core/features/similarity.h"
-#include "core/features/text_table.h"
 #include "core/io/float16.h"
 #include "core/matterport/house_lookup.h"
 #include "core/util/parallel.h"
@@ -26,10 +26,8 @@ struct SearchWorld::EncoderData {
     std::string name;
     fs::path dir;
     std::unique_ptr<StoredFeatureCloud> cloud;
-    std::vector<PointRange> ranges;    ///< per graph node
-    std::unique_ptr<Encoder> encoder;  ///< created on the first text query without a table
-    std::optional<TextTable> table;    ///< DATA/text/<role>.safetensors, read on the first query
-    bool tableLooked = false;
+    std::vector<PointRange> ranges;  ///< per graph node
+    std::unique_ptr<TextSide> text;  ///< made on the first text query
     std::map<std::string, Eigen::VectorXf> texts;
     struct Similarities {
         std::once_flag once;
@@ -105,7 +103,7 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
     std::set<std::string> names;
     for (const HouseObject& o : house.objects)
         if (o.category >= 0 && size_t(o.category) < house.categories.size())
-            names.insert(house.categories[size_t(o.category)].name);
+            names.insert(profile_.targetName(house.categories[size_t(o.category)]));
     names.erase("");
     categories_.assign(names.begin(), names.end());
     hasHouse_ = hasHouse;
@@ -115,8 +113,9 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
     for (const HouseObject& o : house.objects)
         if (o.category >= 0 && size_t(o.category) < house.categories.size()) {
             const HouseCategory& category = house.categories[size_t(o.category)];
-            objectsByCategory_[category.name].push_back(o);
-            if (profile_.isTarget(category)) targets.insert(category.name);
+            const std::string name = profile_.targetName(category);
+            objectsByCategory_[name].push_back(o);
+            if (profile_.isTarget(category)) targets.insert(name);
         }
     targets.erase("");
     targetCategories_.assign(targets.begin(), targets.end());
@@ -130,7 +129,7 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
             if (!profile_.isTarget(category)) continue;
             for (int v : perObject[o]) {
                 const int node = graph_.nodeOfFileIndex(v);
-                if (node >= 0) goals_[category.name].push_back(node);
+                if (node >= 0) goals_[profile_.targetName(category)].push_back(node);
             }
         }
         for (auto it = goals_.begin(); it != goals_.end();) {
@@ -141,36 +140,46 @@ SearchWorld::SearchWorld(const fs::path& root, const std::string& scan,
         }
     }
 
-    for (const std::string& encoder : options.encoders) {
-        if (encoders_.count(encoder)) continue;
+    for (const std::string& name : options.encoders) {
+        const std::string role = roleOf(name);
+        if (role.empty()) throw UsageError("'" + name + "' is not an encoder role (dino, clip)");
+        if (encoders_.count(role)) continue;
         auto data = std::make_unique<EncoderData>();
-        data->name = encoder;
-        data->dir = featureDir(root, scan, encoder);
+        data->name = role;
+        data->dir = featureDir(root, scan, role);
         if (!fs::exists(data->dir / "meta.json"))
-            throw DataError(data->dir.string(), "no feature cloud (run `proreff extract --data " +
-                                                    root.string() + " --encoder " + encoder + "`)");
+            throw DataError(
+                data->dir.string(),
+                "no " + role + " feature cloud (run `proreff extract --data " + root.string() +
+                    " --encoder " +
+                    (profile_.kind() == DataKind::Synthetic ? role
+                                                            : role + "=torchscript:MODULE.pt") +
+                    "`)");
         data->cloud = std::make_unique<StoredFeatureCloud>(data->dir);
         data->ranges = pointRanges(*data->cloud, data->dir, graph_, viewpoints);
-        encoders_[encoder] = std::move(data);
+        encoders_[role] = std::move(data);
     }
+}
+
+SearchWorld::EncoderData& SearchWorld::encoderData(const std::string& role) const {
+    const auto it = encoders_.find(roleOf(role));
+    if (it == encoders_.end())
+        throw UsageError("the search world of " + scan_ + " has no '" + role + "' cloud open");
+    return *it->second;
 }
 
 SearchWorld::~SearchWorld() = default;
 
-bool SearchWorld::hasEncoder(const std::string& encoder) const {
-    return encoders_.count(encoder) > 0;
+bool SearchWorld::hasEncoder(const std::string& role) const {
+    return encoders_.count(roleOf(role)) > 0;
 }
 
-const StoredFeatureCloud& SearchWorld::cloud(const std::string& encoder) const {
-    const auto it = encoders_.find(encoder);
-    if (it == encoders_.end())
-        throw UsageError("the search world of " + scan_ + " has no '" + encoder + "' cloud open");
-    return *it->second->cloud;
+const StoredFeatureCloud& SearchWorld::cloud(const std::string& role) const {
+    return *encoderData(role).cloud;
 }
 
-PointRange SearchWorld::observation(const std::string& encoder, int node) const {
-    cloud(encoder);
-    return encoders_.at(encoder)->ranges.at(size_t(node));
+PointRange SearchWorld::observation(const std::string& role, int node) const {
+    return encoderData(role).ranges.at(size_t(node));
 }
 
 double SearchWorld::distanceToCategory(const std::string& category, int node) const {
@@ -193,41 +202,20 @@ void SearchWorld::dropResidentPages() const noexcept {
     for (const auto& [name, data] : encoders_) data->cloud->dropResidentPages();
 }
 
-const Eigen::VectorXf& SearchWorld::textQuery(const std::string& encoder,
+const Eigen::VectorXf& SearchWorld::textQuery(const std::string& role,
                                               const std::string& target) const {
-    cloud(encoder);
-    EncoderData& data = *encoders_.at(encoder);
+    EncoderData& data = encoderData(role);
     std::lock_guard lock(textMutex_);
     const auto it = data.texts.find(target);
     if (it != data.texts.end()) return it->second;
-    if (!data.tableLooked) {
-        data.tableLooked = true;
-        const std::string role = encoderRole(data.cloud->meta().encoder);
-        const fs::path file = textTablePath(root_, role);
-        if (!role.empty() && fs::exists(file)) data.table = readTextTable(file, data.cloud->dim());
-    }
-    Eigen::VectorXf text;
-    if (data.table) {
-        text = data.table->query(target);
-    } else {
-        if (!data.encoder) data.encoder = profile_.textEncoder(data.cloud->meta().encoder);
-        text = data.encoder->encodeText(target);
-    }
-    if (text.size() != data.cloud->dim())
-        throw DataError((data.dir / "meta.json").string(),
-                        "the " + encoder + " text embedding has width " +
-                            std::to_string(text.size()) + " but the cloud's points have " +
-                            std::to_string(data.cloud->dim()));
-    const float norm = text.norm();
-    if (!(norm > 0))
-        throw UsageError("the " + encoder + " text embedding of '" + target + "' is zero");
-    return data.texts.emplace(target, text / norm).first->second;
+    if (!data.text) data.text = std::make_unique<TextSide>(profile_, data.cloud->meta());
+    return data.texts.emplace(target, data.text->embed(target)).first->second;
 }
 
-std::span<const float> SearchWorld::similarities(const std::string& encoder,
+std::span<const float> SearchWorld::similarities(const std::string& role,
                                                  const std::string& target) const {
-    const Eigen::VectorXf& query = textQuery(encoder, target);
-    EncoderData& data = *encoders_.at(encoder);
+    const Eigen::VectorXf& query = textQuery(role, target);
+    EncoderData& data = encoderData(role);
     std::shared_ptr<EncoderData::Similarities> entry;
     {
         std::lock_guard lock(similarityMutex_);
@@ -242,9 +230,9 @@ std::span<const float> SearchWorld::similarities(const std::string& encoder,
     return entry->values;
 }
 
-const ImageEmbeddings& SearchWorld::imageEmbeddings(const std::string& encoder) const {
-    const StoredFeatureCloud& cloud = this->cloud(encoder);
-    EncoderData& data = *encoders_.at(encoder);
+const ImageEmbeddings& SearchWorld::imageEmbeddings(const std::string& role) const {
+    EncoderData& data = encoderData(role);
+    const StoredFeatureCloud& cloud = *data.cloud;
     std::call_once(data.imagesOnce, [&] {
         const size_t dim = size_t(std::max(1, cloud.dim()));
         const std::span<const uint16_t> embeddings = cloud.embeddings();

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/data/data_profile.h"
+#include "core/features/encoder_role.h"
 #include "core/features/feature_store.h"
 #include "core/world/goal_viewpoints.h"
 #include "core/world/nav_graph.h"
@@ -40,9 +41,10 @@ struct ImageEmbeddings {
 };
 
 struct SearchWorldOptions {
-    /// Encoders whose clouds are opened ("synth-dino" always; "synth-clip" for qf-clip / cow).
-    /// An empty list opens no cloud (enough for making challenges).
-    std::vector<std::string> encoders{"synth-dino", "synth-clip"};
+    /// Encoder roles whose clouds are opened (core/features/encoder_role.h: "dino" always, "clip"
+    /// for qf-clip / cow; a stand-in's name means its role). An empty list opens no cloud
+    /// (enough for making challenges).
+    std::vector<std::string> encoders{kDinoRole, kClipRole};
     /// Derive the goal viewpoints of every target category. SynthHouse data reads every instance
     /// image (seconds per building); `search` takes the goals from the challenges instead.
     /// Default true.
@@ -67,18 +69,18 @@ class SearchWorld {
     /// Floor of each graph node (0 = lowest).
     const std::vector<int>& floors() const { return floors_; }
 
-    bool hasEncoder(const std::string& encoder) const;
-    /// Throws UsageError naming the encoder when it was not opened.
-    const StoredFeatureCloud& cloud(const std::string& encoder) const;
-    /// The points the 360-degree spin at `node` observes in `encoder`'s cloud.
-    PointRange observation(const std::string& encoder, int node) const;
+    /// Every accessor below takes an encoder role ("dino", "clip"; a stand-in's name means its
+    /// role) and throws UsageError naming it when its cloud was not opened.
+    bool hasEncoder(const std::string& role) const;
+    const StoredFeatureCloud& cloud(const std::string& role) const;
+    /// The points the 360-degree spin at `node` observes in the role's cloud.
+    PointRange observation(const std::string& role, int node) const;
 
-    /// Unit text embedding of `target` in `encoder`'s space (computed once, cached): the row of
-    /// the role's text table DATA/text/<role>.safetensors when the folder has one
-    /// (core/features/text_table.h; an unknown word is a UsageError naming the nearest names),
-    /// else the encoder's own text side. Throws DataError for a bad table (naming it),
-    /// UsageError when the encoder cannot embed text.
-    const Eigen::VectorXf& textQuery(const std::string& encoder, const std::string& target) const;
+    /// Unit text embedding of `target` in the role's space (computed once, cached), from the
+    /// role's text side (core/data/text_side.h: its table DATA/text/<role>.safetensors, else the
+    /// stand-in's). Throws DataError for a bad table (naming it), UsageError for an unknown word
+    /// (naming the nearest) or a cloud without a text side.
+    const Eigen::VectorXf& textQuery(const std::string& role, const std::string& target) const;
 
     /// Cosine similarity of every stored point of `encoder`'s cloud to textQuery(encoder, target),
     /// computed once per (encoder, target) on first use (multi-threaded) and cached; thread-safe.
@@ -94,7 +96,9 @@ class SearchWorld {
     /// bounds the memory of a benchmark that visits many buildings.
     void dropResidentPages() const noexcept;
 
-    /// Every category name an object of the .house carries (sorted; empty without a .house).
+    /// Every category name an object of the .house carries, as the data profile names targets
+    /// (raw names on SynthHouse, mpcat40 names on Matterport data; sorted; empty without a
+    /// .house). objects(), distanceToCategory() and goalNodes() take these names.
     const std::vector<std::string>& categories() const { return categories_; }
 
     /// The target categories among them (the data profile's rule), sorted.
@@ -112,6 +116,7 @@ class SearchWorld {
 
   private:
     struct EncoderData;
+    EncoderData& encoderData(const std::string& role) const;
     std::filesystem::path root_;
     std::string scan_;
     DataProfile profile_;

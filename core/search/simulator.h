@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/features/encoder_role.h"
 #include "core/search/agent.h"
 #include "core/search/episode.h"
 #include "core/search/episode_protocol.h"
@@ -41,7 +42,7 @@ struct EpisodeOptions {
     ObserveRule observe = ObserveRule::Path;  ///< what a move observes. Default path.
     StopTest stopTest = StopTest::Patch;      ///< the similarity stop test. Default patch.
     double tauStop = 0.55;                    ///< Default 0.55.
-    std::string stopEncoder = "synth-dino";   ///< space of the similarity stop test
+    std::string stopEncoder = kDinoRole;      ///< role of the similarity stop test's space
     uint64_t seed = 0;                        ///< the run's --seed (mixed with the challenge id)
     bool recordCells = true;                  ///< keep every cell score in the log
 };

@@ -4,13 +4,16 @@
 #include <fmt/format.h>
 #include <torch/script.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/io/mapped_file.h"
 #include "core/torch/torch_runtime.h"
+#include "core/util/rng.h"
 
 namespace proreff {
 namespace {
@@ -31,7 +34,7 @@ std::string torchMessage(const std::exception& e) {
 }
 
 void checkOptions(const TorchScriptEncoderOptions& o) {
-    if (o.grid < 1 || o.patchSize < 1 || int64_t(o.grid) * o.patchSize > 16384)
+    if (o.grid < 1 || o.patchSize < 0 || int64_t(o.grid) * o.patchSize > 16384)
         throw UsageError(fmt::format("TorchScript encoder: grid {} x patch size {} is out of range",
                                      o.grid, o.patchSize));
     for (float s : o.stddev)
@@ -46,6 +49,13 @@ class TorchScriptEncoder final : public Encoder {
     TorchScriptEncoder(std::string path, const TorchScriptEncoderOptions& options,
                        torch::jit::Module module)
         : path_(std::move(path)), opt_(options), module_(std::move(module)) {
+        if (opt_.patchSize == 0) opt_.patchSize = probePatchSize();
+        if (int64_t(opt_.grid) * opt_.patchSize > 16384)
+            throw UsageError(
+                fmt::format("TorchScript encoder: grid {} x patch size {} is out of "
+                            "range",
+                            opt_.grid, opt_.patchSize));
+        fingerprint_ = fingerprintOf(path_);
         dim_ = readEmbedDim();
         if (dim_ == 0) {
             const int side = opt_.grid * opt_.patchSize;
@@ -54,6 +64,7 @@ class TorchScriptEncoder final : public Encoder {
     }
 
     std::string name() const override { return "torchscript:" + path_; }
+    std::string fingerprint() const override { return fingerprint_; }
     int dim() const override { return dim_; }
     int gridRows() const override { return opt_.grid; }
     int gridCols() const override { return opt_.grid; }
@@ -107,24 +118,57 @@ class TorchScriptEncoder final : public Encoder {
         return x;
     }
 
+    /// forward(x), serialised; throws DataError when it fails or returns no tensor.
+    at::Tensor forward(const at::Tensor& x) const {
+        std::lock_guard<std::mutex> lock(mutex_);
+        c10::InferenceMode guard;
+        c10::IValue out;
+        try {
+            out = module_.forward({x});
+        } catch (const std::exception& e) {
+            throw DataError(path_, fmt::format("forward failed on a {} input: {}", shapeText(x),
+                                               torchMessage(e)));
+        }
+        if (!out.isTensor())
+            throw DataError(path_,
+                            fmt::format("forward returned a {}, expected a tensor", out.tagKind()));
+        return out.toTensor();
+    }
+
+    /// Patches per side of forward's output on a side x side input, 0 when it is no square grid.
+    static int64_t outputGrid(const at::Tensor& y) {
+        if (y.dim() == 4 && y.size(0) == 1 && y.size(2) == y.size(3)) return y.size(2);
+        if (y.dim() != 3 || y.size(0) != 1) return 0;
+        for (int64_t n : {y.size(1), y.size(1) - 1}) {  // without and with a CLS token
+            const auto g = int64_t(std::llround(std::sqrt(double(std::max<int64_t>(n, 0)))));
+            if (g > 0 && g * g == n) return g;
+        }
+        return 0;
+    }
+
+    /// The module's patch size: its output grid on a 224 px zero image (then 518 px, the size
+    /// of a module traced for 37 x 37 DINOv2) divides the side exactly.
+    int probePatchSize() const {
+        std::string seen;
+        for (const int side : {224, 518}) {
+            at::Tensor y;
+            try {
+                y = forward(at::zeros({1, 3, side, side}, at::kFloat));
+            } catch (const DataError& e) {
+                seen += fmt::format("; {} px: {}", side, e.problem());
+                continue;
+            }
+            const int64_t g = outputGrid(y);
+            if (g > 0 && side % g == 0) return int(side / g);
+            seen += fmt::format("; {} px: output {} is no square patch grid dividing the input",
+                                side, shapeText(y));
+        }
+        throw DataError(path_, "cannot find the module's patch size" + seen);
+    }
+
     /// Runs forward and turns its output into a unit-norm patch grid; expectDim 0 takes any E.
     PatchGrid run(const at::Tensor& x, int expectDim) const {
-        at::Tensor y;
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            c10::InferenceMode guard;
-            c10::IValue out;
-            try {
-                out = module_.forward({x});
-            } catch (const std::exception& e) {
-                throw DataError(path_, fmt::format("forward failed on a {} input: {}", shapeText(x),
-                                                   torchMessage(e)));
-            }
-            if (!out.isTensor())
-                throw DataError(
-                    path_, fmt::format("forward returned a {}, expected a tensor", out.tagKind()));
-            y = out.toTensor();
-        }
+        const at::Tensor y = forward(x);
         const int g = opt_.grid;
         const int64_t n = int64_t(g) * g;
         at::Tensor m;  // [n, E]
@@ -168,7 +212,17 @@ class TorchScriptEncoder final : public Encoder {
         return grid;
     }
 
-    std::string path_;
+    /// "torchscript <hash of the module's bytes> <grid>x<grid> patch <p> mean .. std ..".
+    std::string fingerprintOf(const std::string& path) const {
+        const MappedFile bytes(path);
+        const uint64_t h =
+            hashText(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+        return fmt::format("torchscript {:016x} {}x{} patch {} mean {} {} {} std {} {} {}", h,
+                           opt_.grid, opt_.grid, opt_.patchSize, opt_.mean[0], opt_.mean[1],
+                           opt_.mean[2], opt_.stddev[0], opt_.stddev[1], opt_.stddev[2]);
+    }
+
+    std::string path_, fingerprint_;
     TorchScriptEncoderOptions opt_;
     mutable torch::jit::Module module_;
     mutable std::mutex mutex_;

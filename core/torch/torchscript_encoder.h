@@ -27,8 +27,10 @@
 namespace proreff {
 
 struct TorchScriptEncoderOptions {
-    int grid = 37;       ///< Patches per side of the square grid. Default 37.
-    int patchSize = 14;  ///< Input pixels per patch side. Default 14 (input 518 px).
+    int grid = 37;  ///< Patches per side of the square grid. Default 37.
+    /// Input pixels per patch side; 0 finds it by running the module on a 224 px (then 518 px)
+    /// zero image (the side over its output grid). Default 14 (input 518 px).
+    int patchSize = 14;
     std::array<float, 3> mean{0.485f, 0.456f, 0.406f};    ///< Per RGB channel. Default ImageNet.
     std::array<float, 3> stddev{0.229f, 0.224f, 0.225f};  ///< Per RGB channel. Default ImageNet.
     /// Passed to configureTorchRuntime at load; 0 leaves the runtime as it is. Default 2.
@@ -42,12 +44,14 @@ struct TorchScriptEncoderOptions {
 /// Throws DataError naming the file when it is missing, is not a TorchScript archive, has no
 /// forward, or forward fails or returns an unexpected shape (the message gives the shapes);
 /// encode() throws the same DataErrors, and std::invalid_argument for an empty or non-CV_8UC3
-/// image. Throws UsageError on options out of range (grid, patchSize < 1, stddev <= 0).
+/// image. Throws UsageError on options out of range (grid < 1, patchSize < 0, stddev <= 0), and
+/// DataError when patchSize 0 finds no patch size (the message gives the outputs).
 std::unique_ptr<Encoder> loadTorchScriptEncoder(const std::filesystem::path& modulePath,
                                                 const TorchScriptEncoderOptions& options = {});
 
-/// The factory behind the encoder spec "torchscript:PATH": loadTorchScriptEncoder with defaults.
-std::unique_ptr<Encoder> makeTorchScriptEncoder(const std::string& path);
+/// The factory behind the encoder spec "torchscript:PATH": loadTorchScriptEncoder with a
+/// grid x grid patch grid (0: the default 37) and the patch size found from the module.
+std::unique_ptr<Encoder> makeTorchScriptEncoder(const std::string& path, int grid = 0);
 
 /// Hands makeTorchScriptEncoder to the core encoder factory's registerTorchScriptFactory
 /// (core/features/encoder_factory.h), so "torchscript:PATH" specs work. Idempotent. In a tree

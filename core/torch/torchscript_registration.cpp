@@ -12,9 +12,12 @@
 
 namespace proreff {
 
-std::unique_ptr<Encoder> makeTorchScriptEncoder(const std::string& path) {
+std::unique_ptr<Encoder> makeTorchScriptEncoder(const std::string& path, int grid) {
     if (path.empty()) throw UsageError("torchscript:PATH needs the path of a TorchScript module");
-    return loadTorchScriptEncoder(path);
+    TorchScriptEncoderOptions options;
+    if (grid > 0) options.grid = grid;
+    options.patchSize = 0;
+    return loadTorchScriptEncoder(path, options);
 }
 
 void registerTorchScriptEncoder() {
@@ -22,7 +25,7 @@ void registerTorchScriptEncoder() {
     static std::once_flag once;
     std::call_once(once, [] {
         registerTorchScriptFactory(
-            [](const std::string& path) { return makeTorchScriptEncoder(path); });
+            [](const std::string& path, int grid) { return makeTorchScriptEncoder(path, grid); });
     });
 #endif
 }

@@ -156,7 +156,7 @@ TEST_F(EvalFieldCli, BadInputIsNamed) {
         evalField("--model " + quoted(model("aligned.safetensors")) +
                   " --encoder synth-clip --out " + quoted(dir_->path / "x.json"));
     EXPECT_NE(clouds.exitCode, 0);
-    EXPECT_NE(clouds.err.find("synth-clip"), std::string::npos) << clouds.err;
+    EXPECT_NE(clouds.err.find("no clip feature cloud"), std::string::npos) << clouds.err;
     // A K no scene can give: an error, not a report of zeros.
     const CliResult bigK = runCli("eval-field --data " + quoted(data_) + " --model " +
                                       quoted(model("aligned.safetensors")) +

@@ -54,7 +54,7 @@ class Reliability : public ::testing::Test {
         ADD_FAILURE() << "no " << ext << " in " << dir;
         return {};
     }
-    fs::path cloud() const { return data_ / scan_ / "features" / "synth-dino"; }
+    fs::path cloud() const { return data_ / scan_ / "features" / "dino"; }
 
     TempDir dir_{"reliability"};
     fs::path data_ = dir_.path / "data", challenges_ = dir_.path / "c.json",
@@ -125,7 +125,7 @@ TEST_F(Reliability, BadCloudContentsAreRefusedByEveryVerbBeforeAnyWork) {
     // 300 NaN floats at the start of each building's positions (finding 2).
     std::map<fs::path, std::string> good;
     for (const std::string& scan : readScanList(scanListPath(data_))) {
-        const fs::path positions = data_ / scan / "features" / "synth-dino" / "positions.npy";
+        const fs::path positions = data_ / scan / "features" / "dino" / "positions.npy";
         good[positions] = slurpFile(positions);
         NpyArray a = readNpy(positions);
         std::vector<float> p(a.values<float>().begin(), a.values<float>().end());
@@ -170,7 +170,7 @@ TEST_F(Reliability, BadCloudContentsAreRefusedByEveryVerbBeforeAnyWork) {
     writeFileBytesForTest(camera, goodCamera);
     // In a train building: train reads the train and val splits.
     const std::string trainScan = readScanList(splitListPath(data_, "train")).front();
-    const fs::path embeddings = data_ / trainScan / "features" / "synth-dino" / "embeddings.npy";
+    const fs::path embeddings = data_ / trainScan / "features" / "dino" / "embeddings.npy";
     {
         NpyArray a = readNpy(embeddings);
         const size_t n = a.shape()[0], dim = a.shape()[1];
@@ -193,7 +193,7 @@ TEST_F(Reliability, ResumesOnOtherDataAndConcurrentWritersAreRefused) {
     ASSERT_EQ(run(search).exitCode, 0);
     const nlohmann::json recorded = nlohmann::json::parse(slurpFile(runs / "run.json"));
     ASSERT_TRUE(recorded.contains("data_fingerprints")) << recorded.dump(1);
-    EXPECT_TRUE(recorded["data_fingerprints"]["clouds"].contains(scan_ + "/synth-dino"));
+    EXPECT_TRUE(recorded["data_fingerprints"]["clouds"].contains(scan_ + "/dino"));
     const std::string episodes = slurpFile(runs / "episodes.jsonl");
     // Another cloud of the same world (another grid): the search and train resumes refuse it.
     const fs::path model = dir_.path / "t.safetensors";

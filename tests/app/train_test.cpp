@@ -255,8 +255,8 @@ TEST_F(TrainCli, OutputsThatWouldOverwriteInputsAreRefused) {
     ASSERT_EQ(train(model, "--epochs 1 --no-align").exitCode, 0);
     fs::path cloudFile;
     for (const auto& e : fs::directory_iterator(data_))
-        if (fs::exists(e.path() / "features" / "synth-dino" / "embeddings.npy"))
-            cloudFile = e.path() / "features" / "synth-dino" / "embeddings.npy";
+        if (fs::exists(e.path() / "features" / "dino" / "embeddings.npy"))
+            cloudFile = e.path() / "features" / "dino" / "embeddings.npy";
     ASSERT_TRUE(fs::exists(cloudFile));
     const std::string cloudBytes = slurpFile(cloudFile);
     const std::string modelBytes = slurpFile(model);
@@ -316,7 +316,7 @@ TEST_F(TrainCli, NaNEmbeddingsAreBlamedOnTheirCloudNotOnTheLearningRate) {
     fs::copy(data_, data, fs::copy_options::recursive);
     int poisoned = 0;
     for (const auto& e : fs::directory_iterator(data)) {
-        const fs::path file = e.path() / "features" / "synth-dino" / "embeddings.npy";
+        const fs::path file = e.path() / "features" / "dino" / "embeddings.npy";
         if (!fs::exists(file)) continue;
         const NpyArray a = readNpy(file, false);
         writeNpyF16(file, a.shape(), std::vector<uint16_t>(a.count(), uint16_t(0x7E00)));

@@ -87,12 +87,16 @@ TEST(CheckedOptions, ChoicesAreCheckedAgainstTheirList) {
     const CLI::Validator encoder = oneOf(encoderChoices());
     EXPECT_EQ(check(encoder, "synth-dino"), "");
     EXPECT_EQ(check(encoder, "synth-clip"), "");
-    EXPECT_EQ(check(encoder, "torchscript:/models/dino.pt"), "") << "torchscript:PATH is valid";
-    EXPECT_NE(check(encoder, "torchscript:"), "") << "the path may not be empty";
+    EXPECT_EQ(check(encoder, "dino"), "");
+    EXPECT_EQ(check(encoder, "dino=torchscript:/models/dino.pt"), "")
+        << "ROLE=torchscript:PATH is valid";
+    EXPECT_NE(check(encoder, "torchscript:/models/dino.pt"), "") << "a spec must say its role";
+    EXPECT_NE(check(encoder, "dino=torchscript:"), "") << "the path may not be empty";
     EXPECT_NE(check(encoder, "torchscript"), "");
     EXPECT_NE(check(encoder, "synth-dino "), "");
     const std::string bogus = check(encoder, "bogus");
-    EXPECT_NE(bogus.find("'bogus' is not one of synth-dino, synth-clip, torchscript:PATH"),
+    EXPECT_NE(bogus.find("'bogus' is not one of dino, clip, synth-dino, synth-clip, "
+                         "dino=synth-dino"),
               std::string::npos)
         << bogus;
 }

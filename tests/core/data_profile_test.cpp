@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "core/data/data_profile.h"
+#include "core/errors.h"
 #include "core/io/file_bytes.h"
 #include "world_test_util.h"
 
@@ -38,6 +39,42 @@ TEST(DataProfile, TheManifestMakesSyntheticDataWithTheCataloguesTargets) {
     EXPECT_TRUE(synth.isTarget(category("kettle", "objects")));
     // The catalogue decides on SynthHouse data: a labelled non-target is not one.
     EXPECT_FALSE(synth.isTarget(category("stairs", "stairs")));
+}
+
+// Matterport data asks targets by their mpcat40 name (the catch-alls objects / misc are none);
+// DATA/targets.txt restricts them to its list, the data-wide target names.
+TEST(DataProfile, MatterportTargetsAreMpcat40NamesAndTargetsTxtListsThem) {
+    TempDir dir;
+    const DataProfile real(dir.path());
+    EXPECT_EQ(real.targetName(category("office chair", "chair")), "chair");
+    EXPECT_EQ(real.targetName(category("kettle", "")), "kettle");
+    EXPECT_FALSE(real.isTarget(category("kettle", "objects")));
+    EXPECT_FALSE(real.isTarget(category("junk", "misc")));
+    EXPECT_TRUE(real.isTarget(category("sofa", "sofa")));
+
+    writeFileAtomic(targetListPath(dir.path()),
+                    "# ObjectNav's\nchair\n  sofa  \n\ntv_monitor # screens\n");
+    const DataProfile listed(dir.path());
+    EXPECT_EQ(listed.targetNames(), (std::vector<std::string>{"chair", "sofa", "tv_monitor"}));
+    EXPECT_TRUE(listed.isTarget(category("office chair", "chair")));
+    EXPECT_FALSE(listed.isTarget(category("bed", "bed"))) << "not listed";
+    EXPECT_FALSE(listed.isTarget(category("wall", "wall")));
+
+    writeFileAtomic(targetListPath(dir.path()), "chair\nsofa\nchair\n");
+    try {
+        const DataProfile twice(dir.path());
+        FAIL() << "a name listed twice is an error";
+    } catch (const DataError& e) {
+        EXPECT_EQ(e.path(), targetListPath(dir.path()).string());
+        EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+    }
+    writeFileAtomic(targetListPath(dir.path()), "# nothing\n");
+    EXPECT_THROW(DataProfile{dir.path()}, DataError);
+    // SynthHouse data keeps its catalogue (raw names) whatever a list says.
+    writeFileAtomic(dir.path() / "synthhouse.json", "{}\n");
+    const DataProfile synth(dir.path());
+    EXPECT_EQ(synth.targetName(category("kettle", "objects")), "kettle");
+    EXPECT_TRUE(synth.isTarget(category("kettle", "objects")));
 }
 
 }  // namespace

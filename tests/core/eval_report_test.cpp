@@ -171,7 +171,7 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
         const std::string what = e.what();
         EXPECT_NE(what.find("wide.safetensors"), std::string::npos) << what;
         EXPECT_NE(what.find("12"), std::string::npos) << what;
-        EXPECT_NE(what.find("synth-dino feature clouds"), std::string::npos) << what;
+        EXPECT_NE(what.find("dino feature clouds"), std::string::npos) << what;
     }
     o.model = file("absent.safetensors");
     EXPECT_THROW(evaluateField(o), DataError);
@@ -189,6 +189,6 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
         evaluateField(o);
         FAIL();
     } catch (const DataError& e) {
-        EXPECT_NE(e.path().find("synth-clip"), std::string::npos) << e.what();
+        EXPECT_NE(e.path().find("features/clip"), std::string::npos) << e.what();
     }
 }

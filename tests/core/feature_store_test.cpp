@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/errors.h"
+#include "core/features/encoder_role.h"
 #include "core/features/feature_store.h"
 #include "core/io/npy.h"
 
@@ -162,4 +163,54 @@ TEST_F(FeatureStoreTest, BadContentsAreRefusedWithTheFileAndRow) {
     writeNpy(dir / "viewpoint.npy", DType::I32, {20}, vp.data());
     EXPECT_NE(problem().find("viewpoint.npy: row 4: viewpoint index -1"), std::string::npos)
         << problem();
+}
+
+// Clouds are stored by role; a folder from before roles (features/synth-dino) still reads until
+// the role's own folder exists, and new clouds are never written into it.
+TEST(FeatureStore, RolesNameTheFolderAndOldStandInFoldersStillRead) {
+    const fs::path root = fs::temp_directory_path() / "proreff_feature_roles";
+    fs::remove_all(root);
+    EXPECT_EQ(featureDir(root, "s", "dino"), root / "s" / "features" / "dino");
+    EXPECT_EQ(featureDir(root, "s", "synth-clip"), root / "s" / "features" / "clip");
+    EXPECT_THROW(featureDir(root, "s", "torchscript:/m.pt"), UsageError);
+    EXPECT_THROW(roleFeatureDir(root, "s", "dinov3"), UsageError);
+
+    const fs::path legacy = root / "s" / "features" / "synth-dino";
+    {
+        FeatureCloudWriter w(legacy, FeatureMeta{"synth-dino", 4, 1, 1, {"v"}, 0});
+        w.finish();
+    }
+    EXPECT_EQ(featureDir(root, "s", "dino"), legacy);
+    EXPECT_EQ(roleFeatureDir(root, "s", "dino"), root / "s" / "features" / "dino");
+    const StoredFeatureCloud old(featureDir(root, "s", "dino"));
+    EXPECT_EQ(old.meta().role, "dino") << "the writer fills the role from the stand-in's name";
+    {
+        FeatureMeta m{"torchscript:/m.pt", 4, 2, 2, {"v"}, 0};
+        m.role = "dino";
+        m.encoderFingerprint = "torchscript 0123 2x2 patch 14";
+        FeatureCloudWriter w(roleFeatureDir(root, "s", "dino"), m);
+        w.finish();
+    }
+    EXPECT_EQ(featureDir(root, "s", "dino"), root / "s" / "features" / "dino");
+    const FeatureMeta read = readFeatureMeta(featureDir(root, "s", "dino") / "meta.json");
+    EXPECT_EQ(read.role, "dino");
+    EXPECT_EQ(read.encoder, "torchscript:/m.pt");
+    EXPECT_EQ(read.encoderFingerprint, "torchscript 0123 2x2 patch 14");
+    fs::remove_all(root);
+}
+
+TEST(EncoderRole, ChoicesNameARoleAndAnEncoder) {
+    EXPECT_EQ(parseEncoderChoice("synth-dino").role, "dino");
+    EXPECT_EQ(parseEncoderChoice("clip").spec, "synth-clip");
+    const EncoderChoice t = parseEncoderChoice("dino=torchscript:/x/dinov2.pt");
+    EXPECT_EQ(t.role, "dino");
+    EXPECT_EQ(t.spec, "torchscript:/x/dinov2.pt");
+    EXPECT_EQ(parseEncoderChoice("clip=synth-clip").spec, "synth-clip");
+    EXPECT_THROW(parseEncoderChoice("torchscript:/x.pt"), UsageError);  // which role?
+    EXPECT_THROW(parseEncoderChoice("siglip=torchscript:/x.pt"), UsageError);
+    EXPECT_THROW(parseEncoderChoice("dino="), UsageError);
+    EXPECT_THROW(parseEncoderChoice("clip=synth-dino"), UsageError);
+    EXPECT_EQ(roleOf("synth-clip"), "clip");
+    EXPECT_EQ(roleOf("torchscript:/x.pt"), "");
+    EXPECT_EQ(standInEncoder("dino"), "synth-dino");
 }

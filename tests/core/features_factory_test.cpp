@@ -47,13 +47,24 @@ TEST(EncoderFactory, TorchScriptNeedsARegisteredFactory) {
     registerTorchScriptFactory({});
     EXPECT_EQ(usageMessage("torchscript:/tmp/m.pt"), "torchscript encoder not built");
     std::string seen;
-    registerTorchScriptFactory([&seen](const std::string& path) {
+    int seenGrid = -1;
+    registerTorchScriptFactory([&](const std::string& path, int grid) {
         seen = path;
+        seenGrid = grid;
         return createEncoder("synth-clip");
     });
     auto enc = createEncoder("torchscript:/tmp/model.pt");
     EXPECT_EQ(seen, "/tmp/model.pt");
+    EXPECT_EQ(seenGrid, 0);
     EXPECT_EQ(enc->dim(), 512);
+    EncoderOptions sixteen;
+    sixteen.gridRows = sixteen.gridCols = 16;
+    createEncoder("torchscript:/tmp/model.pt", sixteen);
+    EXPECT_EQ(seenGrid, 16) << "--grid reaches the TorchScript factory";
+    EncoderOptions oblong;
+    oblong.gridRows = 9;
+    oblong.gridCols = 12;
+    EXPECT_THROW(createEncoder("torchscript:/tmp/model.pt", oblong), UsageError);
     EXPECT_THROW(createEncoder("torchscript:"), UsageError);
     registerTorchScriptFactory({});
 }

@@ -191,11 +191,11 @@ TEST(AgentFactory, NamesEncodersAndErrors) {
         if (name == "proreff" || name == "proreff-blind" || name == "proreff-empirical") continue;
         EXPECT_EQ(createAgent(name, {})->name(), name);
     }
-    EXPECT_EQ(agentEncoders("qf-dino"), std::vector<std::string>{"synth-dino"});
-    EXPECT_EQ(agentEncoders("cow"), std::vector<std::string>{"synth-clip"});
+    EXPECT_EQ(agentEncoders("qf-dino"), std::vector<std::string>{"dino"});
+    EXPECT_EQ(agentEncoders("cow"), std::vector<std::string>{"clip"});
     EXPECT_TRUE(agentEncoders("bfs").empty());
-    EXPECT_EQ(agentEncoders("proreff-nofield"), std::vector<std::string>{"synth-dino"});
-    EXPECT_EQ(agentEncoders("proreff-gt"), std::vector<std::string>{"synth-dino"});
+    EXPECT_EQ(agentEncoders("proreff-nofield"), std::vector<std::string>{"dino"});
+    EXPECT_EQ(agentEncoders("proreff-gt"), std::vector<std::string>{"dino"});
     try {
         createAgent("astar", {});
         FAIL();

@@ -119,10 +119,22 @@ TEST_F(ProreffAgentTest, BadModelsAreNamed) {
     } catch (const DataError& e) {
         EXPECT_NE(std::string(e.what()).find("missing.safetensors"), std::string::npos);
     }
+    // A field of another width than the world's dino cloud (768) is refused when the episode
+    // starts, naming the file (the agent is made before it knows the world).
     FieldModel narrow(512, 1);
     p.model = (dir_.path() / "clip.safetensors").string();
     saveField(p.model, narrow, nullptr, {});
-    EXPECT_THROW(createProreffAgent(p), DataError);
+    const auto agent = createProreffAgent(p);
+    const SearchWorld world(world_->root(), "mini", dinoOnly());
+    EpisodeOptions one;
+    one.maxSteps = 1;
+    try {
+        runEpisode(world, world_->challenge("v0", {"v5"}), *agent, one);
+        FAIL() << "no error for a field of another width";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("clip.safetensors"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("512"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

@@ -129,8 +129,9 @@ class SearchTestWorld {
             c.index = int(h.categories.size());
             c.mappingIndex = c.index + 1;
             c.name = o.category;
+            // Asked by this name (Matterport data names targets by their mpcat40 label).
             c.mpcat40Index = 39;
-            c.mpcat40Name = "objects";
+            c.mpcat40Name = o.category;
             categoryOf[o.category] = c.index;
             h.categories.push_back(c);
         }

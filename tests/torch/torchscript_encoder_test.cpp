@@ -18,13 +18,13 @@
 #include "core/errors.h"
 #include "core/torch/torch_runtime.h"
 #include "core/torch/torchscript_encoder.h"
+#include "patch_embed_module.h"
 
 namespace proreff {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kDim = 16;
 constexpr int kGrid = 5;  // N = 25 patches, distinct from E, so [1, E, N] cannot pass for [1, N, E]
 constexpr int kPatch = 14;
 constexpr float kMean[3] = {0.485f, 0.456f, 0.406f};
@@ -47,39 +47,6 @@ class TempDir {
     fs::path path_;
 };
 
-struct PatchEmbed {
-    at::Tensor weight;  // [E, channels, P, P]
-    at::Tensor bias;    // [E]
-};
-
-PatchEmbed makePatchEmbed(int patch, int channels = 3, uint32_t seed = 7) {
-    std::mt19937 rng(seed);
-    std::normal_distribution<float> normal(0.0f, 0.1f);
-    PatchEmbed pe{at::empty({kDim, channels, patch, patch}), at::empty({kDim})};
-    float* w = pe.weight.data_ptr<float>();
-    for (int64_t i = 0; i < pe.weight.numel(); ++i) w[i] = normal(rng);
-    float* b = pe.bias.data_ptr<float>();
-    for (int64_t i = 0; i < kDim; ++i) b[i] = normal(rng);
-    return pe;
-}
-
-/// Saves a module holding `pe` whose forward is `body` (TorchScript; `y` is the conv output).
-fs::path saveModule(const fs::path& file, const PatchEmbed& pe, int patch, const std::string& body,
-                    std::optional<int64_t> embedDim = std::nullopt) {
-    torch::jit::Module m("PatchEmbed");
-    m.register_parameter("weight", pe.weight, false);
-    m.register_parameter("bias", pe.bias, false);
-    if (embedDim) m.register_attribute("embed_dim", c10::IntType::get(), *embedDim);
-    const std::string p = std::to_string(patch);
-    m.define(
-        "def forward(self, x):\n"
-        "    y = torch.conv2d(x, self.weight, self.bias, [" +
-        p + ", " + p + "])\n" + body);
-    m.save(file.string());
-    return file;
-}
-
-const std::string kTokens = "    return y.flatten(2).transpose(1, 2)\n";
 const std::string kMap = "    return y\n";
 const std::string kCls =
     "    t = y.flatten(2).transpose(1, 2)\n"
@@ -428,6 +395,59 @@ TEST(TorchScriptEncoder, SpecFactoryLoadsThePath) {
     EXPECT_THROW(makeTorchScriptEncoder(""), UsageError);
     EXPECT_EQ(expectDataError([&] { makeTorchScriptEncoder((dir / "no.pt").string()); }).path(),
               (dir / "no.pt").string());
+}
+
+// patchSize 0 finds the patch from the module's output on a probe image; --grid then sets the
+// input size (grid x patch), so a 16 x 16 grid of a patch-14 module reads 224 px.
+TEST(TorchScriptEncoder, PatchSizeIsFoundFromTheModuleAndTheGridSetsTheInput) {
+    TempDir dir;
+    for (const int patch : {8, 14, 16}) {
+        const PatchEmbed pe = makePatchEmbed(patch, 3, 40 + patch);
+        const fs::path file = saveModule(dir / ("p" + std::to_string(patch) + ".pt"), pe, patch,
+                                         patch == 16 ? kCls : kTokens);
+        TorchScriptEncoderOptions o;
+        o.grid = 3;
+        o.patchSize = 0;
+        const auto enc = loadTorchScriptEncoder(file, o);
+        EXPECT_EQ(enc->gridRows(), 3) << patch;
+        const cv::Mat img = testImage(3 * patch);
+        const PatchGrid g = enc->encode(rgbInput(img));
+        if (patch != 16)  // (the CLS layout's first token is not a patch; its grid is checked)
+            expectPatchesNear(g, referencePatches(img, pe, 3, patch, kMean, kStd));
+        EXPECT_NE(enc->fingerprint().find("patch " + std::to_string(patch)), std::string::npos)
+            << enc->fingerprint();
+    }
+    // The spec factory probes too: 16 x 16 of a patch-14 module.
+    const fs::path file = saveModule(dir / "f.pt", makePatchEmbed(kPatch), kPatch, kTokens);
+    const auto enc = makeTorchScriptEncoder(file.string(), 16);
+    EXPECT_EQ(enc->gridRows(), 16);
+    EXPECT_EQ(enc->gridCols(), 16);
+    EXPECT_NE(enc->fingerprint().find("16x16 patch 14"), std::string::npos) << enc->fingerprint();
+}
+
+TEST(TorchScriptEncoder, AModuleWithNoPatchGridIsADataErrorGivingItsOutputs) {
+    TempDir dir;
+    // Stride 10 divides neither 224 nor 518 into a whole grid.
+    const fs::path file = saveModule(dir / "p10.pt", makePatchEmbed(10), 10, kTokens);
+    TorchScriptEncoderOptions o;
+    o.patchSize = 0;
+    const DataError e = expectDataError([&] { loadTorchScriptEncoder(file, o); });
+    EXPECT_EQ(e.path(), file.string());
+    EXPECT_NE(e.problem().find("patch size"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("[1, 484, 16]"), std::string::npos) << e.what();
+}
+
+// The fingerprint names the weights: another module, another fingerprint; the same file, the same.
+TEST(TorchScriptEncoder, FingerprintChangesWithTheWeights) {
+    TempDir dir;
+    const fs::path a = saveModule(dir / "a.pt", makePatchEmbed(kPatch, 3, 1), kPatch, kTokens);
+    const fs::path b = saveModule(dir / "b.pt", makePatchEmbed(kPatch, 3, 2), kPatch, kTokens);
+    const std::string fa = loadTorchScriptEncoder(a, smallOptions())->fingerprint();
+    EXPECT_EQ(fa, loadTorchScriptEncoder(a, smallOptions())->fingerprint());
+    EXPECT_NE(fa, loadTorchScriptEncoder(b, smallOptions())->fingerprint());
+    TorchScriptEncoderOptions other = smallOptions();
+    other.grid = 4;
+    EXPECT_NE(fa, loadTorchScriptEncoder(a, other)->fingerprint());
 }
 
 TEST(TorchRuntime, ConfiguresThreads) {
