@@ -12,10 +12,9 @@ namespace proreff {
 TextSide::TextSide(const DataProfile& profile, const FeatureMeta& cloud)
     : root_(profile.root()), cloud_(cloud) {
     const std::string role = roleOf(cloud.role);
-    const fs::path file = textTablePath(root_, role.empty() ? cloud.role : role);
     std::error_code ec;
-    if (!role.empty() && fs::exists(file, ec)) {
-        table_ = readTextTable(file, cloud.dim);
+    if (!role.empty() && fs::exists(textTablePath(root_, role), ec)) {
+        table_ = readTextTable(textTablePath(root_, role), cloud.dim);
     } else if (isStandInEncoder(cloud.encoder)) {
         standIn_ = profile.encoder(cloud.encoder);
     }

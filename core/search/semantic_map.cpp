@@ -146,6 +146,7 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
                              " of the observation has an embedding of zero or non-finite norm");
     }
     std::vector<float> x(d), old(d), scratch;
+    std::vector<uint16_t> half(d);
     std::vector<uint8_t> touched(cells_.size(), 0);
     std::vector<int> touchedList;
     auto touch = [&](int cell) {
@@ -205,8 +206,8 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
             const int idx = c.size();
             c.positions.insert(c.positions.end(), {p.x(), p.y(), p.z()});
             const size_t at = c.embeddings.size();
-            c.embeddings.resize(at + d);
-            floatsToHalves(x.data(), c.embeddings.data() + at, d);
+            floatsToHalves(x.data(), half.data(), d);  // appended without zero-filling first
+            c.embeddings.append(half.data(), d);
             c.sumNorm.push_back(1.f);
             c.counts.push_back(1);
             uint8_t visited = 0;

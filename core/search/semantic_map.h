@@ -35,6 +35,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/util/growable_buffer.h"
+
 namespace proreff {
 
 struct SemanticMapOptions {
@@ -59,10 +61,10 @@ struct MapPointRef {
 struct MapCell {
     Eigen::Vector3i key = Eigen::Vector3i::Zero();  ///< (ix, iy, floor or iz)
     Eigen::Vector3f center = Eigen::Vector3f::Zero();
-    std::vector<float> positions;      ///< 3 per point
-    std::vector<uint16_t> embeddings;  ///< E per point, float16 unit directions
-    std::vector<float> sumNorm;        ///< |sum of merged embeddings|
-    std::vector<uint32_t> counts;      ///< points merged
+    std::vector<float> positions;         ///< 3 per point
+    GrowableBuffer<uint16_t> embeddings;  ///< E per point, float16 unit directions
+    std::vector<float> sumNorm;           ///< |sum of merged embeddings|
+    std::vector<uint32_t> counts;         ///< points merged
     std::vector<uint8_t> visited;
     std::vector<float> similarity;  ///< to the query (empty without one)
     std::vector<int> visits;        ///< indices of the visits that reach this cell
