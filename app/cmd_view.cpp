@@ -40,6 +40,7 @@ void run(ViewArgs& a) {
     declareInputFile(o.base, "the base model");
     declareInputTree(o.runs, "the run folder");
     declareInputFile(o.challenges, "the challenge file");
+    declareInputFile(o.practice, "the practice challenge file");
     declareInputFile(o.script, "the script");
     claimOutput(o.screenshot, "--screenshot");
     if (o.human) claimOutput(o.sessions, "--sessions");
@@ -48,6 +49,7 @@ void run(ViewArgs& a) {
     }
     if (o.human && (o.data.empty() || o.challenges.empty()))
         throw UsageError("--human needs --data DATA and --challenges C.json");
+    if (!o.human && !o.practice.empty()) throw UsageError("--practice is for --human sessions");
     const bool scripted = !o.script.empty() || !o.screenshot.empty();
     const bool headless =
         o.backend == "osmesa" || (o.backend == "auto" && (scripted || !displayAvailable()));
@@ -107,6 +109,9 @@ void setup(CLI::App& root) {
         ->capture_default_str();
     addInt(*cmd, "--count", o.count, 1, 100000, "Challenges per participant (--human)")
         ->capture_default_str();
+    cmd->add_option("--practice", o.practice,
+                    "Challenge file of the practice (--human; default: the study's): its "
+                    "challenge must lie in a building the participant is not assigned");
     addSeed(*cmd, "--seed", o.seed,
             "Run seed of live agents (as search --seed) and assignment seed of a new "
             "human session")

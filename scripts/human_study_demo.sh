@@ -27,6 +27,9 @@ if [ -z "${DISPLAY:-}" ]; then
   exec xvfb-run -a -s "-screen 0 1280x800x24" "$0" "$@"
 fi
 mkdir -p "$WORK/sessions" "$SHOTS"
+# The practice must not be a study building: one challenge in the val house.
+[ -f "$WORK/practice.json" ] || "$proreff" challenges --data "$DATA" --split val \
+  --per-building 1 --seed 3 --out "$WORK/practice.json"
 
 key() {  # held for 150 ms: the studio samples keys once a frame
   xdotool keydown "$1"
@@ -40,7 +43,8 @@ play() {  # participant
   local id=$1 session=$WORK/sessions/$1.jsonl
   RANDOM=$(printf '%s' "$id" | cksum | cut -d' ' -f1)
   "$proreff" view --human --backend glfw --data "$DATA" --challenges "$OUT/challenges.json" \
-    --sessions "$WORK/sessions" --count "$COUNT" --seed 1 --size 1280x720 \
+    --sessions "$WORK/sessions" --count "$COUNT" --practice "$WORK/practice.json" --seed 1 \
+    --size 1280x720 \
     > "$WORK/$id.log" 2>&1 &
   local pid=$!
   xdotool search --sync --onlyvisible --name "ProReFF Studio" windowfocus --sync >/dev/null

@@ -11,6 +11,7 @@
 #include <future>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -185,9 +186,12 @@ class AgentsMode : public StudioMode {
     /// The colour map and range the next tracks' quantities start with.
     PointQuantity similarityStyle_{"similarity", RangeFit::Manual, {0.f, 0.7f}};
     PointQuantity cellsStyle_{"cell D"};
-    std::future<void> work_;         ///< the decisions in flight (invalid when none)
-    std::vector<bool> picked_;       ///< the picker's checkboxes
-    size_t pickedFor_ = size_t(-1);  ///< the challenge they were filled for
+    std::future<void> work_;  ///< the decisions in flight (invalid when none)
+    /// The picker's ticked agents, by name (never by position: the list's order differs between
+    /// replay and live), filled from the shown tracks whenever pickedFor_ changes.
+    std::set<std::string> picked_;
+    std::string
+        pickedFor_;  ///< challenge, replay or live, and the shown agents they were filled for
 };
 
 /// Adds `challenge`, `agents`, `step`, `wait`, `run`, `timeline`, `play`, `reset-agents` to the

@@ -99,19 +99,24 @@ void AgentsMode::drawAgentPicker(Studio& s) {
             fmt::format("agents ({} of {})###agentpicker", tracks_.size(), choices.size()).c_str(),
             ImGuiTreeNodeFlags_DefaultOpen))
         return;
-    if (picked_.size() != choices.size() || pickedFor_ != challenge_) {
-        picked_.assign(choices.size(), false);
-        for (size_t k = 0; k < choices.size(); ++k)
-            for (const AgentTrack& t : tracks_)
-                picked_[k] = picked_[k] || (replaying() ? t.replay.agent : t.name) == choices[k];
-        pickedFor_ = challenge_;
+    std::string shown = std::to_string(challenge_) + (replaying() ? " replay:" : " live:");
+    for (const AgentTrack& t : tracks_) shown += " " + (replaying() ? t.replay.agent : t.name);
+    if (pickedFor_ != shown) {  // what is shown changed: the ticks say what is shown
+        picked_.clear();
+        for (const AgentTrack& t : tracks_) picked_.insert(replaying() ? t.replay.agent : t.name);
+        pickedFor_ = shown;
     }
     std::vector<std::string> names;
     for (size_t k = 0; k < choices.size(); ++k) {
-        bool on = picked_[k];
+        bool on = picked_.count(choices[k]) > 0;
         if (k % 3) ImGui::SameLine();
-        if (ImGui::Checkbox(choices[k].c_str(), &on)) picked_[k] = on;
-        if (picked_[k]) names.push_back(choices[k]);
+        if (ImGui::Checkbox(choices[k].c_str(), &on)) {
+            if (on)
+                picked_.insert(choices[k]);
+            else
+                picked_.erase(choices[k]);
+        }
+        if (on) names.push_back(choices[k]);
     }
     const size_t least = replaying() ? 1 : 2;
     ImGui::BeginDisabled(busy() || names.size() < least || names.size() > kMaxAgentsShown);

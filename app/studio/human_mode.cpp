@@ -25,26 +25,25 @@ bool sessionStarted(const HumanState& s, const std::string& id) {
     return readHumanSession(s.options.sessions / (id + ".jsonl")).actions.size() > 0;
 }
 
-/// A challenge of the file the participant is not assigned (one in another building if there
-/// is one), for the practice.
+/// The practice challenge: the first of --practice's file (else of the study's) that lies in a
+/// building the participant is not assigned, so the practice never shows a study building.
+/// Throws UsageError saying so when every candidate lies in an assigned building.
 Challenge practiceChallengeFor(const HumanState& s) {
     const std::vector<Challenge> assigned =
         assignChallenges(s.challenges.challenges, s.participant, s.options.count, s.options.seed);
-    const auto isAssigned = [&](const Challenge& c) {
-        for (const Challenge& a : assigned)
-            if (a.id == c.id) return true;
-        return false;
-    };
     const auto assignedScan = [&](const Challenge& c) {
         for (const Challenge& a : assigned)
             if (a.scan == c.scan) return true;
         return false;
     };
-    for (const Challenge& c : s.challenges.challenges)
-        if (!isAssigned(c) && !assignedScan(c)) return c;
-    for (const Challenge& c : s.challenges.challenges)
-        if (!isAssigned(c)) return c;
-    return s.challenges.challenges.front();
+    const bool own = !s.practiceChallenges.challenges.empty();
+    const ChallengeSet& from = own ? s.practiceChallenges : s.challenges;
+    for (const Challenge& c : from.challenges)
+        if (!assignedScan(c)) return c;
+    throw UsageError(fmt::format(
+        "no practice building: every building of {} is one of the {} this participant is "
+        "assigned; give a challenge file on another building with --practice FILE",
+        (own ? s.options.practice : s.options.challenges).string(), assigned.size()));
 }
 
 /// Where the participant stands, from the study or the practice (job thread or UI thread while
@@ -104,6 +103,12 @@ HumanMode::HumanMode(const StudioOptions& options) : s_(std::make_unique<HumanSt
         throw DataError(options.challenges.string(), "holds no challenges");
     // The whole file against the world before the first challenge is played.
     if (!options.data.empty()) checkChallenges(options.data, s_->challenges);
+    if (!options.practice.empty()) {
+        s_->practiceChallenges = readChallenges(options.practice);
+        if (s_->practiceChallenges.challenges.empty())
+            throw DataError(options.practice.string(), "holds no challenges");
+        if (!options.data.empty()) checkChallenges(options.data, s_->practiceChallenges);
+    }
 }
 
 HumanMode::~HumanMode() {
@@ -219,6 +224,8 @@ void HumanMode::setParticipant(Studio& studio, const std::string& id) {
     if (!validParticipantId(id))
         throw UsageError("participant ID '" + id + "': use 1 to 64 letters, digits, '-' or '_'");
     s_->participant = id;
+    s_->assigned =
+        assignChallenges(s_->challenges.challenges, id, s_->options.count, s_->options.seed).size();
     s_->phase = HumanPhase::Instructions;
     if (sessionStarted(*s_, id)) beginStudy(studio);  // a resumed session: no instructions again
 }
@@ -229,6 +236,8 @@ void HumanMode::practice(Studio& studio) {
         throw UsageError("the practice starts from the instructions");
     s_->practiceChallenge = practiceChallengeFor(*s_);
     s_->phase = HumanPhase::Practice;
+    studio.notify(fmt::format("practice in {} (not a study building): find a {}",
+                              s_->practiceChallenge.scan, s_->practiceChallenge.target));
     startJob(*s_, "loading the practice house", [this] {
         SearchWorldOptions o;
         o.encoders = {EpisodeOptions{}.stopEncoder};

@@ -242,6 +242,16 @@ void drawActions(Studio& studio, HumanState& s) {
         if (pressed('1' + k)) clickMove(studio, s, k);
 }
 
+/// "Begin the study: 3 challenges (Enter)", and why when fewer than --count are assigned.
+std::string beginLabel(const HumanState& s) {
+    std::string label =
+        fmt::format("Begin the study: {} challenge{}", s.assigned, s.assigned == 1 ? "" : "s");
+    if (s.assigned < size_t(s.options.count))
+        label += fmt::format(" (one per building: the file has {} of the {} asked)", s.assigned,
+                             s.options.count);
+    return label + " (Enter)";
+}
+
 }  // namespace
 
 void drawIdScreen(Studio& studio, HumanState& s) {
@@ -274,8 +284,7 @@ void drawInstructionScreen(Studio& studio, HumanState& s) {
         (!s.busy() && key('P')))
         act(studio, [&] { studio.human().practice(studio); });
     ImGui::SameLine(0, 40);
-    if (ImGui::Button(
-            fmt::format("Begin the study: {} challenges (Enter)", s.options.count).c_str()) ||
+    if (ImGui::Button(beginLabel(s).c_str()) ||
         (!s.busy() && key(ImGui::GetKeyIndex(ImGuiKey_Enter))))
         act(studio, [&] { studio.human().beginStudy(studio); });
     ImGui::EndDisabled();

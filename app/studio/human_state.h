@@ -43,8 +43,10 @@ struct HumanView {
 struct HumanState {
     StudioOptions options;
     ChallengeSet challenges;
+    ChallengeSet practiceChallenges;  ///< --practice's file; empty: the study's file
     HumanPhase phase = HumanPhase::Id;
     std::string participant;
+    size_t assigned = 0;  ///< the participant's challenges (one per building, at most --count)
     std::array<char, 65> idBuffer{};
     bool practised = false;
 

@@ -28,7 +28,10 @@ struct StudioOptions {
     std::string participant;                      ///< given: skip the ID entry
     std::filesystem::path sessions = "sessions";  ///< session files folder
     int count = 20;                               ///< challenges per participant
-    uint64_t seed = 0;                            ///< assignment seed of new sessions
+    /// Challenge file the practice is drawn from (default: the study's file); its challenge
+    /// must lie in a building the participant is not assigned.
+    std::filesystem::path practice;
+    uint64_t seed = 0;  ///< assignment seed of new sessions
 };
 
 }  // namespace proreff::app

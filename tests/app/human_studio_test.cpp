@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <random>
+#include <set>
 #include <thread>
 
 #include <opencv2/core.hpp>
@@ -455,3 +456,54 @@ TEST_F(HumanStudio, ResumeRestoresTheViewDirection) {
     EXPECT_LT(same, 1.0) << "the resumed view differs from the one left";
     EXPECT_GT(other, 10.0) << "turning the view changes nothing: the test cannot tell";
 }
+
+namespace {
+
+// The practice never shows a study building (issue 25): with every building of the file
+// assigned it is refused, naming --practice; with one left over it is that one; a --practice file
+// whose challenges all lie in assigned buildings is refused too, naming it.
+TEST_F(HumanStudio, ThePracticeIsNeverInAStudyBuilding) {
+    const fs::path script = scratch() / "practice.script";
+    std::ofstream(script) << "practice\n";
+    const auto view = [&](const std::string& participant, int count, const std::string& extra) {
+        return runCli("view --human --data " + quoted(data()) + " --challenges " +
+                          quoted(challenges()) + " --participant " + participant + " --sessions " +
+                          quoted(scratch() / ("practice_" + participant)) + " --count " +
+                          std::to_string(count) + " --seed 4 --size 320x240 " + extra +
+                          " --script " + quoted(script),
+                      scratch());
+    };
+    const ChallengeSet set = readChallenges(challenges());
+    std::set<std::string> scans;
+    for (const Challenge& c : set.challenges) scans.insert(c.scan);
+    const int all = int(scans.size());
+    ASSERT_GE(all, 2);
+
+    CliResult r = view("pa", all, "");
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.err.find("no practice building"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--practice FILE"), std::string::npos) << r.err;
+
+    r = view("pb", all - 1, "");
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    std::set<std::string> assigned;
+    for (const Challenge& c : assignChallenges(set.challenges, "pb", all - 1, 4))
+        assigned.insert(c.scan);
+    const size_t at = r.out.find("practice in ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string scan = r.out.substr(at + 12, r.out.find(' ', at + 12) - at - 12);
+    EXPECT_TRUE(scans.count(scan)) << scan;
+    EXPECT_FALSE(assigned.count(scan)) << "the practice is in study building " << scan;
+
+    const fs::path own = scratch() / "own_practice.json";
+    ChallengeSet one;
+    one.challenges.push_back(
+        *std::find_if(set.challenges.begin(), set.challenges.end(),
+                      [&](const Challenge& c) { return assigned.count(c.scan); }));
+    writeChallenges(own, one);
+    r = view("pb", all - 1, "--practice " + quoted(own));
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.err.find(own.string()), std::string::npos) << r.err;
+}
+
+}  // namespace
