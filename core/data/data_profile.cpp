@@ -61,7 +61,7 @@ std::string DataProfile::targetName(const HouseCategory& category) const {
 }
 
 std::unique_ptr<Encoder> DataProfile::encoder(const std::string& spec, int grid) const {
-    return createDataEncoder(root_, spec, grid);
+    return createWorldEncoder(spec, grid, worldEncoderKnobs(root_));
 }
 
 }  // namespace proreff

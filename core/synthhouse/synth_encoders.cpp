@@ -28,9 +28,4 @@ SynthEncoderKnobs worldEncoderKnobs(const std::filesystem::path& data) {
     return manifest ? manifest->encoder : SynthEncoderKnobs{};
 }
 
-std::unique_ptr<Encoder> createDataEncoder(const std::filesystem::path& data,
-                                           const std::string& spec, int grid) {
-    return createWorldEncoder(spec, grid, worldEncoderKnobs(data));
-}
-
 }  // namespace proreff

@@ -2,8 +2,9 @@
 // The encoders of a SynthHouse world: the stand-ins get the language prior of
 // core/features/language_prior.h (their own idea of where things are, not the generator's
 // placement rules), the catalogue's target categories as what distractor patches resemble, and
-// the world's confusion knobs. Every caller (extract, figures, agents, calibration) creates
-// encoders here, so image and text sides always agree.
+// the world's confusion knobs. A data folder's encoders come from DataProfile::encoder
+// (core/data/data_profile.h), which makes them here with the folder's knobs, so image and text
+// sides always agree.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -22,9 +23,5 @@ std::unique_ptr<Encoder> createWorldEncoder(const std::string& spec, int grid = 
 /// The knobs of DATA/synthhouse.json; the defaults for a folder without one (real data).
 /// Throws DataError naming the manifest when it is malformed.
 SynthEncoderKnobs worldEncoderKnobs(const std::filesystem::path& data);
-
-/// createWorldEncoder with the knobs of the data folder `data`.
-std::unique_ptr<Encoder> createDataEncoder(const std::filesystem::path& data,
-                                           const std::string& spec, int grid = 0);
 
 }  // namespace proreff
