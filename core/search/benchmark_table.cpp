@@ -292,18 +292,20 @@ std::string formatTablesMarkdown(const BenchmarkTables& t) {
     for (const TableRow& r : t.table1)
         if (!r.control && r.agent != "human") out += markdownRow(r, r.label);
     if (!t.table1.empty()) out += markdownRow(t.mean, "*" + t.mean.label + "*");
+    // The paper's order: the agents, their mean, the humans; then the controls under their own
+    // heading.
+    for (const TableRow& r : t.table1)
+        if (r.agent == "human") out += markdownRow(r, r.label);
     bool rule = false;
     for (const TableRow& r : t.table1) {
         if (!r.control) continue;
         if (!rule)
             out +=
                 "| *controls and ceilings: the same planner without what the field learned, or "
-                "with what a perfect field would predict* | | | | | | | | | |\n";
+                "with what a perfect field would predict* | | | | | | | | | | |\n";
         rule = true;
         out += markdownRow(r, r.label);
     }
-    for (const TableRow& r : t.table1)
-        if (r.agent == "human") out += markdownRow(r, r.label);
     if (!t.paired.empty()) {
         out +=
             "\nProReFF minus each agent, SPL in points on the challenges both ran (positive: "

@@ -144,6 +144,18 @@ TEST(BenchmarkTable, RatesPerFloorTypeMeanRowHumansAndTauTable) {
     EXPECT_EQ(t.table1[1].agent, "qf-dino");
     EXPECT_EQ(t.table1[2].agent, "proreff");
     EXPECT_EQ(t.table1[3].label, "Human Participants");
+    {  // The humans' row comes before the controls' heading, never under it.
+        std::vector<Episode> withControl = e;
+        withControl.push_back(episode("proreff-nofield", "a", true, 0.7, false));
+        const std::string md = formatTablesMarkdown(computeTables(withControl));
+        const size_t humans = md.find("| Human Participants |"), rule = md.find("*controls");
+        ASSERT_NE(humans, std::string::npos) << md;
+        ASSERT_NE(rule, std::string::npos) << md;
+        EXPECT_LT(humans, rule) << md;
+        const size_t eol = md.find('\n', rule), bol = md.rfind('\n', rule);
+        const std::string ruleRow = md.substr(bol + 1, eol - bol - 1);
+        EXPECT_EQ(std::count(ruleRow.begin(), ruleRow.end(), '|'), 12) << "11 columns: " << ruleRow;
+    }
     const TableRow& qf = t.table1[1];
     EXPECT_DOUBLE_EQ(qf.sr, 1.0);
     EXPECT_DOUBLE_EQ(qf.spl, 0.625);
