@@ -75,15 +75,17 @@ void loadScan(SceneData& d, const fs::path& root, const std::string& scan,
     splitMesh(n, buildingMesh(root, n.scan, n.house));
     n.encoders = presentEncoders(root, n.scan);
     if (!n.encoders.empty()) {
+        const std::string role = roleOf(encoder);
         const bool wanted =
-            std::find(n.encoders.begin(), n.encoders.end(), roleOf(encoder)) != n.encoders.end();
-        loadCloud(n, wanted ? roleOf(encoder) : n.encoders.front());
+            std::find(n.encoders.begin(), n.encoders.end(), role) != n.encoders.end();
+        loadCloud(n, wanted ? role : n.encoders.front());
     }
     d = std::move(n);
 }
 
 void loadCloud(SceneData& d, const std::string& name) {
-    const std::string encoder = roleOf(name).empty() ? name : roleOf(name);
+    const std::string role = roleOf(name);
+    const std::string& encoder = role.empty() ? name : role;
     if (std::find(d.encoders.begin(), d.encoders.end(), encoder) == d.encoders.end()) {
         std::string known;
         for (const auto& e : d.encoders) known += (known.empty() ? "" : ", ") + e;

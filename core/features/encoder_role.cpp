@@ -24,7 +24,8 @@ std::string standInEncoder(const std::string& role) {
 }
 
 bool isStandInEncoder(const std::string& encoder) {
-    return encoder == "synth-dino" || encoder == "synth-clip";
+    const std::string role = roleOf(encoder);
+    return !role.empty() && role != encoder;
 }
 
 EncoderChoice parseEncoderChoice(const std::string& arg) {

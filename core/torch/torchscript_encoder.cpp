@@ -49,12 +49,10 @@ class TorchScriptEncoder final : public Encoder {
     TorchScriptEncoder(std::string path, const TorchScriptEncoderOptions& options,
                        torch::jit::Module module)
         : path_(std::move(path)), opt_(options), module_(std::move(module)) {
-        if (opt_.patchSize == 0) opt_.patchSize = probePatchSize();
-        if (int64_t(opt_.grid) * opt_.patchSize > 16384)
-            throw UsageError(
-                fmt::format("TorchScript encoder: grid {} x patch size {} is out of "
-                            "range",
-                            opt_.grid, opt_.patchSize));
+        if (opt_.patchSize == 0) {
+            opt_.patchSize = probePatchSize();
+            checkOptions(opt_);  // the input side grid x patch, now that the patch is known
+        }
         fingerprint_ = fingerprintOf(path_);
         dim_ = readEmbedDim();
         if (dim_ == 0) {
