@@ -28,6 +28,7 @@ struct Options {
     float queryRadius = 1.f;
     std::string protocol = "viewpoint";
     int queries = -1;
+    int empiricalPool = 400000;
     bool allowForeignField = false;
 };
 
@@ -37,6 +38,7 @@ void run(Options o) {
     declareInputFile(o.eval.model, "the model");
     declareInputFile(o.eval.base, "the base model");
     declareInputFile(o.eval.empirical, "the empirical ceiling's table");
+    declareInputTree(o.eval.empiricalData, "the empirical ceiling's train data folder");
     claimOutput(o.out, "--out");
     claimOutput(md, "--markdown");
     for (const fs::path& field : {o.eval.model, o.eval.base})
@@ -45,6 +47,7 @@ void run(Options o) {
     if (o.eval.cluster.k < 1) throw UsageError("--k must be >= 1");
     if (!(o.eval.cluster.radius > 0)) throw UsageError("--radius must be positive");
     o.eval.cluster.gtCap = o.gtCap;
+    o.eval.neighbourField.pool = size_t(o.empiricalPool);
     o.eval.cluster.threads = o.eval.threads;
     o.eval.pointwise.seed = o.eval.cluster.seed;
     if (o.queryRadius <= 0 || !std::isfinite(o.queryRadius))
@@ -88,7 +91,7 @@ void setup(CLI::App& root) {
         "Predictive evaluation of trained fields on the val buildings: pointwise cosine "
         "similarity, cluster-based angular Wasserstein distance per configuration (base, "
         "base-sphere, aligned, aligned-original, aligned-sphere, aligned-shuffled, random, mean, "
-        "train-mean, scene-sample) and the fields' query dependence");
+        "train-mean, scene-sample, the ceiling empirical) and the fields' query dependence");
     FieldEvaluationOptions& e = o->eval;
     cmd->add_option("--data", e.data, "Data folder with extracted feature clouds")->required();
     cmd->add_option("--model", e.model,
@@ -98,7 +101,20 @@ void setup(CLI::App& root) {
     cmd->add_option("--base", e.base, "The base model (trained with --no-align)");
     cmd->add_option("--empirical", e.empirical,
                     "The empirical ceiling's table (proreff ceiling): the query-dependence "
-                    "ceiling \"empirical\"");
+                    "ceiling \"empirical\"; the ceiling of D runs with it (see --empirical-data)");
+    cmd->add_option("--empirical-data", e.empiricalData,
+                    "The data folder whose train split the ceiling of D (configuration "
+                    "\"empirical\") looks up (default: --data)");
+    addInt(*cmd, "--empirical-neighbours", e.neighbourField.neighbours, 1, 100000,
+           "The ceiling of D: train points that stand in for a query")
+        ->capture_default_str();
+    addInt(*cmd, "--empirical-pool", o->empiricalPool, 0, kMaxCount,
+           "The ceiling of D: train points searched for them (a seeded sample; 0: all)")
+        ->capture_default_str();
+    addReal(*cmd, "--empirical-tolerance", e.neighbourField.tolerance, 0, 10, true, false,
+            "The ceiling of D: metres from a neighbour's offset point within which its "
+            "observation's point counts")
+        ->capture_default_str();
     cmd->add_flag("--allow-foreign-field", o->allowForeignField,
                   "Evaluate fields trained on another world or encoder (warns; refused otherwise)");
     cmd->add_option("--out", o->out, "Report (.json)")->required();

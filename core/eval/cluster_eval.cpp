@@ -8,6 +8,7 @@
 #include "core/cluster/cluster_summary.h"
 #include "core/errors.h"
 #include "core/eval/eval_scene.h"
+#include "core/eval/neighbour_field.h"
 
 namespace proreff {
 namespace {
@@ -111,9 +112,16 @@ ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredict
                               const Eigen::VectorXf& trainMean,
                               const std::vector<EvalConfig>& configs,
                               const ClusterEvalOptions& options,
-                              const std::function<void()>& progress) {
+                              const std::function<void()>& progress,
+                              const NeighbourField* empirical) {
     if (options.k < 1) throw UsageError("K must be >= 1, got " + std::to_string(options.k));
     for (EvalConfig c : configs) {
+        if (c == EvalConfig::Empirical) {
+            if (!empirical || empirical->dim() != predictor.dim())
+                throw UsageError("the empirical configuration needs the train split's neighbour "
+                                 "field, of the clouds' E");
+            continue;
+        }
         if (!predictor.available(c))
             throw UsageError(std::string("configuration ") + evalConfigName(c) +
                              " needs a model that was not given");
@@ -222,6 +230,10 @@ ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredict
                     std::vector<size_t> drawn(gt.size());
                     for (size_t& d : drawn) d = scenePoints[pick(draws)];
                     pred = embeddingsOf(cloud, drawn);
+                } else if (c == EvalConfig::Empirical) {
+                    NeighbourPrediction np = empirical->predict(q, offsets);
+                    query.empiricalCovered = np.covered;
+                    pred = std::move(np.mu);
                 } else if (c == EvalConfig::Mean) {
                     pred = sceneMean.replicate(1, long(gt.size()));
                 } else {

@@ -53,12 +53,15 @@ struct EvalScene {
     std::shared_ptr<const StoredFeatureCloud> cloud;
 };
 
+class NeighbourField;
+
 struct ClusterQuery {
     std::string scan;
     int viewpoint = -1;  ///< the scene's viewpoint index in the cloud (-1: the whole building)
     size_t point = 0;    ///< query point index in the scan's cloud
     size_t gtCount = 0;  ///< GT points used (after the cap)
     std::map<EvalConfig, double> distance, centroidTerm, spreadTerm;
+    size_t empiricalCovered = 0;  ///< GT offsets the empirical field's neighbours covered
 };
 
 struct ClusterEvalResult {
@@ -92,13 +95,14 @@ std::vector<std::pair<size_t, int>> protocolScenes(const std::vector<EvalScene>&
                                                    size_t* available = nullptr);
 
 /// Runs the protocol for `configs` (each must be available in the predictor; train-mean needs
-/// `trainMean`, size E). `progress` (optional) is called after every drawn query. Throws
-/// UsageError for an unavailable configuration or K < 1.
+/// `trainMean`, size E; empirical needs `empirical`, of E). `progress` (optional) is called after
+/// every drawn query. Throws UsageError for an unavailable configuration or K < 1.
 ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredictor& predictor,
                               const Eigen::VectorXf& trainMean,
                               const std::vector<EvalConfig>& configs,
                               const ClusterEvalOptions& options,
-                              const std::function<void()>& progress = {});
+                              const std::function<void()>& progress = {},
+                              const NeighbourField* empirical = nullptr);
 
 /// D (and its terms) between one set of predictions and the GT summary (E x n columns; K-means
 /// seeded by `seed`). Throws std::invalid_argument like summarize when n < K.

@@ -6,7 +6,7 @@
 namespace proreff {
 namespace {
 
-constexpr std::array<std::pair<EvalConfig, const char*>, 10> kNames{{
+constexpr std::array<std::pair<EvalConfig, const char*>, 11> kNames{{
     {EvalConfig::Base, "base"},
     {EvalConfig::BaseSphere, "base-sphere"},
     {EvalConfig::Aligned, "aligned"},
@@ -17,6 +17,7 @@ constexpr std::array<std::pair<EvalConfig, const char*>, 10> kNames{{
     {EvalConfig::Mean, "mean"},
     {EvalConfig::TrainMean, "train-mean"},
     {EvalConfig::SceneSample, "scene-sample"},
+    {EvalConfig::Empirical, "empirical"},
 }};
 
 }  // namespace

@@ -24,6 +24,9 @@
 //                     GT's scene (the paper's baseline)
 //   train-mean        every prediction is the normalised mean embedding of the train scenes (a
 //                     reference; also in the pointwise evaluation)
+//   empirical         (distance only, the ceiling) the train split's looked-up field at the own
+//                     offsets (neighbour_field.h): what a perfect field trained on the train
+//                     buildings would predict
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,11 +43,12 @@ enum class EvalConfig {
     Random,
     Mean,
     TrainMean,
-    SceneSample
+    SceneSample,
+    Empirical
 };
 
 /// "base", "base-sphere", "aligned", "aligned-original", "aligned-sphere", "aligned-shuffled",
-/// "random", "mean", "train-mean", "scene-sample".
+/// "random", "mean", "train-mean", "scene-sample", "empirical".
 const char* evalConfigName(EvalConfig config);
 /// The configuration of a name; nullopt for an unknown one.
 std::optional<EvalConfig> evalConfigFromName(const std::string& name);

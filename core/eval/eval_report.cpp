@@ -86,7 +86,11 @@ std::vector<Comparison> claimComparisons(const std::vector<ConfigResult>& distan
         {"aligned-sphere", "base-sphere"},
         {"aligned", "aligned-shuffled"},
         {"aligned-sphere", "scene-sample"},
-        {"base", "scene-sample"}};
+        {"base", "scene-sample"},
+        {"aligned", "empirical"},
+        {"aligned-sphere", "empirical"},
+        {"base", "empirical"},
+        {"empirical", "mean"}};
     std::vector<Comparison> out;
     for (const auto& [a, b] : claims) {
         const ConfigResult *ra = find(a), *rb = find(b);
@@ -211,6 +215,11 @@ std::string evalReportJson(const EvalReport& r) {
                          {"scene_sample", s.sceneSample},
                          {"points", s.points},
                          {"viewpoints", s.viewpoints}};
+    if (!s.empiricalData.empty())
+        j["settings"]["empirical"] = Json{{"data", s.empiricalData},
+                                          {"pool", s.empiricalPool},
+                                          {"neighbours", s.empiricalNeighbours},
+                                          {"tolerance", s.empiricalTolerance}};
     Json pointwise = Json::object();
     for (const ConfigResult& c : r.pointwise) {
         Json e = statsJson(c.stats);
@@ -233,6 +242,7 @@ std::string evalReportJson(const EvalReport& r) {
                          {"available_scenes", r.availableScenes},
                          {"queries_drawn", r.queriesDrawn},
                          {"queries_skipped_few_gt", r.queriesSkippedFewGt},
+                         {"empirical_coverage", r.empiricalCoverage},
                          {"configs", distance}};
     Json comparisons = Json::array();
     for (const Comparison& c : r.comparisons)
@@ -282,6 +292,13 @@ EvalReport parseEvalReport(const std::string& text, const std::string& source) {
         e.sceneSample = s.value("scene_sample", 0);
         e.points = s.at("points").get<int>();
         e.viewpoints = s.at("viewpoints").get<int>();
+        if (s.contains("empirical")) {
+            const Json& m = s.at("empirical");
+            e.empiricalData = m.at("data").get<std::string>();
+            e.empiricalPool = m.at("pool").get<size_t>();
+            e.empiricalNeighbours = m.at("neighbours").get<int>();
+            e.empiricalTolerance = m.at("tolerance").get<float>();
+        }
         const Json& p = j.at("pointwise");
         r.pointwiseViewpoints = p.at("viewpoints").get<size_t>();
         r.pointwiseTriplets = p.at("triplets").get<size_t>();
@@ -302,6 +319,7 @@ EvalReport parseEvalReport(const std::string& text, const std::string& source) {
         r.queriesSkippedFewGt = d.at("queries_skipped_few_gt").get<size_t>();
         r.scenes = d.value("scenes", size_t(0));
         r.availableScenes = d.value("available_scenes", size_t(0));
+        r.empiricalCoverage = d.value("empirical_coverage", 0.0);
         for (const auto& [name, c] : d.at("configs").items()) {
             ConfigResult cr;
             cr.config = name;
@@ -390,6 +408,14 @@ std::string evalReportMarkdown(const EvalReport& r) {
                               c.config, c.stats.mean, c.stats.std, c.stats.median, c.stats.n,
                               average(c.centroidTerms), average(c.spreadTerms));
         md += "\n";
+        if (!s.empiricalData.empty() && r.distanceOf("empirical"))
+            md += fmt::format(
+                "`empirical` is the ceiling: the train split of {} looked up, not learned (the {} "
+                "points most like the query among {} drawn train points; at each, the embedding "
+                "its own observation holds within {} m of the offset; {:.0f}% of the GT offsets "
+                "found one, the rest the neighbours' mean).\n\n",
+                s.empiricalData, s.empiricalNeighbours, s.empiricalPool, s.empiricalTolerance,
+                100 * r.empiricalCoverage);
     }
     if (!r.comparisons.empty()) {
         md += "**Paired comparisons** over the same queries (D_a - D_b < 0: a beats b)\n\n";

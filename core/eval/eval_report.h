@@ -26,6 +26,12 @@ struct EvalSettings {
     double candidateFraction = 0.2;
     std::string protocol = "viewpoint";  ///< cluster_eval.h's EvalProtocol name
     int sceneSample = 0;                 ///< the seeded scene sample asked for (0: all)
+    /// The ceiling "empirical" of D (neighbour_field.h): the folder whose train split it looks
+    /// up (empty when it did not run), its pool, neighbours and tolerance (metres).
+    std::string empiricalData;
+    size_t empiricalPool = 0;
+    int empiricalNeighbours = 0;
+    float empiricalTolerance = 0.f;
 };
 
 struct ConfigResult {
@@ -59,6 +65,9 @@ struct EvalReport {
     size_t pointwiseViewpoints = 0, pointwiseTriplets = 0;
     size_t queriesDrawn = 0, queriesSkippedFewGt = 0;
     size_t scenes = 0, availableScenes = 0;  ///< scenes evaluated, of those the protocol offers
+    /// The share of the GT offsets at which the empirical field's neighbours held a point (the
+    /// rest got its fallback); 0 when it did not run.
+    double empiricalCoverage = 0;
     /// Query dependence (query_dependence.h); read back without the probes' vectors.
     std::optional<QueryDependenceResult> queryDependence;
     QueryDependenceOptions queryDependenceOptions;

@@ -114,7 +114,38 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
                              aligned ? &*aligned->align : nullptr, o.threads);
     std::vector<EvalConfig> pointwiseConfigs, distanceConfigs;
     Eigen::VectorXf trainMean;
+    std::unique_ptr<NeighbourField> neighbourField;
     for (EvalConfig c : allEvalConfigs()) {
+        if (c == EvalConfig::Empirical) {
+            if (o.empirical.empty() && o.empiricalData.empty()) continue;
+            const fs::path from = o.empiricalData.empty() ? o.data : o.empiricalData;
+            const DataFolder trainFolder = from == o.data ? folder : openDataFolder(from);
+            const auto it = trainFolder.splits.find("train");
+            if (it == trainFolder.splits.end() || it->second.empty()) {
+                report.skipped.push_back(
+                    {"empirical", from.string() +
+                                      " lists no train scans (the ceiling of D looks them up: "
+                                      "give --empirical-data TRAIN)"});
+                continue;
+            }
+            std::vector<std::shared_ptr<const StoredFeatureCloud>> train;
+            for (const EvalScene& t : openEvalScenes(from, it->second, o.encoder))
+                train.push_back(t.cloud);
+            if (train.front()->dim() != dim)
+                throw DataError(featureDir(from, it->second.front(), o.encoder).string(),
+                                fmt::format("train clouds have E={} but the {} split E={}",
+                                            train.front()->dim(), o.split, dim));
+            NeighbourFieldOptions no = o.neighbourField;
+            no.threads = o.threads;
+            no.seed = o.cluster.seed;
+            neighbourField = std::make_unique<NeighbourField>(std::move(train), no);
+            s.empiricalData = from.string();
+            s.empiricalPool = neighbourField->poolSize();
+            s.empiricalNeighbours = no.neighbours;
+            s.empiricalTolerance = no.tolerance;
+            distanceConfigs.push_back(c);
+            continue;
+        }
         if (!predictor.available(c)) {
             report.skipped.push_back(
                 {evalConfigName(c), needsBaseModel(c)
@@ -172,9 +203,12 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
                 protocolScenes(scenes, o.cluster).size() * size_t(std::max(0, o.cluster.queries)),
                 "queries");
         const ClusterEvalResult ce =
-            clusterEval(scenes, predictor, trainMean, distanceConfigs, o.cluster, [&] {
-                if (bar) bar->advance();
-            });
+            clusterEval(
+                scenes, predictor, trainMean, distanceConfigs, o.cluster,
+                [&] {
+                    if (bar) bar->advance();
+                },
+                neighbourField.get());
         if (ce.drawn > 0 && ce.queries.empty())
             throw UsageError(fmt::format(
                 "none of the {} drawn queries has K = {} ground-truth points within {:g} m "
@@ -184,6 +218,14 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
         report.queriesSkippedFewGt = ce.skippedFewGt;
         report.scenes = ce.scenes;
         report.availableScenes = ce.availableScenes;
+        if (neighbourField) {
+            size_t covered = 0, offsets = 0;
+            for (const ClusterQuery& q : ce.queries) {
+                covered += q.empiricalCovered;
+                offsets += q.gtCount;
+            }
+            report.empiricalCoverage = offsets ? double(covered) / double(offsets) : 0.0;
+        }
         for (EvalConfig c : distanceConfigs) {
             std::vector<double> values, centroid, spread;
             for (const ClusterQuery& q : ce.queries) {

@@ -13,6 +13,7 @@
 
 #include "core/eval/cluster_eval.h"
 #include "core/eval/eval_report.h"
+#include "core/eval/neighbour_field.h"
 #include "core/eval/pointwise_eval.h"
 #include "core/eval/query_dependence.h"
 #include "core/features/encoder_role.h"
@@ -24,6 +25,10 @@ struct FieldEvaluationOptions {
     /// The empirical ceiling's table (`proreff ceiling`): adds the query-dependence
     /// configuration "empirical". Empty (default): left out.
     std::filesystem::path empirical;
+    /// The ceiling of D, configuration "empirical" (neighbour_field.h), runs when `empirical` or
+    /// `empiricalData` is given: the train split of `empiricalData` (empty: `data`) looked up.
+    std::filesystem::path empiricalData;
+    NeighbourFieldOptions neighbourField;
     std::string split = "val";
     std::string encoder = kDinoRole;
     PointwiseOptions pointwise;

@@ -31,7 +31,7 @@ FieldPredictor::~FieldPredictor() = default;
 bool FieldPredictor::available(EvalConfig config) const {
     if (needsBaseModel(config)) return bool(base_);
     if (needsAlignedModel(config)) return bool(aligned_);
-    return true;
+    return config != EvalConfig::Empirical;
 }
 
 Eigen::MatrixXf FieldPredictor::predict(EvalConfig config, const TripletBatch& batch,

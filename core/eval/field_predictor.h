@@ -23,7 +23,8 @@ class FieldPredictor {
     ~FieldPredictor();
 
     int dim() const { return dim_; }
-    /// Whether the configuration can be computed from the models (random and mean: always).
+    /// Whether the configuration can be computed from the models (random and mean: always;
+    /// empirical: never, it is no model's).
     bool available(EvalConfig config) const;
 
     /// mu (E x T, unit columns) of `config` (base, aligned or aligned-original) for every

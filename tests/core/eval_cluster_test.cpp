@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "core/eval/cluster_eval.h"
 #include "core/eval/eval_scene.h"
+#include "core/eval/neighbour_field.h"
 #include "eval_test_util.h"
 
 using namespace proreff;
@@ -80,7 +81,12 @@ TEST_F(ClusterEvalTest, AFieldThatKnowsTheLocalEmbeddingBeatsRandomAndMean) {
     o.seed = 2;
     o.threads = 1;
     const std::vector<EvalConfig> configs = allEvalConfigs();
-    const ClusterEvalResult r = clusterEval({scene_}, predictor, axis(kDim, 1), configs, o);
+    // The ceiling looks the scene itself up: it should know the neighbourhood best of all.
+    const NeighbourField lookup({scene_.cloud}, NeighbourFieldOptions{});
+    const auto run = [&] {
+        return clusterEval({scene_}, predictor, axis(kDim, 1), configs, o, {}, &lookup);
+    };
+    const ClusterEvalResult r = run();
     EXPECT_EQ(r.drawn, 6u);
     ASSERT_EQ(r.queries.size() + r.skippedFewGt, 6u);
     ASSERT_GE(r.queries.size(), 4u);
@@ -102,19 +108,22 @@ TEST_F(ClusterEvalTest, AFieldThatKnowsTheLocalEmbeddingBeatsRandomAndMean) {
         EXPECT_NEAR(q.distance.at(EvalConfig::AlignedShuffled),
                     q.distance.at(EvalConfig::TrainMean), 1e-3);
         EXPECT_NEAR(q.distance.at(EvalConfig::BaseSphere), q.distance.at(EvalConfig::Base), 1e-3);
+        EXPECT_LT(q.distance.at(EvalConfig::Empirical), q.distance.at(EvalConfig::SceneSample));
+        EXPECT_LT(q.distance.at(EvalConfig::Empirical), q.distance.at(EvalConfig::Mean));
+        EXPECT_GT(q.empiricalCovered, 0u);
         for (EvalConfig c : configs)
             EXPECT_NEAR(q.centroidTerm.at(c) + q.spreadTerm.at(c), q.distance.at(c), 1e-9);
         EXPECT_EQ(q.viewpoint, -1);
     }
     // Seeded: the same seed gives the same queries and distances, another seed other queries.
-    const ClusterEvalResult again = clusterEval({scene_}, predictor, axis(kDim, 1), configs, o);
+    const ClusterEvalResult again = run();
     ASSERT_EQ(again.queries.size(), r.queries.size());
     for (size_t i = 0; i < r.queries.size(); ++i) {
         EXPECT_EQ(again.queries[i].point, r.queries[i].point);
         EXPECT_EQ(again.queries[i].distance, r.queries[i].distance);
     }
     o.seed = 3;
-    const ClusterEvalResult other = clusterEval({scene_}, predictor, axis(kDim, 1), configs, o);
+    const ClusterEvalResult other = run();
     bool differs = other.queries.size() != r.queries.size();
     for (size_t i = 0; !differs && i < r.queries.size(); ++i)
         differs = other.queries[i].point != r.queries[i].point;

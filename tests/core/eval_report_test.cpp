@@ -151,6 +151,41 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
         EXPECT_EQ(d.stats.n, r.queriesDrawn - r.queriesSkippedFewGt);
     EXPECT_EQ(r.settings.scans, (std::vector<std::string>{"val0"}));
     EXPECT_EQ(evalReportJson(evaluateField(o)).substr(0, 200), evalReportJson(r).substr(0, 200));
+    EXPECT_EQ(r.distanceOf("empirical"), nullptr);  // not asked for
+
+    // The ceiling of D looks up the train split of --empirical-data (here the folder itself),
+    // records how, and says how much of the GT it covered.
+    o.empiricalData = data;
+    o.neighbourField.neighbours = 3;
+    o.neighbourField.tolerance = 0.5f;
+    const EvalReport ceiling = evaluateField(o);
+    ASSERT_NE(ceiling.distanceOf("empirical"), nullptr);
+    EXPECT_EQ(ceiling.distanceOf("empirical")->stats.n, r.queriesDrawn - r.queriesSkippedFewGt);
+    EXPECT_EQ(ceiling.settings.empiricalData, data.string());
+    EXPECT_EQ(ceiling.settings.empiricalPool, 200u);  // every train point: fewer than the pool
+    EXPECT_EQ(ceiling.settings.empiricalNeighbours, 3);
+    EXPECT_GT(ceiling.empiricalCoverage, 0.0);
+    EXPECT_LE(ceiling.empiricalCoverage, 1.0);
+    const EvalReport back = parseEvalReport(evalReportJson(ceiling), "ceiling");
+    EXPECT_EQ(back.settings.empiricalData, data.string());
+    EXPECT_FLOAT_EQ(back.settings.empiricalTolerance, 0.5f);
+    EXPECT_DOUBLE_EQ(back.empiricalCoverage, ceiling.empiricalCoverage);
+    EXPECT_NE(evalReportMarkdown(ceiling).find("`empirical` is the ceiling"), std::string::npos);
+    bool compared = false;
+    for (const Comparison& c : ceiling.comparisons) compared |= c.a == "aligned" && c.b == "empirical";
+    EXPECT_TRUE(compared);
+    // A folder without train scans: skipped, saying which folder and what to give.
+    const fs::path valOnly = dir_ / "val-only";
+    writeDataFolder(valOnly, {}, {"val0"});
+    o.empiricalData = valOnly;
+    const EvalReport none = evaluateField(o);
+    EXPECT_EQ(none.distanceOf("empirical"), nullptr);
+    bool said = false;
+    for (const SkippedConfig& k : none.skipped)
+        said |= k.config == "empirical" && k.why.find("--empirical-data") != std::string::npos &&
+                k.why.find("val-only") != std::string::npos;
+    EXPECT_TRUE(said);
+    o.empiricalData.clear();
 
     // Only the aligned model: base is skipped and said so.
     o.base.clear();
