@@ -26,9 +26,10 @@ target_link_libraries(proreff_core PUBLIC ${OpenMP_CXX_LIBRARIES})
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_kernel.cpp PROPERTIES
                             COMPILE_OPTIONS "-O3;-march=native;-Wno-maybe-uninitialized")
 
-# The cloud check runs on every open: -O3 vectorises its float16 pass (7x: 0.19 -> 0.03 s for a
-# 382k x 768 cloud), with the baseline instruction set so the binary runs on every x86-64.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/features/cloud_check.cpp PROPERTIES
+# The float16 row check runs on every cloud open and every map observation: -O3 vectorises it
+# (7x: 0.19 -> 0.03 s for a 382k x 768 cloud), with the baseline instruction set so the binary
+# runs on every x86-64.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/half_rows.cpp PROPERTIES
                             COMPILE_OPTIONS "-O3")
 
 # LibTorch is confined to core/torch/ (one slow translation unit per file).

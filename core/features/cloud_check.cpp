@@ -5,33 +5,10 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "core/io/float16.h"
+#include "core/io/half_rows.h"
 
 namespace proreff {
 namespace fs = std::filesystem;
-
-namespace {
-
-/// The first row whose float16 values hold a NaN or an infinity (exponent all ones), or whose
-/// values are all (signed) zeros; n when none. Integer operations only, so it vectorises.
-size_t firstBadEmbedding(std::span<const uint16_t> halves, size_t dim, bool* zero) {
-    const size_t n = dim ? halves.size() / dim : 0;
-    for (size_t i = 0; i < n; ++i) {
-        const uint16_t* row = halves.data() + i * dim;
-        uint16_t nonFinite = 0, any = 0;
-        for (size_t k = 0; k < dim; ++k) {
-            nonFinite |= uint16_t((row[k] & 0x7C00) == 0x7C00);
-            any |= uint16_t(row[k] & 0x7FFF);
-        }
-        if (nonFinite || !any) {
-            *zero = !nonFinite;
-            return i;
-        }
-    }
-    return n;
-}
-
-}  // namespace
 
 void checkCloudContents(const fs::path& dir, const CloudArrays& c) {
     const size_t n = c.viewpoints.size();
@@ -43,7 +20,8 @@ void checkCloudContents(const fs::path& dir, const CloudArrays& c) {
                 fmt::format("row {}: position ({}, {}, {}) is not finite", i, p[0], p[1], p[2]));
     }
     bool zero = false;
-    const size_t bad = firstBadEmbedding(c.embeddings, size_t(c.dim), &zero);
+    const size_t rows = c.dim ? c.embeddings.size() / size_t(c.dim) : 0;
+    const size_t bad = firstBadHalfRow(c.embeddings.data(), rows, size_t(c.dim), &zero);
     if (bad < n)
         throw DataError((dir / "embeddings.npy").string(),
                         zero ? fmt::format("row {}: the embedding is all zeros (embeddings are "

@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/io/float16.h"
+#include "core/io/half_rows.h"
 #include "core/util/parallel.h"
 
 namespace proreff {
@@ -29,16 +30,6 @@ int64_t cellIndexOf(double v, double size) {
     constexpr double kFar = double(int64_t(1) << 30);
     const double i = std::floor(v / size);
     return static_cast<int64_t>(i >= -kFar ? std::min(i, kFar) : -kFar);
-}
-
-/// A row of float16 bit patterns with a non-finite value, or with no non-zero value.
-bool badHalfRow(const uint16_t* row, int dim) {
-    bool nonZero = false;
-    for (int e = 0; e < dim; ++e) {
-        if ((row[e] & 0x7C00) == 0x7C00) return true;
-        nonZero |= (row[e] & 0x7FFF) != 0;
-    }
-    return !nonZero;
 }
 
 double horizontalDistanceToBox(const Eigen::Vector2f& p, double x0, double y0, double size) {
@@ -141,10 +132,10 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
             throw UsageError("semantic map: point " + std::to_string(i) +
                              " of the observation has a non-finite position");
-        if (badHalfRow(embeddings + i * d, dim_))
-            throw UsageError("semantic map: point " + std::to_string(i) +
-                             " of the observation has an embedding of zero or non-finite norm");
     }
+    if (const size_t bad = firstBadHalfRow(embeddings, n, d); bad < n)
+        throw UsageError("semantic map: point " + std::to_string(bad) +
+                         " of the observation has an embedding of zero or non-finite norm");
     std::vector<float> x(d), old(d), scratch;
     std::vector<uint16_t> half(d);
     std::vector<uint8_t> touched(cells_.size(), 0);
@@ -157,6 +148,16 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
         }
     };
     const bool hasQ = hasQuery();
+    std::vector<uint64_t> voxelKeys;
+    if (options_.voxel > 0) {
+        const double v = options_.voxel;
+        voxelKeys.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            const float* p = positions + 3 * i;
+            voxelKeys[i] = packKey(cellIndexOf(p[0], v), cellIndexOf(p[1], v), cellIndexOf(p[2], v));
+        }
+    }
+    constexpr size_t kPrefetchAhead = 8;  // lookups in flight: the voxel table misses the cache
     for (size_t i = 0; i < n; ++i) {
         const Eigen::Vector3f p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
         halvesToFloats(embeddings + i * d, x.data(), d);
@@ -165,10 +166,9 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
         MapPointRef ref;
         uint64_t voxelKey = 0;
         if (options_.voxel > 0) {
-            const double v = options_.voxel;
-            voxelKey = packKey(cellIndexOf(p.x(), v), cellIndexOf(p.y(), v), cellIndexOf(p.z(), v));
-            auto it = voxelIndex_.find(voxelKey);
-            if (it != voxelIndex_.end()) ref = it->second;
+            if (i + kPrefetchAhead < n) voxelIndex_.prefetch(voxelKeys[i + kPrefetchAhead]);
+            voxelKey = voxelKeys[i];
+            if (const MapPointRef* found = voxelIndex_.find(voxelKey)) ref = *found;
         }
         if (ref.valid()) {  // merge into the voxel's point
             MapCell& c = cells_[static_cast<size_t>(ref.cell)];
@@ -219,7 +219,7 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
             c.visited.push_back(visited);
             c.visitedCount += visited;
             if (hasQ) c.similarity.push_back(similarityOf(c.embeddings.data() + at, scratch));
-            if (options_.voxel > 0) voxelIndex_.emplace(voxelKey, MapPointRef{cell, idx});
+            if (options_.voxel > 0) voxelIndex_.insert(voxelKey, MapPointRef{cell, idx});
             ++points_;
             touch(cell);
         }
@@ -320,9 +320,8 @@ size_t SemanticMap::memoryBytes() const {
                  c.embeddings.capacity() * sizeof(uint16_t) + c.sumNorm.capacity() * sizeof(float) +
                  c.counts.capacity() * sizeof(uint32_t) + c.visited.capacity() +
                  c.similarity.capacity() * sizeof(float) + c.visits.capacity() * sizeof(int);
+    bytes += voxelIndex_.memoryBytes();
     // unordered_map: one bucket pointer per bucket, one heap node (next, key, value) per entry
-    bytes += voxelIndex_.bucket_count() * sizeof(void*) +
-             voxelIndex_.size() * (sizeof(void*) + sizeof(uint64_t) + sizeof(MapPointRef) + 8);
     bytes += cellIndex_.bucket_count() * sizeof(void*) + cellIndex_.size() * 32;
     return bytes;
 }

@@ -35,6 +35,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/util/flat_u64_map.h"
 #include "core/util/growable_buffer.h"
 
 namespace proreff {
@@ -143,7 +144,7 @@ class SemanticMap {
     SemanticMapOptions options_;
     std::vector<MapCell> cells_;
     std::unordered_map<uint64_t, int> cellIndex_;
-    std::unordered_map<uint64_t, MapPointRef> voxelIndex_;
+    FlatU64Map<MapPointRef> voxelIndex_;
     std::vector<Visit> visits_;
     Eigen::VectorXf query_;
     size_t points_ = 0, added_ = 0;

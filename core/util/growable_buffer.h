@@ -1,13 +1,15 @@
 #pragma once
-// A growable array of trivially copyable values kept with malloc / realloc. Growing a large one
-// lets the C library move its pages (mremap) instead of copying them and touching fresh memory,
-// which std::vector's allocate-copy-free growth must do: the semantic map's per-cell embedding
-// rows grow this way by megabytes every observation.
+// A growable array of trivially copyable values: malloc / realloc while small, from kMapBytes on
+// an anonymous mapping grown with mremap, which moves its pages instead of copying them (glibc's
+// realloc copies blocks below its adaptive mmap threshold, up to 32 MiB, and std::vector always
+// allocates, copies and frees): the semantic map's per-cell embedding rows grow this way by
+// megabytes every observation.
 #include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <sys/mman.h>
 #include <type_traits>
 #include <utility>
 
@@ -19,8 +21,11 @@ class GrowableBuffer {
     static_assert(std::is_trivially_copyable_v<T>, "GrowableBuffer holds trivially copyable T");
 
   public:
+    /// Buffers of at least this many bytes live in their own mapping.
+    static constexpr std::size_t kMapBytes = std::size_t(1) << 20;
+
     GrowableBuffer() = default;
-    ~GrowableBuffer() { std::free(data_); }
+    ~GrowableBuffer() { release(); }
     GrowableBuffer(const GrowableBuffer& other) { append(other.data_, other.size_); }
     GrowableBuffer& operator=(const GrowableBuffer& other) {
         if (this != &other) {
@@ -32,13 +37,15 @@ class GrowableBuffer {
     GrowableBuffer(GrowableBuffer&& other) noexcept
         : data_(std::exchange(other.data_, nullptr)),
           size_(std::exchange(other.size_, 0)),
-          capacity_(std::exchange(other.capacity_, 0)) {}
+          capacity_(std::exchange(other.capacity_, 0)),
+          mapped_(std::exchange(other.mapped_, false)) {}
     GrowableBuffer& operator=(GrowableBuffer&& other) noexcept {
         if (this != &other) {
-            std::free(data_);
+            release();
             data_ = std::exchange(other.data_, nullptr);
             size_ = std::exchange(other.size_, 0);
             capacity_ = std::exchange(other.capacity_, 0);
+            mapped_ = std::exchange(other.mapped_, false);
         }
         return *this;
     }
@@ -48,25 +55,59 @@ class GrowableBuffer {
     std::size_t size() const { return size_; }
     std::size_t capacity() const { return capacity_; }
     bool empty() const { return size_ == 0; }
+    /// Whether the values live in their own mapping (capacity of kMapBytes or more).
+    bool mapped() const { return mapped_; }
 
     /// Appends n values (capacity at least doubles when it must grow). Throws std::bad_alloc;
     /// the buffer is unchanged then.
     void append(const T* values, std::size_t n) {
         if (n == 0) return;
-        if (size_ + n > capacity_) {
-            const std::size_t want = std::max(size_ + n, capacity_ * 2);
-            void* grown = std::realloc(data_, want * sizeof(T));
-            if (!grown) throw std::bad_alloc();
-            data_ = static_cast<T*>(grown);
-            capacity_ = want;
-        }
+        if (size_ + n > capacity_) grow(std::max(size_ + n, capacity_ * 2));
         std::memcpy(data_ + size_, values, n * sizeof(T));
         size_ += n;
     }
 
   private:
+    void grow(std::size_t want) {
+        std::size_t bytes = want * sizeof(T);
+        if (bytes < kMapBytes && !mapped_) {
+            void* grown = std::realloc(data_, bytes);
+            if (!grown) throw std::bad_alloc();
+            data_ = static_cast<T*>(grown);
+            capacity_ = want;
+            return;
+        }
+        constexpr std::size_t kPage = 4096;
+        bytes = (bytes + kPage - 1) / kPage * kPage;
+        void* grown = MAP_FAILED;
+        if (mapped_) {
+            grown = mremap(data_, capacity_ * sizeof(T), bytes, MREMAP_MAYMOVE);
+        } else {
+            grown = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+            if (grown != MAP_FAILED) {
+                if (size_) std::memcpy(grown, data_, size_ * sizeof(T));
+                std::free(data_);
+            }
+        }
+        if (grown == MAP_FAILED) throw std::bad_alloc();
+        // Transparent huge pages where the system offers them on request: one page fault and
+        // one clear per 2 MiB instead of per 4 KiB as the rows grow. Advice only; errors ignored.
+        madvise(grown, bytes, MADV_HUGEPAGE);
+        data_ = static_cast<T*>(grown);
+        capacity_ = bytes / sizeof(T);
+        mapped_ = true;
+    }
+
+    void release() noexcept {
+        if (mapped_)
+            munmap(data_, capacity_ * sizeof(T));
+        else
+            std::free(data_);
+    }
+
     T* data_ = nullptr;
     std::size_t size_ = 0, capacity_ = 0;
+    bool mapped_ = false;
 };
 
 }  // namespace proreff

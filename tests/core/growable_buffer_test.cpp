@@ -1,5 +1,5 @@
 // core/util/growable_buffer.h: appends keep every value through many growths, copies are deep,
-// moves leave the source empty.
+// moves leave the source empty; past kMapBytes a buffer lives in its own mapping.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -26,7 +26,9 @@ TEST(GrowableBuffer, AppendsKeepEveryValueThroughGrowth) {
         growths += b.capacity() != capacity;
         capacity = b.capacity();
         ASSERT_GE(b.capacity(), b.size());
+        ASSERT_EQ(b.mapped(), b.capacity() * sizeof(uint16_t) >= b.kMapBytes) << r;
     }
+    EXPECT_TRUE(b.mapped());  // grown past kMapBytes: its own mapping, moved by mremap
     ASSERT_EQ(b.size(), expected.size());
     EXPECT_TRUE(std::equal(expected.begin(), expected.end(), b.data()));
     EXPECT_LT(growths, 20u) << "capacity should grow geometrically";
@@ -55,6 +57,22 @@ TEST(GrowableBuffer, CopiesAreDeepAndMovesLeaveTheSourceEmpty) {
     EXPECT_EQ(a.data()[1], 2.f);
     a.append(v, 3);
     EXPECT_EQ(a.size(), 6u);
+
+    // The same for mapped buffers: a copy gets its own mapping, a move takes the mapping along.
+    std::vector<float> big(GrowableBuffer<float>::kMapBytes / sizeof(float) + 10);
+    std::iota(big.begin(), big.end(), 0.f);
+    GrowableBuffer<float> m;
+    m.append(big.data(), big.size());
+    ASSERT_TRUE(m.mapped());
+    GrowableBuffer<float> mc(m);
+    EXPECT_TRUE(mc.mapped());
+    EXPECT_NE(mc.data(), m.data());
+    EXPECT_TRUE(std::equal(big.begin(), big.end(), mc.data()));
+    GrowableBuffer<float> mm(std::move(m));
+    EXPECT_TRUE(mm.mapped());
+    EXPECT_FALSE(m.mapped());  // NOLINT(bugprone-use-after-move)
+    mm = std::move(mc);
+    EXPECT_EQ(mm.data()[big.size() - 1], big.back());
 }
 
 }  // namespace
