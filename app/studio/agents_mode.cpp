@@ -121,7 +121,7 @@ void AgentsMode::open(Studio& s) {
             }
         }
         if (runEpisodes.empty()) throw DataError(o.runs.string(), "the run has no episodes");
-        agentNames = o.agents;
+        agentNames = o.agents.empty() ? replayOpeningAgents(runEpisodes) : o.agents;
     } else {
         const ChallengeSet set = readChallenges(o.challenges);
         checkChallenges(o.data, set);

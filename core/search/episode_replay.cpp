@@ -1,11 +1,34 @@
 #include "core/search/episode_replay.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/errors.h"
 
 namespace proreff {
+
+std::vector<std::string> replayOpeningAgents(const std::vector<Episode>& episodes) {
+    std::map<std::string, std::pair<double, size_t>> spl;  // agent: (sum, episodes)
+    for (const Episode& e : episodes) {
+        auto& [sum, n] = spl[e.agent];
+        sum += e.spl;
+        ++n;
+    }
+    std::vector<std::pair<double, std::string>> ranked;  // (-mean SPL, name): best first
+    for (const auto& [agent, sn] : spl) ranked.push_back({-sn.first / double(sn.second), agent});
+    std::sort(ranked.begin(), ranked.end());
+    const bool hasProreff = spl.count("proreff") > 0;
+    std::vector<std::string> out;
+    if (hasProreff) out.push_back("proreff");
+    for (const auto& [negMean, agent] : ranked) {
+        if (out.size() == 2) break;
+        if (agent == "proreff") continue;
+        if (hasProreff && agent.rfind("proreff-", 0) == 0) continue;
+        out.push_back(agent);
+    }
+    return out;
+}
 
 int clampSteps(const Episode& episode, int steps) {
     return std::clamp(steps, 0, int(episode.decisions.size()));

@@ -11,6 +11,12 @@
 
 namespace proreff {
 
+/// The agents a replay opens with when none are asked for: "proreff" and its best baseline (of
+/// the agents that are neither ProReFF nor one of its controls and ceilings, "proreff-*", the one
+/// with the highest mean SPL over the episodes; ties: the first name in order). Without ProReFF in
+/// the run: its two agents of highest mean SPL. Fewer when the run has fewer agents.
+std::vector<std::string> replayOpeningAgents(const std::vector<Episode>& episodes);
+
 /// Decisions replayable from the log: min(steps, decisions.size()), 0 for negative steps.
 int clampSteps(const Episode& episode, int steps);
 

@@ -125,3 +125,31 @@ TEST(EpisodeReplay, ObservedPointsGrowWithTheSimulatedPathAndMatchTheFullRun) {
     EXPECT_EQ(previous, world.cloud("synth-dino").size()) << "every viewpoint was visited";
     EXPECT_THROW(nodesOf(world, {"nowhere"}, "log"), DataError);
 }
+
+TEST(EpisodeReplay, AReplayOpensWithProreffAndItsBestBaseline) {
+    const auto run = [](std::vector<std::pair<std::string, double>> agentSpl) {
+        std::vector<Episode> episodes;
+        for (const auto& [agent, spl] : agentSpl) {
+            Episode e;
+            e.agent = agent;
+            e.spl = spl;
+            episodes.push_back(e);
+        }
+        return replayOpeningAgents(episodes);
+    };
+    // The best baseline by mean SPL, not the first in the file; controls and ceilings are no
+    // baselines, however well they do.
+    EXPECT_EQ(run({{"random", 0.2},
+                   {"bfs", 0.3},
+                   {"bfs", 0.5},
+                   {"qf-dino", 0.35},
+                   {"proreff-gt", 0.9},
+                   {"proreff-blind", 0.8},
+                   {"proreff", 0.1}}),
+              (std::vector<std::string>{"proreff", "bfs"}));
+    // Without ProReFF: the two best agents, whatever they are; ties by name.
+    EXPECT_EQ(run({{"random", 0.2}, {"proreff-blind", 0.6}, {"dfs", 0.4}, {"cow", 0.4}}),
+              (std::vector<std::string>{"proreff-blind", "cow"}));
+    EXPECT_EQ(run({{"proreff", 0.3}}), (std::vector<std::string>{"proreff"}));
+    EXPECT_TRUE(run({}).empty());
+}
