@@ -3,7 +3,9 @@
 // compositing that with one full-viewport pass. On software rasterisers (llvmpipe) GL_POINTS
 // cost ~0.5 us each in the single-threaded geometry stage; this loop is several times faster
 // and follows the same rules (square of the point size around the window position, pixel
-// centres inside; discs for round points; depth test less).
+// centres inside; discs for round points; depth test less). Large clouds are splatted in
+// contiguous ranges on several threads, each into its own image, merged in range order: the same
+// image as one pass.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -34,14 +36,21 @@ class PointSplatter {
     ~PointSplatter();
     /// Splats into the current viewport of the bound framebuffer.
     void draw(const SplatInput& in, const Eigen::Matrix4f& viewProjection);
+    /// Threads of a splat (one per kPointsPerThread points at most); 0 = the hardware's.
+    /// Default 0.
+    void setThreads(int threads) { threads_ = threads; }
+    static constexpr size_t kPointsPerThread = 100000;
 
   private:
     void resize(int w, int h);
     std::unique_ptr<ShaderProgram> program_;
     unsigned vao_ = 0, colorTex_ = 0, depthTex_ = 0;
     int width_ = 0, height_ = 0;
+    int threads_ = 0;
     std::vector<uint32_t> color_;
     std::vector<float> depth_;
+    std::vector<std::vector<uint32_t>> extraColor_;  ///< the images of ranges 1, 2, ...
+    std::vector<std::vector<float>> extraDepth_;
 };
 
 }  // namespace detail

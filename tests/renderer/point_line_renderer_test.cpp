@@ -10,6 +10,7 @@
 #include "renderer/gl_context.h"
 #include "renderer/line_renderer.h"
 #include "renderer/point_renderer.h"
+#include "renderer/point_splatter.h"
 #include "renderer/render_target.h"
 #include "renderer/scene_renderer.h"
 
@@ -229,6 +230,50 @@ TEST(PointPaths, SplatAndGlPointsGiveTheSameImage) {
             EXPECT_GT(cv::countNonZero(images[1].reshape(1) != 255), 1000);
         }
     }
+}
+
+TEST(PointPaths, ASplatOnSeveralThreadsIsTheImageOfOnePass) {
+    // Every point twice, the copy in another colour: the depth test's ties are everywhere, and
+    // one pass keeps the first point of a pixel. Split in two ranges at the copies, the merge
+    // must keep the first range's.
+    auto ctx = createContext("osmesa", 16, 16);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+    const size_t half = detail::PointSplatter::kPointsPerThread * 3 / 2;
+    std::vector<Eigen::Vector3f> pts(2 * half), colors(2 * half);
+    for (size_t i = 0; i < half; ++i) {
+        pts[i] = pts[half + i] = {u(rng), u(rng), u(rng)};
+        colors[i] = {1.f, 0.2f, 0.f};
+        colors[half + i] = {0.f, 0.4f, 1.f};
+    }
+    detail::SplatInput in;
+    in.positions = &pts;
+    in.colors = &colors;
+    in.mode = 2;
+    in.pointSize = 3.f;
+    const Eigen::Matrix4f vp =
+        perspective(0.9f, 320.f / 240.f, 0.1f, 20.f) * lookAt({3, -4, 2.5f}, {0, 0, 0});
+    RenderTarget target(320, 240);
+    cv::Mat images[2];
+    for (int threads : {1, 2}) {
+        detail::PointSplatter splatter;
+        splatter.setThreads(threads);
+        target.bind();
+        clearBound({1.f, 1.f, 1.f});
+        splatter.draw(in, vp);
+        images[threads - 1] = target.readRgb();
+    }
+    EXPECT_EQ(cv::countNonZero(images[0].reshape(1) != images[1].reshape(1)), 0);
+    // The first copies won every pixel: no blue anywhere.
+    int orange = 0, blue = 0;
+    for (int y = 0; y < images[1].rows; ++y)
+        for (int x = 0; x < images[1].cols; ++x) {
+            const cv::Vec3b p = images[1].at<cv::Vec3b>(y, x);
+            orange += p == cv::Vec3b(255, 51, 0);
+            blue += p == cv::Vec3b(0, 102, 255);
+        }
+    EXPECT_GT(orange, 10000);
+    EXPECT_EQ(blue, 0);
 }
 
 TEST(LineRenderer, DrawsColouredSegmentsAndMarkerShapes) {
