@@ -24,6 +24,7 @@ struct Options {
     int dim = 768;
     int threads = 0;
     int chunk = 1024;
+    int factoredHead = 1;
 };
 
 void run(const Options& o) {
@@ -42,6 +43,7 @@ void run(const Options& o) {
     TrainerOptions topt;
     topt.threads = o.threads;
     topt.chunk = o.chunk;
+    topt.factoredHead = o.factoredHead != 0;
     FieldTrainer trainer(field, o.align ? &align : nullptr, topt);
     trainer.step(batch);  // warm-up: first-touch of the work buffers
     const double c0 = cpuSeconds();
@@ -53,9 +55,10 @@ void run(const Options& o) {
     fmt::print(
         "{{\"bench\":\"train\",\"triplets_per_s\":{:.0f},\"ms_per_step\":{:.2f},\"batch\":{},"
         "\"align\":{},\"threads\":{},\"points\":{},\"dim\":{},\"cpu_ms_per_step\":{:.2f},"
-        "\"loss\":{:.4f}}}\n",
+        "\"loss\":{:.4f},\"head\":\"{}\",\"kernel\":\"fp32\"}}\n",
         double(o.batch) * o.steps / sec, 1000.0 * sec / o.steps, o.batch, o.align,
-        trainer.threads(), o.points, o.dim, 1000.0 * cpu / o.steps, loss);
+        trainer.threads(), o.points, o.dim, 1000.0 * cpu / o.steps, loss,
+        o.factoredHead ? "factored" : "full");
 }
 
 void setup(CLI::App& bench) {
@@ -68,6 +71,9 @@ void setup(CLI::App& bench) {
     addInt(*cmd, "--dim", o->dim, 1, 8192, "Embedding size E");
     addInt(*cmd, "--threads", o->threads, 0, kMaxThreads, "Threads (0: OpenMP default)");
     addInt(*cmd, "--chunk", o->chunk, 1, 10000000, "Triplets per GEMM block");
+    addInt(*cmd, "--factored-head", o->factoredHead, 0, 1,
+           "1: the head through 256 x 256 products, 0: the full E-wide head")
+        ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }
 

@@ -78,6 +78,15 @@ struct Work {
     Mat hg1, hg2;          // 256 x C alignment activations
     Mat r, vr, dv, dr;     // 3 x C: rotation, rotated offsets, their gradients
     Mat s1, s6, sgq, sgt;  // 256 x P per-point sums of pre-activation gradients
+    // The factored head (see Impl::factored): G h + beta per triplet, the loss's coefficients,
+    // and this thread's sums for the head's gradient.
+    Mat gh;                           // 256 x C
+    Eigen::VectorXf kq, km, ds;       // C: d loss / d m = kq qn_t + km m; d loss / d s
+    Mat headA;                        // 256 x P: sum of kq h over the triplets aiming at p
+    Mat headS;                        // 256 x 256: sum of km h h^T
+    Eigen::VectorXf headR, headKq;    // 256: sum of km h; P: sum of kq per target point
+    Eigen::VectorXf headWs;           // 256: sum of ds h
+    double headKm = 0, headDs = 0;    // sums of km and ds
     AlignedFloats gf, ga;  // gradient buffers of threads other than 0
     double loss = 0;
 
@@ -86,7 +95,8 @@ struct Work {
         if (o.cols() >= c && o.rows() == dim + 1) return;
         h.assign(kFieldDepth, Mat(kW, c));
         o.resize(dim + 1, c);
-        for (Mat* m : {&d, &d2, &hg1, &hg2}) m->resize(kW, c);
+        for (Mat* m : {&d, &d2, &hg1, &hg2, &gh}) m->resize(kW, c);
+        for (Eigen::VectorXf* v : {&kq, &km, &ds}) v->resize(c);
         for (Mat* m : {&r, &vr, &dv, &dr}) m->resize(3, c);
     }
 };
@@ -98,17 +108,33 @@ struct FieldKernel::Impl {
     std::vector<LinearSpec> fl, al;
     std::size_t fieldSize = 0, alignSize = 0;
     Mat a1, a6, g1q, g1t, qn;  // per-point precomputations
+    // The head without its E-wide products (issue 24): with m = Wm h + bm (Wm the head's first
+    // E rows), |m|^2 = h.(G h + beta) + beta.h + |bm|^2 and m.qn_t = h.u_t + bm.qn_t, where
+    // G = Wm^T Wm, beta = Wm^T bm, u_p = Wm^T qn_p; the backward pass needs only G h + beta and
+    // u_t, and the head's gradient Qn A^T + Wm S + bm r^T is formed once per batch from per-point
+    // and 256 x 256 sums. The same function in exact arithmetic, ~1/3 of the head's work.
+    // Off when mu itself is asked for (TripletOutputView::mu) or by setFactoredHead(false).
+    bool factoredHead = true;
+    Mat headG, headU;                 // 256 x 256; 256 x P
+    Eigen::VectorXf headBeta, headCq;  // 256; P: bm . qn_p
+    double headBm2 = 0;
     std::vector<Work> work;
     // Staged copies of the caller's buffers (see FieldKernel::run).
     AlignedFloats fieldCopy, alignCopy, pointsCopy, offsetsCopy, fieldGrad, alignGrad;
 
     double run(const float* field, const float* align, const TripletBatchView& batch,
                float* fieldGrad, float* alignGrad, const TripletOutputView* out);
-    void precompute(const float* f, const float* a, const TripletBatchView& b);
+    void precompute(const float* f, const float* a, const TripletBatchView& b, bool factored);
     void forwardChunk(Work& w, const float* f, const float* a, const TripletBatchView& b, int begin,
-                      int c, double invT, bool grad, const TripletOutputView* out);
+                      int c, double invT, bool grad, bool factored,
+                      const TripletOutputView* out);
     void backwardChunk(Work& w, const float* f, const float* a, float* gf, float* ga,
-                       const TripletBatchView& b, int begin, int c);
+                       const TripletBatchView& b, int begin, int c, bool factored);
+    void forwardFactoredHead(Work& w, const float* f, const TripletBatchView& b, int begin, int c,
+                             double invT, bool grad, bool aligned, const TripletOutputView* out);
+    /// dh of the head into `d` and this thread's sums for the head's gradient.
+    void backwardFactoredHead(Work& w, const float* f, const TripletBatchView& b, int begin,
+                              int c, Mat& d, Mat& scratch);
 };
 
 FieldKernel::FieldKernel(int embeddingDim, int threads, int chunk) : impl_(new Impl) {
@@ -130,7 +156,12 @@ int FieldKernel::threads() const {
     return impl_->threads;
 }
 
-void FieldKernel::Impl::precompute(const float* f, const float* a, const TripletBatchView& b) {
+void FieldKernel::setFactoredHead(bool on) {
+    impl_->factoredHead = on;
+}
+
+void FieldKernel::Impl::precompute(const float* f, const float* a, const TripletBatchView& b,
+                                   bool factored) {
     const int E = dim, P = b.numPoints;
     Eigen::Map<const Mat> q(b.points, E, P);
     a1.resize(kW, P);
@@ -152,11 +183,23 @@ void FieldKernel::Impl::precompute(const float* f, const float* a, const Triplet
         const float n = qn.col(p).norm();
         if (n > 0) qn.col(p) /= n;
     }
+    if (factored) {
+        const auto& head = fl[kFieldDepth];
+        const auto wm = weight(f, head).topRows(E);
+        const auto bm = bias(f, head).head(E);
+        headG.resize(kW, kW);
+        headG.noalias() = wm.transpose() * wm;
+        headBeta.noalias() = wm.transpose() * bm;
+        headU.resize(kW, P);
+        headU.noalias() = wm.transpose() * qn;
+        headCq.noalias() = qn.transpose() * bm;
+        headBm2 = double(bm.squaredNorm());
+    }
 }
 
 void FieldKernel::Impl::forwardChunk(Work& w, const float* f, const float* a,
                                      const TripletBatchView& b, int begin, int c, double invT,
-                                     bool grad, const TripletOutputView* out) {
+                                     bool grad, bool factored, const TripletOutputView* out) {
     const int E = dim;
     const int* qi = b.qIndex + begin;
     const int* ti = b.tIndex + begin;
@@ -200,6 +243,10 @@ void FieldKernel::Impl::forwardChunk(Work& w, const float* f, const float* a,
         relu(hl);
     }
     const auto& head = fl[kFieldDepth];
+    if (factored) {
+        forwardFactoredHead(w, f, b, begin, c, invT, grad, a != nullptr, out);
+        return;
+    }
     auto o = w.o.leftCols(c);
     o.noalias() = weight(f, head) * h[kFieldDepth - 1].leftCols(c);
     o.colwise() += bias(f, head);
@@ -236,19 +283,92 @@ void FieldKernel::Impl::forwardChunk(Work& w, const float* f, const float* a,
     w.loss += lossSum;
 }
 
+void FieldKernel::Impl::forwardFactoredHead(Work& w, const float* f, const TripletBatchView& b,
+                                            int begin, int c, double invT, bool grad,
+                                            bool aligned, const TripletOutputView* out) {
+    const int E = dim;
+    const int* ti = b.tIndex + begin;
+    const auto& head = fl[kFieldDepth];
+    const auto hl = w.h[kFieldDepth - 1].leftCols(c);
+    auto gh = w.gh.leftCols(c);
+    gh.noalias() = headG * hl;
+    gh.colwise() += headBeta;
+    const auto ws = weight(f, head).row(E);
+    const float bs = bias(f, head)(E);
+    double lossSum = 0;
+    for (int k = 0; k < c; ++k) {
+        const auto hk = hl.col(k);
+        const double n2 = double(hk.dot(gh.col(k))) + double(headBeta.dot(hk)) + headBm2;
+        const float norm = std::max(float(std::sqrt(std::max(n2, 0.0))), 1e-12f);
+        const float invNorm = 1.f / norm;
+        const float cosine = (hk.dot(headU.col(ti[k])) + headCq(ti[k])) * invNorm;
+        const float s = ws.dot(hk) + bs;
+        const float var = softplus(s) + 1e-4f;
+        const float e = 1.f - cosine;
+        const float loss = e * e / (2.f * var) + 0.5f * std::log(var);
+        lossSum += loss;
+        if (out) {
+            const std::size_t t = std::size_t(begin) + k;
+            if (out->var) out->var[t] = var;
+            if (out->loss) out->loss[t] = loss;
+            if (out->rotation) {
+                for (int i = 0; i < 3; ++i) out->rotation[3 * t + i] = aligned ? w.r(i, k) : 0.f;
+            }
+        }
+        if (grad) {
+            const float dCos = float(-e / var * invT);
+            const float dVar = float((-e * e / (2.f * var * var) + 0.5f / var) * invT);
+            w.kq(k) = dCos * invNorm;
+            w.km(k) = -dCos * cosine * invNorm * invNorm;
+            w.ds(k) = dVar * sigmoid(s);
+        }
+    }
+    w.loss += lossSum;
+}
+
+void FieldKernel::Impl::backwardFactoredHead(Work& w, const float* f, const TripletBatchView& b,
+                                             int begin, int c, Mat& d, Mat& scratch) {
+    const int E = dim;
+    const int* ti = b.tIndex + begin;
+    const auto hl = w.h[kFieldDepth - 1].leftCols(c);
+    const auto gh = w.gh.leftCols(c);
+    const auto ws = weight(f, fl[kFieldDepth]).row(E).transpose();
+    const auto kq = w.kq.head(c), km = w.km.head(c), ds = w.ds.head(c);
+    auto dh = d.leftCols(c);
+    // d loss / d h = Wm^T (kq qn_t + km m) + ds ws = kq u_t + km (G h + beta) + ds ws
+    for (int k = 0; k < c; ++k)
+        dh.col(k) = kq(k) * headU.col(ti[k]) + km(k) * gh.col(k) + ds(k) * ws;
+    auto hkm = scratch.leftCols(c);
+    hkm.noalias() = hl * km.asDiagonal();
+    w.headS.noalias() += hkm * hl.transpose();
+    w.headR += hkm.rowwise().sum();
+    for (int k = 0; k < c; ++k) {
+        w.headA.col(ti[k]) += kq(k) * hl.col(k);
+        w.headKq(ti[k]) += kq(k);
+    }
+    w.headWs.noalias() += hl * ds;
+    w.headKm += double(km.sum());
+    w.headDs += double(ds.sum());
+}
+
 void FieldKernel::Impl::backwardChunk(Work& w, const float* f, const float* a, float* gf, float* ga,
-                                      const TripletBatchView& b, int begin, int c) {
+                                      const TripletBatchView& b, int begin, int c,
+                                      bool factored) {
     const int E = dim;
     const int* qi = b.qIndex + begin;
     const int* ti = b.tIndex + begin;
     auto& h = w.h;
     const auto& head = fl[kFieldDepth];
-    auto o = w.o.leftCols(c);
-    gweight(gf, head).noalias() += o * h[kFieldDepth - 1].leftCols(c).transpose();
-    gbias(gf, head) += o.rowwise().sum();
     Mat* d = &w.d;
     Mat* d2 = &w.d2;
-    d->leftCols(c).noalias() = weight(f, head).transpose() * o;
+    if (factored) {
+        backwardFactoredHead(w, f, b, begin, c, *d, *d2);
+    } else {
+        auto o = w.o.leftCols(c);
+        gweight(gf, head).noalias() += o * h[kFieldDepth - 1].leftCols(c).transpose();
+        gbias(gf, head) += o.rowwise().sum();
+        d->leftCols(c).noalias() = weight(f, head).transpose() * o;
+    }
     auto vr = w.vr.leftCols(c);
     auto dv = w.dv.leftCols(c);
     for (int l = kFieldDepth - 1; l >= 1; --l) {
@@ -341,7 +461,8 @@ double FieldKernel::Impl::run(const float* field, const float* align, const Trip
         if (align) std::fill(alignGrad, alignGrad + m.alignSize, 0.f);
     }
     if (T == 0) return 0.0;
-    m.precompute(field, align, batch);
+    const bool factored = m.factoredHead && !(out && out->mu);
+    m.precompute(field, align, batch, factored);
     const int nt = std::min(m.threads, std::max(1, T / 64));
     const double invT = 1.0 / T;
     const int width = std::min(m.chunk, (T + nt - 1) / nt);
@@ -363,13 +484,21 @@ double FieldKernel::Impl::run(const float* field, const float* align, const Trip
                 }
             }
             for (Mat* s : {&w.s1, &w.s6, &w.sgq, &w.sgt}) s->setZero(kW, P);
+            if (factored) {
+                w.headA.setZero(kW, P);
+                w.headS.setZero(kW, kW);
+                w.headR.setZero(kW);
+                w.headKq.setZero(P);
+                w.headWs.setZero(kW);
+                w.headKm = w.headDs = 0;
+            }
         }
         const int begin = int(std::int64_t(T) * t / nt);
         const int end = int(std::int64_t(T) * (t + 1) / nt);
         for (int b = begin; b < end; b += m.chunk) {
             const int c = std::min(m.chunk, end - b);
-            m.forwardChunk(w, field, align, batch, b, c, invT, grad, out);
-            if (grad) m.backwardChunk(w, field, align, gf, ga, batch, b, c);
+            m.forwardChunk(w, field, align, batch, b, c, invT, grad, factored, out);
+            if (grad) m.backwardChunk(w, field, align, gf, ga, batch, b, c, factored);
         }
     }
     double loss = 0;
@@ -384,6 +513,15 @@ double FieldKernel::Impl::run(const float* field, const float* align, const Trip
             w0.sgq += w.sgq;
             w0.sgt += w.sgt;
         }
+        if (factored) {
+            w0.headA += w.headA;
+            w0.headS += w.headS;
+            w0.headR += w.headR;
+            w0.headKq += w.headKq;
+            w0.headWs += w.headWs;
+            w0.headKm += w.headKm;
+            w0.headDs += w.headDs;
+        }
     }
 #pragma omp parallel for num_threads(nt) schedule(static)
     for (std::int64_t i = 0; i < std::int64_t(m.fieldSize); ++i) {
@@ -397,6 +535,22 @@ double FieldKernel::Impl::run(const float* field, const float* align, const Trip
     }
     Eigen::Map<const Mat> q(batch.points, E, P);
     const Work& w0 = m.work[0];
+    if (factored) {
+        // d loss / d Wm = sum (kq qn_t + km m) h^T = Qn A^T + Wm S + bm r^T; likewise for bm.
+        const auto& head = m.fl[kFieldDepth];
+        const auto wm = weight(field, head).topRows(E);
+        const auto bm = bias(field, head).head(E);
+        auto gw = gweight(fieldGrad, head);
+        auto gb = gbias(fieldGrad, head);
+        gw.topRows(E).noalias() += m.qn * w0.headA.transpose();
+        gw.topRows(E).noalias() += wm * w0.headS;
+        gw.topRows(E).noalias() += bm * w0.headR.transpose();
+        gb.head(E).noalias() += m.qn * w0.headKq;
+        gb.head(E).noalias() += wm * w0.headR;
+        gb.head(E) += float(w0.headKm) * bm;
+        gw.row(E) += w0.headWs.transpose();
+        gb(E) += float(w0.headDs);
+    }
     gweight(fieldGrad, m.fl[0]).leftCols(E).noalias() += w0.s1 * q.transpose();
     gbias(fieldGrad, m.fl[0]) += w0.s1.rowwise().sum();
     const auto& skip = m.fl[kFieldSkipLayer];

@@ -42,6 +42,10 @@ class FieldKernel {
                float* fieldGrad, float* alignGrad, const TripletOutputView* out);
 
     int threads() const;
+    /// The head's loss and gradient through 256 x 256 products instead of E-wide ones (the same
+    /// function; float rounding differs). Passes that ask for mu compute the head in full.
+    /// Default on.
+    void setFactoredHead(bool on);
 
   private:
     struct Impl;

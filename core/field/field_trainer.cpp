@@ -30,6 +30,7 @@ FieldTrainer::FieldTrainer(FieldModel& field, AlignModel* align, TrainerOptions 
       alignGrad_(align ? align->parameterCount() : 0),
       fieldAdam_(field.parameterCount(), options.adam),
       alignAdam_(align ? align->parameterCount() : 0, options.adam) {
+    kernel_->setFactoredHead(options.factoredHead);
     if (align && align->embeddingDim() != field.embeddingDim()) {
         throw UsageError("alignment network has embedding size " +
                          std::to_string(align->embeddingDim()) + " but the field has " +

@@ -19,6 +19,8 @@ struct TrainerOptions {
     AdamOptions adam;  ///< the same options for f and g
     int threads = 0;   ///< <= 0: OpenMP's default (OMP_NUM_THREADS or all cores)
     int chunk = 1024;  ///< triplets per GEMM block; memory ~ 12 x 256 x chunk floats per thread
+    /// The head through 256 x 256 products (FieldKernel::setFactoredHead). Default true.
+    bool factoredHead = true;
 };
 
 /// Per-triplet results of a forward pass.

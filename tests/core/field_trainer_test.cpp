@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/errors.h"
+#include "core/field/field_kernel.h"
 #include "core/field/field_trainer.h"
 #include "core/field/rodrigues.h"
 #include "field_reference.h"
@@ -255,4 +256,84 @@ TEST(FieldTrainer, RejectsMismatchedInput) {
     TripletBatch empty;
     empty.points.resize(8, 0);
     EXPECT_EQ(trainer.evaluate(empty), 0.f);
+}
+
+TEST(FieldTrainer, TheFactoredHeadIsTheFullHeadUpToRounding) {
+    // At the paper's E, with and without alignment: the same loss, outputs and gradient, and the
+    // same val loss after equal steps of training.
+    const int E = 768;
+    std::mt19937 rng(41);
+    const TripletBatch b = randomTripletBatch(E, 3, 16, rng);  // 768 triplets
+    const TripletBatch val = randomTripletBatch(E, 2, 16, rng);
+    for (bool aligned : {false, true}) {
+        FieldModel f0(E, 42), f1(E, 42);
+        AlignModel g0 = rotatingAlign(E, 43), g1 = rotatingAlign(E, 43);
+        TrainerOptions full, factored;
+        full.factoredHead = false;
+        full.chunk = factored.chunk = 200;  // ragged chunks
+        FieldTrainer a(f0, aligned ? &g0 : nullptr, full), c(f1, aligned ? &g1 : nullptr, factored);
+        const float la = a.computeGradients(b), lc = c.computeGradients(b);
+        EXPECT_NEAR(la, lc, 1e-5 * (1 + std::abs(la))) << aligned;
+        const auto& ga = a.fieldGradient();
+        const auto& gc = c.fieldGradient();
+        double diff = 0, norm = 0;
+        for (size_t i = 0; i < ga.size(); ++i) {
+            diff += double(ga[i] - gc[i]) * double(ga[i] - gc[i]);
+            norm += double(ga[i]) * double(ga[i]);
+        }
+        ASSERT_GT(norm, 0);
+        EXPECT_LT(std::sqrt(diff / norm), 1e-4) << "relative gradient difference, aligned "
+                                                << aligned;
+        if (aligned) {
+            double ad = 0, an = 0;
+            for (size_t i = 0; i < a.alignGradient().size(); ++i) {
+                const double x = a.alignGradient()[i], y = c.alignGradient()[i];
+                ad += (x - y) * (x - y);
+                an += x * x;
+            }
+            EXPECT_LT(std::sqrt(ad / an), 1e-4);
+        }
+        // Per-triplet outputs without mu take the factored path too: the same var, loss and
+        // rotation as the full head's.
+        TripletBatchView view;
+        view.dim = E;
+        view.numPoints = b.numPoints();
+        view.points = b.points.data();
+        view.numTriplets = b.numTriplets();
+        view.qIndex = b.qIndex.data();
+        view.tIndex = b.tIndex.data();
+        view.offsets = b.offsets.data();
+        std::vector<float> var[2], loss[2], rot[2];
+        for (int k = 0; k < 2; ++k) {
+            FieldKernel kernel(E, 2, 200);
+            kernel.setFactoredHead(k == 1);
+            var[k].resize(size_t(b.numTriplets()));
+            loss[k].resize(var[k].size());
+            rot[k].resize(3 * var[k].size());
+            TripletOutputView out;
+            out.var = var[k].data();
+            out.loss = loss[k].data();
+            out.rotation = rot[k].data();
+            kernel.run(f0.parameters().data(), aligned ? g0.parameters().data() : nullptr, view,
+                       nullptr, nullptr, &out);
+        }
+        for (size_t t = 0; t < var[0].size(); ++t) {
+            EXPECT_NEAR(var[0][t], var[1][t], 1e-5f * (1 + var[0][t])) << t;
+            EXPECT_NEAR(loss[0][t], loss[1][t], 1e-4f * (1 + std::abs(loss[0][t]))) << t;
+        }
+        EXPECT_EQ(rot[0], rot[1]);
+        // Training: Adam divides by the gradient's running scale, so rounding differences in
+        // near-zero gradient entries become steps of full size and the two runs drift apart
+        // like any two summation orders would; their val losses stay within 1%.
+        const float before = a.evaluate(val);
+        std::mt19937 draws(44);
+        for (int s = 0; s < 20; ++s) {
+            const TripletBatch next = randomTripletBatch(E, 3, 16, draws);
+            a.step(next);
+            c.step(next);
+        }
+        const float va = a.evaluate(val), vc = c.evaluate(val);
+        EXPECT_NE(va, before);
+        EXPECT_NEAR(va, vc, 1e-2 * std::abs(va)) << "val loss after 20 steps, aligned " << aligned;
+    }
 }
