@@ -25,6 +25,7 @@ struct Options {
     int threads = 0;
     int chunk = 1024;
     int factoredHead = 1;
+    std::string precision = "auto";
 };
 
 void run(const Options& o) {
@@ -44,6 +45,7 @@ void run(const Options& o) {
     topt.threads = o.threads;
     topt.chunk = o.chunk;
     topt.factoredHead = o.factoredHead != 0;
+    topt.precision = o.precision;
     FieldTrainer trainer(field, o.align ? &align : nullptr, topt);
     trainer.step(batch);  // warm-up: first-touch of the work buffers
     const double c0 = cpuSeconds();
@@ -55,10 +57,10 @@ void run(const Options& o) {
     fmt::print(
         "{{\"bench\":\"train\",\"triplets_per_s\":{:.0f},\"ms_per_step\":{:.2f},\"batch\":{},"
         "\"align\":{},\"threads\":{},\"points\":{},\"dim\":{},\"cpu_ms_per_step\":{:.2f},"
-        "\"loss\":{:.4f},\"head\":\"{}\",\"kernel\":\"fp32\"}}\n",
+        "\"loss\":{:.4f},\"head\":\"{}\",\"kernel\":\"{}\"}}\n",
         double(o.batch) * o.steps / sec, 1000.0 * sec / o.steps, o.batch, o.align,
         trainer.threads(), o.points, o.dim, 1000.0 * cpu / o.steps, loss,
-        o.factoredHead ? "factored" : "full");
+        o.factoredHead ? "factored" : "full", trainer.precision());
 }
 
 void setup(CLI::App& bench) {
@@ -73,6 +75,9 @@ void setup(CLI::App& bench) {
     addInt(*cmd, "--chunk", o->chunk, 1, 10000000, "Triplets per GEMM block");
     addInt(*cmd, "--factored-head", o->factoredHead, 0, 1,
            "1: the head through 256 x 256 products, 0: the full E-wide head")
+        ->capture_default_str();
+    addChoice(*cmd, "--precision", o->precision, {"auto", "fp32", "bf16"},
+              "The hidden layers' products: bf16 where the CPU has AVX512-BF16 (auto), or fp32")
         ->capture_default_str();
     cmd->callback([o] { run(*o); });
 }

@@ -39,6 +39,7 @@ struct TrainOptions {
     uint64_t seed = 0;
     bool resume = false;
     int threads = 2;
+    std::string precision = "auto";
     int maxViewpoints = 0;
     int batchViewpoints = 1;
     double checkpointMinutes = 5;
@@ -186,6 +187,7 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
             cfg.encoder, info.cloudFingerprint));
     TrainingRunOptions ro;
     ro.threads = o.threads;
+    ro.precision = o.precision;
     ro.checkpointSeconds = o.checkpointMinutes * 60.0;
     ro.maxSteps = o.maxSteps;
     ro.valEvery = o.valEvery;
@@ -208,11 +210,11 @@ void run(const TrainOptions& o, const CLI::App& cmd) {
     fmt::print(
         "train: {} on {} train viewpoints ({} scans), {} val viewpoints; E={}, N={}, {} "
         "triplets/epoch, {} viewpoint(s) a step, align {}, rotate {}, jitter {} m, lr {}, {} "
-        "threads; checkpoint every {} min\n",
+        "threads, {} products; checkpoint every {} min\n",
         cfg.encoder, trainingRun.trainViewpoints(), t.scans.size(), trainingRun.valViewpoints(),
         trainingRun.dim(), t.points, trainingRun.tripletsPerEpoch(), t.batchViewpoints,
         cfg.align ? "on" : "off", t.rotate ? "on" : "off", t.jitter, t.lr, o.threads,
-        o.checkpointMinutes);
+        trainingRun.precision(), o.checkpointMinutes);
     std::fflush(stdout);
     const TrainingOutcome done = trainingRun.run();
     if (done.stoppedAtMaxSteps) {
@@ -249,6 +251,10 @@ void setup(CLI::App& root) {
     addSeed(*cmd, "--seed", o->seed, "Seed (sampling, shuffling, initialisation; default 0)");
     cmd->add_flag("--resume", o->resume, "Continue from the checkpoint at --out");
     addInt(*cmd, "--threads", o->threads, 0, kMaxThreads, "Threads (default 2; 0: OpenMP default)");
+    addChoice(*cmd, "--precision", o->precision, {"auto", "fp32", "bf16"},
+              "The hidden layers' products: auto (bf16 where the CPU has AVX512-BF16, else "
+              "fp32), fp32, or bf16 (refused where the CPU lacks it)")
+        ->capture_default_str();
     addInt(*cmd, "--max-viewpoints", o->maxViewpoints, 0, kMaxCount,
            "Use at most K train and K val viewpoints (a seeded choice; 0: all)");
     addInt(*cmd, "--batch-viewpoints", o->batchViewpoints, 1, 100000,

@@ -26,6 +26,12 @@ target_link_libraries(proreff_core PUBLIC ${OpenMP_CXX_LIBRARIES})
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_kernel.cpp PROPERTIES
                             COMPILE_OPTIONS "-O3;-march=native;-Wno-maybe-uninitialized")
 
+# The bfloat16 product keeps its accumulators in registers only when its block loops unroll: -O3
+# (the AVX-512 code is selected by target attributes and a CPU check, so the baseline
+# instruction set stays).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/field/bf16_gemm.cpp PROPERTIES
+                            COMPILE_OPTIONS "-O3")
+
 # The float16 row check runs on every cloud open and every map observation: -O3 vectorises it
 # (7x: 0.19 -> 0.03 s for a 382k x 768 cloud), with the baseline instruction set so the binary
 # runs on every x86-64.

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/errors.h"
+#include "core/field/bf16_gemm.h"
 #include "core/field/param_layout.h"
 #include "core/field/rodrigues.h"
 
@@ -59,6 +61,34 @@ inline float sigmoid(float s) {
     return 1.f / (1.f + std::exp(-s));
 }
 
+/// One triplet's cosine NLL from its cosine, 1 / |m| and variance logit s, with what the backward
+/// pass needs: d loss / d m = kq qn_t + km m and d loss / d s = ds (the mean over T: invT).
+struct TripletLoss {
+    float var, loss, kq, km, ds;
+};
+inline TripletLoss tripletLoss(float cosine, float invNorm, float s, double invT) {
+    TripletLoss r{};
+    r.var = softplus(s) + 1e-4f;
+    const float e = 1.f - cosine;
+    r.loss = e * e / (2.f * r.var) + 0.5f * std::log(r.var);
+    const float dCos = float(-e / r.var * invT);
+    const float dVar = float((-e * e / (2.f * r.var * r.var) + 0.5f / r.var) * invT);
+    // d cos / d m = (qn - cos * mu) / |m|
+    r.kq = dCos * invNorm;
+    r.km = -dCos * cosine * invNorm * invNorm;
+    r.ds = dVar * sigmoid(s);
+    return r;
+}
+
+/// Triplet t's var, loss and rotation (zeros when `rotation` is null) where `out` asks for them.
+inline void writeOutputs(const TripletOutputView& out, std::size_t t, const TripletLoss& l,
+                         const float* rotation) {
+    if (out.var) out.var[t] = l.var;
+    if (out.loss) out.loss[t] = l.loss;
+    if (out.rotation)
+        for (int i = 0; i < 3; ++i) out.rotation[3 * t + i] = rotation ? rotation[i] : 0.f;
+}
+
 template <class M>
 void relu(M&& m) {
     m = m.cwiseMax(0.f);
@@ -67,6 +97,43 @@ void relu(M&& m) {
 template <class D, class H>
 void reluBackward(D&& d, const H& h) {
     d.array() *= (h.array() > 0.f).template cast<float>();
+}
+
+// The 256 x 256 products of the hidden layers, in bfloat16 with float32 sums (bf16_gemm.h) or
+// in float32 by Eigen. w: a row-major layer weight of `in` columns; off: the first of the kW
+// columns used.
+
+/// y = W[:, off, kW] x
+template <class Y, class X>
+void layerForward(bool bf16, const float* w, int in, int off, const X& x, Y&& y) {
+    if (bf16) {
+        gemmBf16(kW, int(x.cols()), kW, {w + off, in, 1}, {x.data(), 1, x.outerStride()},
+                 y.data(), y.outerStride(), false);
+    } else {
+        y.noalias() = WMap(w, kW, in).middleCols(off, kW) * x;
+    }
+}
+
+/// y = W[:, off, kW]^T d
+template <class Y, class D>
+void layerBackward(bool bf16, const float* w, int in, int off, const D& d, Y&& y) {
+    if (bf16) {
+        gemmBf16(kW, int(d.cols()), kW, {w + off, 1, in}, {d.data(), 1, d.outerStride()},
+                 y.data(), y.outerStride(), false);
+    } else {
+        y.noalias() = WMap(w, kW, in).middleCols(off, kW).transpose() * d;
+    }
+}
+
+/// G[:, off, kW] += d h^T (G row-major, `in` columns: its transpose's columns are G's rows)
+template <class D, class H>
+void layerGradient(bool bf16, float* g, int in, int off, const D& d, const H& h) {
+    if (bf16) {
+        gemmBf16(kW, kW, int(d.cols()), {h.data(), 1, h.outerStride()},
+                 {d.data(), d.outerStride(), 1}, g + off, in, true);
+    } else {
+        GMap(g, kW, in).middleCols(off, kW).noalias() += d * h.transpose();
+    }
 }
 
 using AlignedFloats = std::vector<float, Eigen::aligned_allocator<float>>;
@@ -115,6 +182,7 @@ struct FieldKernel::Impl {
     // and 256 x 256 sums. The same function in exact arithmetic, ~1/3 of the head's work.
     // Off when mu itself is asked for (TripletOutputView::mu) or by setFactoredHead(false).
     bool factoredHead = true;
+    bool bf16 = false;  ///< the hidden layers' products in bfloat16 (setPrecision)
     Mat headG, headU;                 // 256 x 256; 256 x P
     Eigen::VectorXf headBeta, headCq;  // 256; P: bm . qn_p
     double headBm2 = 0;
@@ -158,6 +226,18 @@ int FieldKernel::threads() const {
 
 void FieldKernel::setFactoredHead(bool on) {
     impl_->factoredHead = on;
+}
+
+void FieldKernel::setPrecision(const std::string& precision) {
+    if (precision == "bf16" && !bf16GemmAvailable())
+        throw UsageError("--precision bf16: this CPU has no AVX512-BF16 (use fp32 or auto)");
+    if (precision != "bf16" && precision != "fp32" && precision != "auto")
+        throw UsageError("precision must be auto, fp32 or bf16, got '" + precision + "'");
+    impl_->bf16 = precision == "bf16" || (precision == "auto" && bf16GemmAvailable());
+}
+
+std::string FieldKernel::precision() const {
+    return impl_->bf16 ? "bf16" : "fp32";
 }
 
 void FieldKernel::Impl::precompute(const float* f, const float* a, const TripletBatchView& b,
@@ -232,12 +312,13 @@ void FieldKernel::Impl::forwardChunk(Work& w, const float* f, const float* a,
     for (int l = 1; l < kFieldDepth; ++l) {
         auto hl = h[l].leftCols(c);
         const auto wl = weight(f, fl[l]);
+        const int in = fl[l].in;
         if (l == kFieldSkipLayer) {
-            hl.noalias() = wl.rightCols(kW) * h[l - 1].leftCols(c);
+            layerForward(bf16, wl.data(), in, E + 3, h[l - 1].leftCols(c), hl);
             hl.noalias() += wl.middleCols(E, 3) * vr;
             for (int k = 0; k < c; ++k) hl.col(k) += a6.col(qi[k]);
         } else {
-            hl.noalias() = wl * h[l - 1].leftCols(c);
+            layerForward(bf16, wl.data(), in, 0, h[l - 1].leftCols(c), hl);
             hl.colwise() += bias(f, fl[l]);
         }
         relu(hl);
@@ -257,27 +338,16 @@ void FieldKernel::Impl::forwardChunk(Work& w, const float* f, const float* a,
         const float invNorm = 1.f / norm;
         const float cosine = qn.col(ti[k]).dot(m) * invNorm;
         const float s = o(E, k);
-        const float var = softplus(s) + 1e-4f;
-        const float e = 1.f - cosine;
-        const float loss = e * e / (2.f * var) + 0.5f * std::log(var);
-        lossSum += loss;
+        const TripletLoss l = tripletLoss(cosine, invNorm, s, invT);
+        lossSum += l.loss;
         if (out) {
             const std::size_t t = std::size_t(begin) + k;
             if (out->mu) Eigen::Map<Eigen::VectorXf>(out->mu + t * E, E) = m * invNorm;
-            if (out->var) out->var[t] = var;
-            if (out->loss) out->loss[t] = loss;
-            if (out->rotation) {
-                for (int i = 0; i < 3; ++i) out->rotation[3 * t + i] = a ? w.r(i, k) : 0.f;
-            }
+            writeOutputs(*out, t, l, a ? &w.r(0, k) : nullptr);
         }
         if (grad) {
-            const float dCos = float(-e / var * invT);
-            const float dVar = float((-e * e / (2.f * var * var) + 0.5f / var) * invT);
-            // d cos / d m = (qn - cos * mu) / |m|
-            const float kq = dCos * invNorm;
-            const float km = -dCos * cosine * invNorm * invNorm;
-            m = kq * qn.col(ti[k]) + km * m;
-            o(E, k) = dVar * sigmoid(s);
+            m = l.kq * qn.col(ti[k]) + l.km * m;
+            o(E, k) = l.ds;
         }
     }
     w.loss += lossSum;
@@ -302,25 +372,13 @@ void FieldKernel::Impl::forwardFactoredHead(Work& w, const float* f, const Tripl
         const float norm = std::max(float(std::sqrt(std::max(n2, 0.0))), 1e-12f);
         const float invNorm = 1.f / norm;
         const float cosine = (hk.dot(headU.col(ti[k])) + headCq(ti[k])) * invNorm;
-        const float s = ws.dot(hk) + bs;
-        const float var = softplus(s) + 1e-4f;
-        const float e = 1.f - cosine;
-        const float loss = e * e / (2.f * var) + 0.5f * std::log(var);
-        lossSum += loss;
-        if (out) {
-            const std::size_t t = std::size_t(begin) + k;
-            if (out->var) out->var[t] = var;
-            if (out->loss) out->loss[t] = loss;
-            if (out->rotation) {
-                for (int i = 0; i < 3; ++i) out->rotation[3 * t + i] = aligned ? w.r(i, k) : 0.f;
-            }
-        }
+        const TripletLoss l = tripletLoss(cosine, invNorm, ws.dot(hk) + bs, invT);
+        lossSum += l.loss;
+        if (out) writeOutputs(*out, std::size_t(begin) + k, l, aligned ? &w.r(0, k) : nullptr);
         if (grad) {
-            const float dCos = float(-e / var * invT);
-            const float dVar = float((-e * e / (2.f * var * var) + 0.5f / var) * invT);
-            w.kq(k) = dCos * invNorm;
-            w.km(k) = -dCos * cosine * invNorm * invNorm;
-            w.ds(k) = dVar * sigmoid(s);
+            w.kq(k) = l.kq;
+            w.km(k) = l.km;
+            w.ds(k) = l.ds;
         }
     }
     w.loss += lossSum;
@@ -377,16 +435,17 @@ void FieldKernel::Impl::backwardChunk(Work& w, const float* f, const float* a, f
         const auto wl = weight(f, fl[l]);
         auto gw = gweight(gf, fl[l]);
         auto next = d2->leftCols(c);
+        const int in = fl[l].in;
         if (l == kFieldSkipLayer) {
-            gw.rightCols(kW).noalias() += dl * h[l - 1].leftCols(c).transpose();
+            layerGradient(bf16, gw.data(), in, E + 3, dl, h[l - 1].leftCols(c));
             gw.middleCols(E, 3).noalias() += dl * vr.transpose();
             for (int k = 0; k < c; ++k) w.s6.col(qi[k]) += dl.col(k);
             dv.noalias() = wl.middleCols(E, 3).transpose() * dl;
-            next.noalias() = wl.rightCols(kW).transpose() * dl;
+            layerBackward(bf16, wl.data(), in, E + 3, dl, next);
         } else {
-            gw.noalias() += dl * h[l - 1].leftCols(c).transpose();
+            layerGradient(bf16, gw.data(), in, 0, dl, h[l - 1].leftCols(c));
             gbias(gf, fl[l]) += dl.rowwise().sum();
-            next.noalias() = wl.transpose() * dl;
+            layerBackward(bf16, wl.data(), in, 0, dl, next);
         }
         std::swap(d, d2);
     }

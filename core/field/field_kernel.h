@@ -5,6 +5,7 @@
 // (different vector widths would otherwise break Eigen's allocator and ODR). No Eigen here.
 #include <cstddef>
 #include <memory>
+#include <string>
 
 namespace proreff {
 
@@ -46,6 +47,12 @@ class FieldKernel {
     /// function; float rounding differs). Passes that ask for mu compute the head in full.
     /// Default on.
     void setFactoredHead(bool on);
+    /// "fp32", "bf16" (the hidden layers' 256 x 256 products in bfloat16 with float32 sums,
+    /// bf16_gemm.h; UsageError where the CPU lacks AVX512-BF16) or "auto" (bf16 where the CPU
+    /// has it). Default fp32.
+    void setPrecision(const std::string& precision);
+    /// What runs: "fp32" or "bf16".
+    std::string precision() const;
 
   private:
     struct Impl;

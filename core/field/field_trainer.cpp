@@ -8,17 +8,6 @@
 namespace proreff {
 namespace {
 
-TripletBatchView view(const TripletBatch& b) {
-    TripletBatchView v;
-    v.dim = b.dim();
-    v.numPoints = b.numPoints();
-    v.points = b.points.data();
-    v.numTriplets = b.numTriplets();
-    v.qIndex = b.qIndex.data();
-    v.tIndex = b.tIndex.data();
-    v.offsets = b.offsets.data();
-    return v;
-}
 
 }  // namespace
 
@@ -31,6 +20,7 @@ FieldTrainer::FieldTrainer(FieldModel& field, AlignModel* align, TrainerOptions 
       fieldAdam_(field.parameterCount(), options.adam),
       alignAdam_(align ? align->parameterCount() : 0, options.adam) {
     kernel_->setFactoredHead(options.factoredHead);
+    kernel_->setPrecision(options.precision);
     if (align && align->embeddingDim() != field.embeddingDim()) {
         throw UsageError("alignment network has embedding size " +
                          std::to_string(align->embeddingDim()) + " but the field has " +
@@ -44,6 +34,10 @@ int FieldTrainer::threads() const {
     return kernel_->threads();
 }
 
+std::string FieldTrainer::precision() const {
+    return kernel_->precision();
+}
+
 void FieldTrainer::check(const TripletBatch& batch) const {
     batch.validate();
     if (batch.dim() != field_.embeddingDim()) {
@@ -55,7 +49,7 @@ void FieldTrainer::check(const TripletBatch& batch) const {
 float FieldTrainer::computeGradients(const TripletBatch& batch) {
     check(batch);
     return float(kernel_->run(field_.parameters().data(),
-                              align_ ? align_->parameters().data() : nullptr, view(batch),
+                              align_ ? align_->parameters().data() : nullptr, kernelView(batch),
                               fieldGrad_.data(), alignGrad_.data(), nullptr));
 }
 
@@ -78,7 +72,7 @@ float FieldTrainer::evaluate(const TripletBatch& batch, TripletOutputs* out) {
         o = {out->mu.data(), out->var.data(), out->loss.data(), out->rotation.data()};
     }
     return float(kernel_->run(field_.parameters().data(),
-                              align_ ? align_->parameters().data() : nullptr, view(batch), nullptr,
+                              align_ ? align_->parameters().data() : nullptr, kernelView(batch), nullptr,
                               nullptr, out ? &o : nullptr));
 }
 

@@ -4,6 +4,7 @@
 // hand-written backward (through mu's L2-normalisation, Rodrigues' rotation and g) and Adam.
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/field/adam.h"
@@ -21,6 +22,8 @@ struct TrainerOptions {
     int chunk = 1024;  ///< triplets per GEMM block; memory ~ 12 x 256 x chunk floats per thread
     /// The head through 256 x 256 products (FieldKernel::setFactoredHead). Default true.
     bool factoredHead = true;
+    /// "fp32", "bf16" or "auto" (FieldKernel::setPrecision). Default fp32.
+    std::string precision = "fp32";
 };
 
 /// Per-triplet results of a forward pass.
@@ -53,6 +56,8 @@ class FieldTrainer {
     Adam& fieldOptimizer() { return fieldAdam_; }
     Adam& alignOptimizer() { return alignAdam_; }
     int threads() const;
+    /// What the kernel runs: "fp32" or "bf16".
+    std::string precision() const;
 
   private:
     void check(const TripletBatch& batch) const;

@@ -66,6 +66,7 @@ struct TrainingRun::Impl {
         TrainerOptions topt;
         topt.adam.lr = t.lr;
         topt.threads = options.threads;
+        topt.precision = options.precision;
         trainer = std::make_unique<FieldTrainer>(field, align ? &*align : nullptr, topt);
         worldEval = std::make_unique<FieldTrainer>(field, nullptr, topt);
     }
@@ -305,6 +306,9 @@ TrainingOutcome TrainingRun::run() {
 
 int TrainingRun::dim() const {
     return impl_->field.embeddingDim();
+}
+std::string TrainingRun::precision() const {
+    return impl_->trainer->precision();
 }
 size_t TrainingRun::trainViewpoints() const {
     return impl_->trainSel.size();

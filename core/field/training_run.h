@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/features/feature_store.h"
@@ -17,6 +18,10 @@ namespace proreff {
 
 struct TrainingRunOptions {
     int threads = 2;                 ///< kernel threads (<= 0: OpenMP's default)
+    /// The hidden layers' products: "auto" (bf16 where the CPU has AVX512-BF16, else fp32),
+    /// "fp32" or "bf16" (FieldKernel::setPrecision). A resumed run equals an uninterrupted one
+    /// of the same precision.
+    std::string precision = "auto";
     double checkpointSeconds = 300;  ///< also at every epoch end and at a stop; 0: every step
     long maxSteps = 0;      ///< stop (checkpointed) once the run has made this many steps; 0: none
     long valEvery = 0;      ///< a val-loss record every this many steps too; 0: epoch ends only
@@ -53,6 +58,8 @@ class TrainingRun {
     TrainingOutcome run();
 
     int dim() const;
+    /// What the kernel runs: "fp32" or "bf16".
+    std::string precision() const;
     size_t trainViewpoints() const;
     size_t valViewpoints() const;
     size_t tripletsPerEpoch() const;

@@ -9,6 +9,18 @@
 
 namespace proreff {
 
+TripletBatchView kernelView(const TripletBatch& b) {
+    TripletBatchView v;
+    v.dim = b.dim();
+    v.numPoints = b.numPoints();
+    v.points = b.points.data();
+    v.numTriplets = b.numTriplets();
+    v.qIndex = b.qIndex.data();
+    v.tIndex = b.tIndex.data();
+    v.offsets = b.offsets.data();
+    return v;
+}
+
 void TripletBatch::validate() const {
     const std::size_t t = qIndex.size();
     if (tIndex.size() != t || std::size_t(offsets.cols()) != t) {

@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "core/field/field_kernel.h"
+
 namespace proreff {
 
 struct TripletBatch {
@@ -34,6 +36,9 @@ struct TripletBatch {
 
 /// Random unit-embedding data: `viewpoints` groups of `pointsPerViewpoint` points in a 4 m cube,
 /// all N^2 triplets per group. For benchmarks and tests.
+/// The kernel's view of a batch (its arrays, not copied: valid while the batch lives).
+TripletBatchView kernelView(const TripletBatch& batch);
+
 TripletBatch randomTripletBatch(int embeddingDim, int viewpoints, int pointsPerViewpoint,
                                 std::mt19937& rng);
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/errors.h"
+#include "core/field/bf16_gemm.h"
 #include "core/field/field_kernel.h"
 #include "core/field/field_trainer.h"
 #include "core/field/rodrigues.h"
@@ -26,6 +27,16 @@ AlignModel rotatingAlign(int E, uint32_t seed) {
 }
 
 }  // namespace
+
+/// Trains both on the same 20 fresh batches (E = 768, 3 viewpoints of 16 points each).
+static void trainBoth(FieldTrainer& a, FieldTrainer& b, uint32_t seed) {
+    std::mt19937 draws(seed);
+    for (int s = 0; s < 20; ++s) {
+        const TripletBatch next = randomTripletBatch(768, 3, 16, draws);
+        a.step(next);
+        b.step(next);
+    }
+}
 
 TEST(TripletBatch, AllPairsOfAViewpoint) {
     Eigen::MatrixXf f = Eigen::MatrixXf::Random(4, 3);
@@ -295,14 +306,7 @@ TEST(FieldTrainer, TheFactoredHeadIsTheFullHeadUpToRounding) {
         }
         // Per-triplet outputs without mu take the factored path too: the same var, loss and
         // rotation as the full head's.
-        TripletBatchView view;
-        view.dim = E;
-        view.numPoints = b.numPoints();
-        view.points = b.points.data();
-        view.numTriplets = b.numTriplets();
-        view.qIndex = b.qIndex.data();
-        view.tIndex = b.tIndex.data();
-        view.offsets = b.offsets.data();
+        const TripletBatchView view = kernelView(b);
         std::vector<float> var[2], loss[2], rot[2];
         for (int k = 0; k < 2; ++k) {
             FieldKernel kernel(E, 2, 200);
@@ -326,14 +330,49 @@ TEST(FieldTrainer, TheFactoredHeadIsTheFullHeadUpToRounding) {
         // near-zero gradient entries become steps of full size and the two runs drift apart
         // like any two summation orders would; their val losses stay within 1%.
         const float before = a.evaluate(val);
-        std::mt19937 draws(44);
-        for (int s = 0; s < 20; ++s) {
-            const TripletBatch next = randomTripletBatch(E, 3, 16, draws);
-            a.step(next);
-            c.step(next);
-        }
+        trainBoth(a, c, 44);
         const float va = a.evaluate(val), vc = c.evaluate(val);
         EXPECT_NE(va, before);
         EXPECT_NEAR(va, vc, 1e-2 * std::abs(va)) << "val loss after 20 steps, aligned " << aligned;
     }
+}
+
+TEST(FieldTrainer, BfloatProductsTrainToTheSameValLossWithinOnePercent) {
+    if (!bf16GemmAvailable())
+        GTEST_SKIP() << "this CPU reports no AVX512-BF16: training runs its FP32 products here ("
+                     << bf16AutoPrecision() << ")";
+    const int E = 768;
+    std::mt19937 rng(51);
+    const TripletBatch val = randomTripletBatch(E, 2, 16, rng);
+    for (bool aligned : {false, true}) {
+        FieldModel f0(E, 52), f1(E, 52);
+        AlignModel g0 = rotatingAlign(E, 53), g1 = rotatingAlign(E, 53);
+        TrainerOptions fp32, bf16;
+        bf16.precision = "bf16";
+        FieldTrainer a(f0, aligned ? &g0 : nullptr, fp32), c(f1, aligned ? &g1 : nullptr, bf16);
+        EXPECT_EQ(a.precision(), "fp32");
+        EXPECT_EQ(c.precision(), "bf16");
+        const float before = a.evaluate(val);
+        EXPECT_NEAR(c.evaluate(val), before, 1e-2 * std::abs(before));
+        trainBoth(a, c, 54);
+        const float va = a.evaluate(val), vc = c.evaluate(val);
+        EXPECT_GT(std::abs(va - before), 10 * std::abs(va - vc)) << "training moved the loss";
+        EXPECT_NEAR(va, vc, 1e-2 * std::abs(va)) << "val loss after 20 steps, aligned " << aligned;
+    }
+    TrainerOptions unknown;
+    unknown.precision = "fp8";
+    FieldModel f(8, 1);
+    EXPECT_THROW(FieldTrainer(f, nullptr, unknown), UsageError);
+}
+
+TEST(FieldTrainer, AutoPrecisionIsWhatTheCpuHas) {
+    FieldModel f(8, 1);
+    TrainerOptions o;
+    o.precision = "auto";
+    EXPECT_EQ(FieldTrainer(f, nullptr, o).precision(), bf16AutoPrecision());
+    o.precision = "bf16";
+    if (bf16GemmAvailable())
+        EXPECT_EQ(FieldTrainer(f, nullptr, o).precision(), "bf16");
+    else
+        EXPECT_THROW(FieldTrainer(f, nullptr, o), UsageError);
 }
