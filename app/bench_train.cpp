@@ -10,6 +10,7 @@
 #include "app/bench.h"
 #include "app/option_checks.h"
 #include "core/field/field_trainer.h"
+#include "core/util/cpu_features.h"
 
 namespace proreff::app {
 namespace {
@@ -57,10 +58,10 @@ void run(const Options& o) {
     fmt::print(
         "{{\"bench\":\"train\",\"triplets_per_s\":{:.0f},\"ms_per_step\":{:.2f},\"batch\":{},"
         "\"align\":{},\"threads\":{},\"points\":{},\"dim\":{},\"cpu_ms_per_step\":{:.2f},"
-        "\"loss\":{:.4f},\"head\":\"{}\",\"kernel\":\"{}\"}}\n",
+        "\"loss\":{:.4f},\"head\":\"{}\",\"kernel\":\"{}\",\"isa\":\"{}\"}}\n",
         double(o.batch) * o.steps / sec, 1000.0 * sec / o.steps, o.batch, o.align,
         trainer.threads(), o.points, o.dim, 1000.0 * cpu / o.steps, loss,
-        o.factoredHead ? "factored" : "full", trainer.precision());
+        o.factoredHead ? "factored" : "full", trainer.precision(), kernelIsaName(kernelIsa()));
 }
 
 void setup(CLI::App& bench) {

@@ -12,19 +12,32 @@ if(PROREFF_FUZZ)
   target_compile_options(proreff_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined -g)
 endif()
 
-# The field's hot loops: only this file gets -O3 -march=native and OpenMP (it renames Eigen's
-# namespace so its wide-vector code never mixes with the rest). Users link the OpenMP runtime.
+# The hot kernels are built twice, for AVX2 + FMA and for AVX-512, and chosen at run time
+# (core/util/cpu_features.h), so one binary runs on every x86-64 machine with AVX2 and uses
+# AVX-512 where the machine has it.
+set(PROREFF_AVX2_FLAGS "-mavx2;-mfma;-mf16c")
+set(PROREFF_AVX512_FLAGS "${PROREFF_AVX2_FLAGS};-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl")
+
+# The field's hot loops: only these two files get -O3 and OpenMP (each renames Eigen's namespace
+# so its wide-vector code never mixes with the rest). Users link the OpenMP runtime.
 # -Wno-maybe-uninitialized: GCC 12 false positives inside avx512fintrin.h.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/field/field_kernel.cpp PROPERTIES
-                            COMPILE_OPTIONS
-                            "-O3;-march=native;${OpenMP_CXX_FLAGS};-Wno-maybe-uninitialized")
+foreach(isa AVX2 AVX512)
+  string(TOLOWER ${isa} lower)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/field/field_kernel_${lower}.cpp
+                              PROPERTIES COMPILE_OPTIONS
+                              "-O3;${PROREFF_${isa}_FLAGS};${OpenMP_CXX_FLAGS};-Wno-maybe-uninitialized")
+endforeach()
 target_link_libraries(proreff_core PUBLIC ${OpenMP_CXX_LIBRARIES})
 
-# Clustering's GEMM loops (assignment to centroids): -O3 -march=native under a renamed Eigen, as
-# above, without OpenMP (callers parallelise with core/util/parallel.h).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_kernel.cpp PROPERTIES
-                            COMPILE_OPTIONS "-O3;-march=native;-Wno-maybe-uninitialized")
+# Clustering's GEMM loops (assignment to centroids): -O3 under a renamed Eigen, built twice, for
+# AVX2 + FMA and for AVX-512, and chosen at run time (core/util/cpu_features.h), so the binary
+# runs on every x86-64 machine with AVX2; without OpenMP (callers parallelise with
+# core/util/parallel.h).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_kernel_avx2.cpp PROPERTIES
+                            COMPILE_OPTIONS "-O3;${PROREFF_AVX2_FLAGS};-Wno-maybe-uninitialized")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_kernel_avx512.cpp PROPERTIES
+                            COMPILE_OPTIONS "-O3;${PROREFF_AVX512_FLAGS};-Wno-maybe-uninitialized")
 
 # The bfloat16 product keeps its accumulators in registers only when its block loops unroll: -O3
 # (the AVX-512 code is selected by target attributes and a CPU check, so the baseline

@@ -1,7 +1,8 @@
 #pragma once
-// The hot loops of clustering on raw row-major buffers. Implemented in cluster_kernel.cpp, built
-// with -O3 -march=native under a private Eigen namespace (see core/CMakeLists.txt), so no Eigen
-// type crosses this header. Every function is single-threaded; callers split rows into blocks.
+// The hot loops of clustering on raw row-major buffers. Implemented in cluster_kernel_body.inc,
+// built with -O3 for AVX2 + FMA and for AVX-512 under private Eigen namespaces (see
+// core/CMakeLists.txt) and chosen at run time (core/util/cpu_features.h), so no Eigen type
+// crosses this header. Every function is single-threaded; callers split rows into blocks.
 #include <cstddef>
 
 namespace proreff::cluster_kernel {

@@ -1,6 +1,5 @@
 #include "core/field/bf16_gemm.h"
 
-#include <cpuid.h>
 #include <immintrin.h>
 
 #include <algorithm>
@@ -9,18 +8,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/util/cpu_features.h"
+
 namespace proreff {
 namespace {
-
-bool detectBf16() {
-    unsigned a = 0, b = 0, c = 0, d = 0;
-    if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & (1u << 27))) return false;  // OSXSAVE
-    if (!__get_cpuid_count(7, 0, &a, &b, &c, &d) || !(b & (1u << 16))) return false;  // AVX512F
-    if (!__get_cpuid_count(7, 1, &a, &b, &c, &d) || !(a & (1u << 5))) return false;  // BF16
-    uint32_t lo = 0, hi = 0;
-    __asm__("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
-    return (lo & 0xe6u) == 0xe6u;  // the OS saves SSE, AVX and the three AVX-512 states
-}
 
 uint16_t toBf16(float x) {
     uint32_t u = 0;
@@ -168,8 +159,7 @@ __attribute__((target("avx512f,avx512bw,avx512bf16"))) void packB(int n, int k, 
 }  // namespace
 
 bool bf16GemmAvailable() {
-    static const bool available = detectBf16();
-    return available;
+    return cpuHasAvx512Bf16();
 }
 
 std::string bf16AutoPrecision() {
