@@ -120,8 +120,7 @@ void PointSplatter::draw(const SplatInput& in, const Eigen::Matrix4f& vp) {
     // pass over all points would.
     const size_t n = in.positions->size();
     const int hardware = threads_ > 0 ? threads_ : int(std::thread::hardware_concurrency());
-    const size_t parts =
-        std::clamp<size_t>(n / kPointsPerThread, 1, size_t(std::max(1, hardware)));
+    const size_t parts = std::clamp<size_t>(n / kPointsPerThread, 1, size_t(std::max(1, hardware)));
     extraColor_.resize(parts - 1);
     extraDepth_.resize(parts - 1);
     parallelFor(

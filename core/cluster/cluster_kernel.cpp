@@ -6,12 +6,12 @@
 
 namespace proreff::cluster_kernel {
 
-#define PROREFF_CLUSTER_KERNEL_API                                                                \
-    size_t normalizeRows(float* rows, size_t n, int dim);                                         \
-    void dotsWithRows(const float* rows, size_t n, int dim, const float* vecs, int count,         \
-                      float* out);                                                                \
-    void assignRows(const float* rows, size_t n, int dim, const float* centroids, int k,          \
-                    int* best, float* cosine, float* angle, float* sums);                         \
+#define PROREFF_CLUSTER_KERNEL_API                                                        \
+    size_t normalizeRows(float* rows, size_t n, int dim);                                 \
+    void dotsWithRows(const float* rows, size_t n, int dim, const float* vecs, int count, \
+                      float* out);                                                        \
+    void assignRows(const float* rows, size_t n, int dim, const float* centroids, int k,  \
+                    int* best, float* cosine, float* angle, float* sums);                 \
     float unitAngle(const float* a, const float* b, int dim);
 namespace avx2 {
 PROREFF_CLUSTER_KERNEL_API

@@ -118,8 +118,9 @@ ClusterEvalResult clusterEval(const std::vector<EvalScene>& scenes, FieldPredict
     for (EvalConfig c : configs) {
         if (c == EvalConfig::Empirical) {
             if (!empirical || empirical->dim() != predictor.dim())
-                throw UsageError("the empirical configuration needs the train split's neighbour "
-                                 "field, of the clouds' E");
+                throw UsageError(
+                    "the empirical configuration needs the train split's neighbour "
+                    "field, of the clouds' E");
             continue;
         }
         if (!predictor.available(c))

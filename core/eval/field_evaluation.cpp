@@ -202,13 +202,12 @@ EvalReport evaluateField(const FieldEvaluationOptions& o) {
                 "distance",
                 protocolScenes(scenes, o.cluster).size() * size_t(std::max(0, o.cluster.queries)),
                 "queries");
-        const ClusterEvalResult ce =
-            clusterEval(
-                scenes, predictor, trainMean, distanceConfigs, o.cluster,
-                [&] {
-                    if (bar) bar->advance();
-                },
-                neighbourField.get());
+        const ClusterEvalResult ce = clusterEval(
+            scenes, predictor, trainMean, distanceConfigs, o.cluster,
+            [&] {
+                if (bar) bar->advance();
+            },
+            neighbourField.get());
         if (ce.drawn > 0 && ce.queries.empty())
             throw UsageError(fmt::format(
                 "none of the {} drawn queries has K = {} ground-truth points within {:g} m "

@@ -40,7 +40,8 @@ NeighbourField::NeighbourField(std::vector<std::shared_ptr<const StoredFeatureCl
             throw std::invalid_argument("neighbour field: train clouds of different E");
         total += c->size();
     }
-    if (total == 0) throw DataError(train_.front()->dir().string(), "the train clouds hold no points");
+    if (total == 0)
+        throw DataError(train_.front()->dir().string(), "the train clouds hold no points");
 
     // The pool: selection sampling (each point kept with probability left / remaining), so the
     // draw is uniform, in cloud order, and reads nothing but the sizes.
@@ -108,8 +109,9 @@ std::vector<size_t> NeighbourField::nearest(const Eigen::VectorXf& q) const {
     std::vector<size_t> order(pool_.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     const size_t m = std::min(order.size(), size_t(options_.neighbours));
-    std::partial_sort(order.begin(), order.begin() + long(m), order.end(),
-                      [&](size_t a, size_t b) { return cos[a] > cos[b] || (cos[a] == cos[b] && a < b); });
+    std::partial_sort(order.begin(), order.begin() + long(m), order.end(), [&](size_t a, size_t b) {
+        return cos[a] > cos[b] || (cos[a] == cos[b] && a < b);
+    });
     order.resize(m);
     return order;
 }
@@ -147,11 +149,11 @@ NeighbourPrediction NeighbourField::predict(const Eigen::VectorXf& q,
                                                    std::pair<int64_t, uint32_t>{key, 0});
                         for (; it != cells.end() && it->first == key; ++it) {
                             const size_t i = it->second;
-                            const float e = (Eigen::Vector3f(pos[3 * i], pos[3 * i + 1],
-                                                             pos[3 * i + 2]) -
-                                             t)
-                                                .squaredNorm();
-                            if (e < best || (e == best && (bestPoint < 0 || int64_t(i) < bestPoint))) {
+                            const float e =
+                                (Eigen::Vector3f(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]) - t)
+                                    .squaredNorm();
+                            if (e < best ||
+                                (e == best && (bestPoint < 0 || int64_t(i) < bestPoint))) {
                                 best = e;
                                 bestPoint = int64_t(i);
                             }

@@ -19,10 +19,10 @@
 namespace proreff {
 
 struct NeighbourFieldOptions {
-    size_t pool = 400000;    ///< train points searched for neighbours (seeded sample); 0: all
-    int neighbours = 16;     ///< train points that stand in for the query. Default 16.
-    float tolerance = 0.25f; ///< metres from p_n + v within which a point counts. Default 0.25.
-    uint64_t seed = 1;       ///< of the pool's draw
+    size_t pool = 400000;     ///< train points searched for neighbours (seeded sample); 0: all
+    int neighbours = 16;      ///< train points that stand in for the query. Default 16.
+    float tolerance = 0.25f;  ///< metres from p_n + v within which a point counts. Default 0.25.
+    uint64_t seed = 1;        ///< of the pool's draw
     int threads = 2;
 };
 

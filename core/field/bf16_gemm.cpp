@@ -27,8 +27,8 @@ using Block = void (*)(const uint16_t*, const uint32_t*, int, float*, std::ptrdi
 // the k pairs stream; each VDPBF16PS adds two products per lane.
 template <int RB, int CB>
 __attribute__((target("avx512f,avx512bf16"))) void block(const uint16_t* ap, const uint32_t* bp,
-                                                          int k2, float* c, std::ptrdiff_t ldc,
-                                                          bool accumulate) {
+                                                         int k2, float* c, std::ptrdiff_t ldc,
+                                                         bool accumulate) {
     __m512 s[RB][CB];
 #pragma GCC unroll 4
     for (int r = 0; r < RB; ++r)
@@ -59,22 +59,29 @@ __attribute__((target("avx512f,avx512bf16"))) void block(const uint16_t* ap, con
 template <int RB>
 constexpr Block blockFor(int cb) {
     switch (cb) {
-        case 1: return block<RB, 1>;
-        case 2: return block<RB, 2>;
-        case 3: return block<RB, 3>;
-        default: return block<RB, 4>;
+        case 1:
+            return block<RB, 1>;
+        case 2:
+            return block<RB, 2>;
+        case 3:
+            return block<RB, 3>;
+        default:
+            return block<RB, 4>;
     }
 }
 
 Block blockFor(int rb, int cb) {
     switch (rb) {
-        case 1: return blockFor<1>(cb);
-        case 2: return blockFor<2>(cb);
-        case 3: return blockFor<3>(cb);
-        default: return blockFor<4>(cb);
+        case 1:
+            return blockFor<1>(cb);
+        case 2:
+            return blockFor<2>(cb);
+        case 3:
+            return blockFor<3>(cb);
+        default:
+            return blockFor<4>(cb);
     }
 }
-
 
 // Packing. A goes in blocks of 16 rows: for each k pair p, the 16 rows' (k = 2p, 2p + 1) values
 // interleaved (32 bfloat16); B by column, each k pair one 32-bit word (low half k = 2p). An odd
@@ -85,9 +92,9 @@ Block blockFor(int rb, int cb) {
 __attribute__((target("avx512f,avx512bw,avx512bf16"))) inline __m512i interleave16(
     const float* lo, const float* hi) {
     const __m512i both = (__m512i)_mm512_cvtne2ps_pbh(_mm512_loadu_ps(hi), _mm512_loadu_ps(lo));
-    const __m512i order = _mm512_set_epi16(31, 15, 30, 14, 29, 13, 28, 12, 27, 11, 26, 10, 25, 9,
-                                           24, 8, 23, 7, 22, 6, 21, 5, 20, 4, 19, 3, 18, 2, 17, 1,
-                                           16, 0);
+    const __m512i order =
+        _mm512_set_epi16(31, 15, 30, 14, 29, 13, 28, 12, 27, 11, 26, 10, 25, 9, 24, 8, 23, 7, 22, 6,
+                         21, 5, 20, 4, 19, 3, 18, 2, 17, 1, 16, 0);
     return _mm512_permutexvar_epi16(order, both);
 }
 
@@ -101,7 +108,7 @@ uint32_t pairOf(float lo, float hi) {
 }
 
 __attribute__((target("avx512f,avx512bw,avx512bf16"))) void packA(int m, int k, StridedMatrix a,
-                                                                    uint16_t* out) {
+                                                                  uint16_t* out) {
     const int k2 = (k + 1) / 2;
     const auto word = [&](int ib, int p) {
         return reinterpret_cast<uint32_t*>(out + (std::size_t(ib) * k2 + p) * 32);
@@ -111,12 +118,13 @@ __attribute__((target("avx512f,avx512bw,avx512bf16"))) void packA(int m, int k, 
         int p = 0;
         if (a.rowStride == 1) {  // columns contiguous: two columns make one 16-row pair
             for (; 2 * p + 1 < k; ++p)
-                _mm512_storeu_si512(word(ib, p), interleave16(&a.data[r0 + (2 * p) * a.colStride],
-                                                              &a.data[r0 + (2 * p + 1) * a.colStride]));
+                _mm512_storeu_si512(word(ib, p),
+                                    interleave16(&a.data[r0 + (2 * p) * a.colStride],
+                                                 &a.data[r0 + (2 * p + 1) * a.colStride]));
         } else if (a.colStride == 1) {  // rows contiguous: 16 pairs of a row at once
-            const __m512i stride = _mm512_set_epi32(15 * 16, 14 * 16, 13 * 16, 12 * 16, 11 * 16,
-                                                    10 * 16, 9 * 16, 8 * 16, 7 * 16, 6 * 16, 5 * 16,
-                                                    4 * 16, 3 * 16, 2 * 16, 16, 0);
+            const __m512i stride =
+                _mm512_set_epi32(15 * 16, 14 * 16, 13 * 16, 12 * 16, 11 * 16, 10 * 16, 9 * 16,
+                                 8 * 16, 7 * 16, 6 * 16, 5 * 16, 4 * 16, 3 * 16, 2 * 16, 16, 0);
             for (; 2 * p + 31 < k; p += 16)
                 for (int r = 0; r < 16; ++r)
                     _mm512_i32scatter_epi32(word(ib, p) + r, stride,
@@ -130,7 +138,7 @@ __attribute__((target("avx512f,avx512bw,avx512bf16"))) void packA(int m, int k, 
 }
 
 __attribute__((target("avx512f,avx512bw,avx512bf16"))) void packB(int n, int k, StridedMatrix b,
-                                                                    uint32_t* out) {
+                                                                  uint32_t* out) {
     const int k2 = (k + 1) / 2;
     int j = 0;
     if (b.colStride == 1) {  // rows contiguous: two rows make the pairs of 16 columns
@@ -144,7 +152,8 @@ __attribute__((target("avx512f,avx512bw,avx512bf16"))) void packB(int n, int k, 
                                                      &b.data[(2 * p + 1) * b.rowStride + j]),
                                         4);
         if (k % 2)
-            for (int jj = 0; jj < j; ++jj) out[std::size_t(jj) * k2 + k2 - 1] = pairOf(b(k - 1, jj), 0.f);
+            for (int jj = 0; jj < j; ++jj)
+                out[std::size_t(jj) * k2 + k2 - 1] = pairOf(b(k - 1, jj), 0.f);
     }
     for (; j < n; ++j) {
         uint32_t* col = out + std::size_t(j) * k2;

@@ -23,13 +23,12 @@ class FieldKernelBackend {
 };
 
 // What each build provides, declared once for both namespaces.
-#define PROREFF_FIELD_KERNEL_API                                                                  \
-    std::unique_ptr<FieldKernelBackend> makeFieldKernel(int embeddingDim, int threads,           \
-                                                        int chunk);                               \
-    void fieldPredict(int embeddingDim, const float* field, const float* q, int n,               \
-                      const float* offsets, float* mu, float* var);                               \
-    void adamUpdate(float* params, const float* grad, float* m, float* v, std::size_t n,         \
-                    float lr, float beta1, float beta2, float eps, long step);                    \
+#define PROREFF_FIELD_KERNEL_API                                                                   \
+    std::unique_ptr<FieldKernelBackend> makeFieldKernel(int embeddingDim, int threads, int chunk); \
+    void fieldPredict(int embeddingDim, const float* field, const float* q, int n,                 \
+                      const float* offsets, float* mu, float* var);                                \
+    void adamUpdate(float* params, const float* grad, float* m, float* v, std::size_t n, float lr, \
+                    float beta1, float beta2, float eps, long step);                               \
     float varianceFromLogit(float s);
 namespace field_avx2 {
 PROREFF_FIELD_KERNEL_API

@@ -111,8 +111,8 @@ void reluBackward(D&& d, const H& h) {
 template <class Y, class X>
 void layerForward(bool bf16, const float* w, int in, int off, const X& x, Y&& y) {
     if (bf16) {
-        gemmBf16(kW, int(x.cols()), kW, {w + off, in, 1}, {x.data(), 1, x.outerStride()},
-                 y.data(), y.outerStride(), false);
+        gemmBf16(kW, int(x.cols()), kW, {w + off, in, 1}, {x.data(), 1, x.outerStride()}, y.data(),
+                 y.outerStride(), false);
     } else {
         y.noalias() = WMap(w, kW, in).middleCols(off, kW) * x;
     }
@@ -122,8 +122,8 @@ void layerForward(bool bf16, const float* w, int in, int off, const X& x, Y&& y)
 template <class Y, class D>
 void layerBackward(bool bf16, const float* w, int in, int off, const D& d, Y&& y) {
     if (bf16) {
-        gemmBf16(kW, int(d.cols()), kW, {w + off, 1, in}, {d.data(), 1, d.outerStride()},
-                 y.data(), y.outerStride(), false);
+        gemmBf16(kW, int(d.cols()), kW, {w + off, 1, in}, {d.data(), 1, d.outerStride()}, y.data(),
+                 y.outerStride(), false);
     } else {
         y.noalias() = WMap(w, kW, in).middleCols(off, kW).transpose() * d;
     }
@@ -151,14 +151,14 @@ struct Work {
     Mat s1, s6, sgq, sgt;  // 256 x P per-point sums of pre-activation gradients
     // The factored head (see Impl::factored): G h + beta per triplet, the loss's coefficients,
     // and this thread's sums for the head's gradient.
-    Mat gh;                           // 256 x C
-    Eigen::VectorXf kq, km, ds;       // C: d loss / d m = kq qn_t + km m; d loss / d s
-    Mat headA;                        // 256 x P: sum of kq h over the triplets aiming at p
-    Mat headS;                        // 256 x 256: sum of km h h^T
-    Eigen::VectorXf headR, headKq;    // 256: sum of km h; P: sum of kq per target point
-    Eigen::VectorXf headWs;           // 256: sum of ds h
-    double headKm = 0, headDs = 0;    // sums of km and ds
-    AlignedFloats gf, ga;  // gradient buffers of threads other than 0
+    Mat gh;                         // 256 x C
+    Eigen::VectorXf kq, km, ds;     // C: d loss / d m = kq qn_t + km m; d loss / d s
+    Mat headA;                      // 256 x P: sum of kq h over the triplets aiming at p
+    Mat headS;                      // 256 x 256: sum of km h h^T
+    Eigen::VectorXf headR, headKq;  // 256: sum of km h; P: sum of kq per target point
+    Eigen::VectorXf headWs;         // 256: sum of ds h
+    double headKm = 0, headDs = 0;  // sums of km and ds
+    AlignedFloats gf, ga;           // gradient buffers of threads other than 0
     double loss = 0;
 
     /// Sizes the chunk buffers for c columns (grows only).
@@ -184,8 +184,8 @@ struct Impl final : FieldKernelBackend {
     // and 256 x 256 sums. The same function in exact arithmetic, ~1/3 of the head's work.
     // Off when mu itself is asked for (TripletOutputView::mu) or by setFactoredHead(false).
     bool factoredHead = true;
-    bool bf16 = false;  ///< the hidden layers' products in bfloat16 (setPrecision)
-    Mat headG, headU;                 // 256 x 256; 256 x P
+    bool bf16 = false;                 ///< the hidden layers' products in bfloat16 (setPrecision)
+    Mat headG, headU;                  // 256 x 256; 256 x P
     Eigen::VectorXf headBeta, headCq;  // 256; P: bm . qn_p
     double headBm2 = 0;
     std::vector<Work> work;
@@ -203,15 +203,14 @@ struct Impl final : FieldKernelBackend {
                      float* fieldGrad, float* alignGrad, const TripletOutputView* out);
     void precompute(const float* f, const float* a, const TripletBatchView& b, bool factored);
     void forwardChunk(Work& w, const float* f, const float* a, const TripletBatchView& b, int begin,
-                      int c, double invT, bool grad, bool factored,
-                      const TripletOutputView* out);
+                      int c, double invT, bool grad, bool factored, const TripletOutputView* out);
     void backwardChunk(Work& w, const float* f, const float* a, float* gf, float* ga,
                        const TripletBatchView& b, int begin, int c, bool factored);
     void forwardFactoredHead(Work& w, const float* f, const TripletBatchView& b, int begin, int c,
                              double invT, bool grad, bool aligned, const TripletOutputView* out);
     /// dh of the head into `d` and this thread's sums for the head's gradient.
-    void backwardFactoredHead(Work& w, const float* f, const TripletBatchView& b, int begin,
-                              int c, Mat& d, Mat& scratch);
+    void backwardFactoredHead(Work& w, const float* f, const TripletBatchView& b, int begin, int c,
+                              Mat& d, Mat& scratch);
 };
 
 }  // namespace
@@ -231,8 +230,7 @@ std::unique_ptr<FieldKernelBackend> makeFieldKernel(int embeddingDim, int thread
     return k;
 }
 
-void Impl::precompute(const float* f, const float* a, const TripletBatchView& b,
-                                   bool factored) {
+void Impl::precompute(const float* f, const float* a, const TripletBatchView& b, bool factored) {
     const int E = dim, P = b.numPoints;
     Eigen::Map<const Mat> q(b.points, E, P);
     a1.resize(kW, P);
@@ -268,9 +266,9 @@ void Impl::precompute(const float* f, const float* a, const TripletBatchView& b,
     }
 }
 
-void Impl::forwardChunk(Work& w, const float* f, const float* a,
-                                     const TripletBatchView& b, int begin, int c, double invT,
-                                     bool grad, bool factored, const TripletOutputView* out) {
+void Impl::forwardChunk(Work& w, const float* f, const float* a, const TripletBatchView& b,
+                        int begin, int c, double invT, bool grad, bool factored,
+                        const TripletOutputView* out) {
     const int E = dim;
     const int* qi = b.qIndex + begin;
     const int* ti = b.tIndex + begin;
@@ -344,9 +342,8 @@ void Impl::forwardChunk(Work& w, const float* f, const float* a,
     w.loss += lossSum;
 }
 
-void Impl::forwardFactoredHead(Work& w, const float* f, const TripletBatchView& b,
-                                            int begin, int c, double invT, bool grad,
-                                            bool aligned, const TripletOutputView* out) {
+void Impl::forwardFactoredHead(Work& w, const float* f, const TripletBatchView& b, int begin, int c,
+                               double invT, bool grad, bool aligned, const TripletOutputView* out) {
     const int E = dim;
     const int* ti = b.tIndex + begin;
     const auto& head = fl[kFieldDepth];
@@ -375,8 +372,8 @@ void Impl::forwardFactoredHead(Work& w, const float* f, const TripletBatchView& 
     w.loss += lossSum;
 }
 
-void Impl::backwardFactoredHead(Work& w, const float* f, const TripletBatchView& b,
-                                             int begin, int c, Mat& d, Mat& scratch) {
+void Impl::backwardFactoredHead(Work& w, const float* f, const TripletBatchView& b, int begin,
+                                int c, Mat& d, Mat& scratch) {
     const int E = dim;
     const int* ti = b.tIndex + begin;
     const auto hl = w.h[kFieldDepth - 1].leftCols(c);
@@ -401,8 +398,7 @@ void Impl::backwardFactoredHead(Work& w, const float* f, const TripletBatchView&
 }
 
 void Impl::backwardChunk(Work& w, const float* f, const float* a, float* gf, float* ga,
-                                      const TripletBatchView& b, int begin, int c,
-                                      bool factored) {
+                         const TripletBatchView& b, int begin, int c, bool factored) {
     const int E = dim;
     const int* qi = b.qIndex + begin;
     const int* ti = b.tIndex + begin;

@@ -6,10 +6,7 @@
 #include "core/field/field_kernel.h"
 
 namespace proreff {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 FieldTrainer::FieldTrainer(FieldModel& field, AlignModel* align, TrainerOptions options)
     : field_(field),
@@ -72,8 +69,8 @@ float FieldTrainer::evaluate(const TripletBatch& batch, TripletOutputs* out) {
         o = {out->mu.data(), out->var.data(), out->loss.data(), out->rotation.data()};
     }
     return float(kernel_->run(field_.parameters().data(),
-                              align_ ? align_->parameters().data() : nullptr, kernelView(batch), nullptr,
-                              nullptr, out ? &o : nullptr));
+                              align_ ? align_->parameters().data() : nullptr, kernelView(batch),
+                              nullptr, nullptr, out ? &o : nullptr));
 }
 
 }  // namespace proreff

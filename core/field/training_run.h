@@ -17,7 +17,7 @@
 namespace proreff {
 
 struct TrainingRunOptions {
-    int threads = 2;                 ///< kernel threads (<= 0: OpenMP's default)
+    int threads = 2;  ///< kernel threads (<= 0: OpenMP's default)
     /// The hidden layers' products: "auto" (bf16 where the CPU has AVX512-BF16, else fp32),
     /// "fp32" or "bf16" (FieldKernel::setPrecision). A resumed run equals an uninterrupted one
     /// of the same precision.

@@ -154,7 +154,8 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
         voxelKeys.resize(n);
         for (size_t i = 0; i < n; ++i) {
             const float* p = positions + 3 * i;
-            voxelKeys[i] = packKey(cellIndexOf(p[0], v), cellIndexOf(p[1], v), cellIndexOf(p[2], v));
+            voxelKeys[i] =
+                packKey(cellIndexOf(p[0], v), cellIndexOf(p[1], v), cellIndexOf(p[2], v));
         }
     }
     constexpr size_t kPrefetchAhead = 8;  // lookups in flight: the voxel table misses the cache

@@ -4,12 +4,12 @@
 // realloc copies blocks below its adaptive mmap threshold, up to 32 MiB, and std::vector always
 // allocates, copies and frees): the semantic map's per-cell embedding rows grow this way by
 // megabytes every observation.
+#include <sys/mman.h>
 #include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <new>
-#include <sys/mman.h>
 #include <type_traits>
 #include <utility>
 
@@ -83,7 +83,8 @@ class GrowableBuffer {
         if (mapped_) {
             grown = mremap(data_, capacity_ * sizeof(T), bytes, MREMAP_MAYMOVE);
         } else {
-            grown = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+            grown =
+                mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
             if (grown != MAP_FAILED) {
                 if (size_) std::memcpy(grown, data_, size_ * sizeof(T));
                 std::free(data_);

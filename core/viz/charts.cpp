@@ -13,6 +13,8 @@ namespace {
 
 const cv::Scalar kBlack(0, 0, 0), kGrid(225, 225, 225), kWhite(255, 255, 255);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr double kBarLabelScale = 0.45;
+constexpr int kBarLabelRow = 20;  ///< pixels between the two rows of staggered bar labels
 
 /// Plot area and the mapping of data to pixels.
 struct Frame {
@@ -157,6 +159,13 @@ cv::Mat barChart(const std::vector<ChartBar>& bars, const std::string& title,
     cv::Mat img(height, width, CV_8UC3, kWhite);
     const Frame f = drawFrame(img, title, "", yLabel, 0, double(std::max<size_t>(1, bars.size())),
                               0, yMax, false);
+    // Labels wider than their slot alternate between two rows, so neighbours never overlap.
+    const double slot = double(f.area.width) / double(std::max<size_t>(1, bars.size()));
+    bool stagger = false;
+    for (const ChartBar& b : bars) {
+        int base = 0;
+        stagger |= cv::getTextSize(b.label, kFont, kBarLabelScale, 1, &base).width > slot - 6;
+    }
     for (size_t i = 0; i < bars.size(); ++i) {
         const ChartBar& b = bars[i];
         const int left = f.px(double(i) + 0.18), right = f.px(double(i) + 0.82);
@@ -174,7 +183,8 @@ cv::Mat barChart(const std::vector<ChartBar>& bars, const std::string& title,
             labelTop = hi;
         }
         text(img, fmt::format("{:.3f}", b.value), {mid, labelTop - 6}, 0.45, 1, 2);
-        text(img, b.label, {mid, f.area.y + f.area.height + 10}, 0.45, 1, 0);
+        const int row = stagger && i % 2 == 1 ? kBarLabelRow : 0;
+        text(img, b.label, {mid, f.area.y + f.area.height + 10 + row}, kBarLabelScale, 1, 0);
     }
     return img;
 }

@@ -44,7 +44,8 @@ struct ChartBar {
     cv::Scalar color;             ///< RGB
 };
 
-/// Vertical bars from 0 with error bars and the value printed above each, labels below.
+/// Vertical bars from 0 with error bars and the value printed above each, labels below (in two
+/// alternating rows when one is wider than its bar's slot).
 /// Throws UsageError like linePlot (an empty list gives an empty chart frame).
 cv::Mat barChart(const std::vector<ChartBar>& bars, const std::string& title,
                  const std::string& yLabel, int width = 960, int height = 560);

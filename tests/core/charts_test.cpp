@@ -51,3 +51,47 @@ TEST(Charts, LinePlotAndBarChartDrawTheirSeries) {
     EXPECT_GT(shortBar, 1000u);
     EXPECT_NEAR(double(tall) / double(shortBar), 2.0, 0.15);  // heights in proportion
 }
+
+TEST(Charts, BarLabelsWiderThanTheirSlotAlternateBetweenTwoRows) {
+    // Ink in the label band below the frame, as rows of pixels: one row of labels when they fit,
+    // two (the odd bars' 20 px lower) when they do not.
+    const auto inkRows = [](const cv::Mat& img) {
+        const auto isDark = [&](int y, int x) {
+            const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+            return p[0] < 100 && p[1] < 100 && p[2] < 100;
+        };
+        // The frame's left and bottom edges: the first column and the lowest row dark across
+        // half the image; the y tick labels left of the frame are not bar labels.
+        int left = 0, axis = 0;
+        for (int x = 0; x < img.cols; ++x) {
+            int n = 0;
+            for (int y = 0; y < img.rows; ++y) n += isDark(y, x);
+            if (n > img.rows / 2 && left == 0) left = x;
+        }
+        std::vector<int> dark(size_t(img.rows), 0);
+        for (int y = 0; y < img.rows; ++y) {
+            for (int x = left + 1; x < img.cols; ++x) dark[size_t(y)] += isDark(y, x);
+            if (dark[size_t(y)] > img.cols / 2) axis = y;
+        }
+        return std::vector<int>(dark.begin() + axis + 2, dark.end());
+    };
+    const auto bands = [](const std::vector<int>& rows) {  // runs of rows with ink
+        int n = 0;
+        bool in = false;
+        for (int r : rows) {
+            if (r > 0 && !in) ++n;
+            in = r > 0;
+        }
+        return n;
+    };
+    std::vector<ChartBar> shortLabels, longLabels;
+    for (int i = 0; i < 10; ++i) {
+        shortLabels.push_back({"b" + std::to_string(i), 1.0, 0, chartColor(size_t(i))});
+        longLabels.push_back(
+            {"aligned-shuffled-" + std::to_string(i), 1.0, 0, chartColor(size_t(i))});
+    }
+    const cv::Mat fits = barChart(shortLabels, "t", "D", 960, 560);
+    const cv::Mat wide = barChart(longLabels, "t", "D", 960, 560);
+    EXPECT_EQ(bands(inkRows(fits)), 1);
+    EXPECT_EQ(bands(inkRows(wide)), 2) << "the long labels should take two rows";
+}

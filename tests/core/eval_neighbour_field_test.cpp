@@ -57,9 +57,9 @@ TEST_F(NeighbourFieldTest, EachNeighbourReadsItsOwnObservationAtTheOffset) {
     EXPECT_EQ(field.poolSize(), points.size());
 
     Eigen::Matrix3Xf offsets(3, 3);
-    offsets.col(0) << 1.f, 0.f, 0.f;       // the right-hand points
-    offsets.col(1) << 1.1f, 0.1f, 0.05f;   // within the tolerance of them
-    offsets.col(2) << 0.f, 0.f, 5.f;       // nothing there
+    offsets.col(0) << 1.f, 0.f, 0.f;      // the right-hand points
+    offsets.col(1) << 1.1f, 0.1f, 0.05f;  // within the tolerance of them
+    offsets.col(2) << 0.f, 0.f, 5.f;      // nothing there
     const NeighbourPrediction p = field.predict(2.f * axis(kDim, 0), offsets);
     const Eigen::VectorXf expected = (axis(kDim, 1) + axis(kDim, 2)).normalized();
     EXPECT_EQ(p.covered, 2u);
@@ -132,9 +132,11 @@ TEST_F(NeighbourFieldTest, ThePoolIsASeededSampleAndNeighboursComeMostAlikeFirst
     std::vector<float> cos;
     for (size_t i = 0; i < points.size(); ++i) cos.push_back(points[i].embedding.dot(q));
     for (size_t k = 1; k < best.size(); ++k) EXPECT_GE(cos[best[k - 1]] + 1e-3f, cos[best[k]]);
-    for (size_t i = 0; i < points.size(); ++i)
-        if (std::find(best.begin(), best.end(), i) == best.end())
+    for (size_t i = 0; i < points.size(); ++i) {
+        if (std::find(best.begin(), best.end(), i) == best.end()) {
             EXPECT_LE(cos[i], cos[best.back()] + 1e-3f);
+        }
+    }
 }
 
 TEST_F(NeighbourFieldTest, RefusesWhatCannotWork) {
@@ -151,9 +153,8 @@ TEST_F(NeighbourFieldTest, RefusesWhatCannotWork) {
     EXPECT_THROW(field.predict(Eigen::VectorXf::Ones(kDim + 1), Eigen::Matrix3Xf::Zero(3, 1)),
                  std::invalid_argument);
     writeCloud(dir_ / "wide", kDim + 2, 1, {{{0.f, 0.f, 0.f}, axis(kDim + 2, 0), 0}});
-    EXPECT_THROW(
-        NeighbourField({c, std::make_shared<const StoredFeatureCloud>(dir_ / "wide")}, o),
-        std::invalid_argument);
+    EXPECT_THROW(NeighbourField({c, std::make_shared<const StoredFeatureCloud>(dir_ / "wide")}, o),
+                 std::invalid_argument);
 }
 
 TEST_F(NeighbourFieldTest, ClusterEvalScoresTheCeilingAndNeedsItsField) {

@@ -172,7 +172,8 @@ TEST_F(EvalReportTest, WholeEvaluationOnATinyFolderAndItsBadInputs) {
     EXPECT_DOUBLE_EQ(back.empiricalCoverage, ceiling.empiricalCoverage);
     EXPECT_NE(evalReportMarkdown(ceiling).find("`empirical` is the ceiling"), std::string::npos);
     bool compared = false;
-    for (const Comparison& c : ceiling.comparisons) compared |= c.a == "aligned" && c.b == "empirical";
+    for (const Comparison& c : ceiling.comparisons)
+        compared |= c.a == "aligned" && c.b == "empirical";
     EXPECT_TRUE(compared);
     // A folder without train scans: skipped, saying which folder and what to give.
     const fs::path valOnly = dir_ / "val-only";

@@ -293,8 +293,8 @@ TEST(FieldTrainer, TheFactoredHeadIsTheFullHeadUpToRounding) {
             norm += double(ga[i]) * double(ga[i]);
         }
         ASSERT_GT(norm, 0);
-        EXPECT_LT(std::sqrt(diff / norm), 1e-4) << "relative gradient difference, aligned "
-                                                << aligned;
+        EXPECT_LT(std::sqrt(diff / norm), 1e-4)
+            << "relative gradient difference, aligned " << aligned;
         if (aligned) {
             double ad = 0, an = 0;
             for (size_t i = 0; i < a.alignGradient().size(); ++i) {
