@@ -136,17 +136,6 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
     if (const size_t bad = firstBadHalfRow(embeddings, n, d); bad < n)
         throw UsageError("semantic map: point " + std::to_string(bad) +
                          " of the observation has an embedding of zero or non-finite norm");
-    std::vector<float> x(d), old(d), scratch;
-    std::vector<uint16_t> half(d);
-    std::vector<uint8_t> touched(cells_.size(), 0);
-    std::vector<int> touchedList;
-    auto touch = [&](int cell) {
-        if (touched.size() < cells_.size()) touched.resize(cells_.size(), 0);
-        if (!touched[static_cast<size_t>(cell)]) {
-            touched[static_cast<size_t>(cell)] = 1;
-            touchedList.push_back(cell);
-        }
-    };
     const bool hasQ = hasQuery();
     std::vector<uint64_t> voxelKeys;
     if (options_.voxel > 0) {
@@ -158,22 +147,77 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
                 packKey(cellIndexOf(p[0], v), cellIndexOf(p[1], v), cellIndexOf(p[2], v));
         }
     }
+    // First, in arrival order: the map point each observed point lands in. A new voxel's point
+    // is numbered in its cell at once (cells and their points keep the order of arrival) and its
+    // key enters the index, so a later point of the same voxel merges into it.
+    std::vector<int> touched;                // cells, in order of first touch
+    std::vector<std::vector<Arrival>> lists;  // per touched cell: its points, in order
+    std::vector<int> sizes;                   // per touched cell: its size after this call
+    std::vector<int> slotOfCell(cells_.size(), -1);
+    const auto slotFor = [&](int cell) {
+        if (slotOfCell.size() <= size_t(cell)) slotOfCell.resize(cells_.size(), -1);
+        int& slot = slotOfCell[size_t(cell)];
+        if (slot < 0) {
+            slot = int(touched.size());
+            touched.push_back(cell);
+            lists.emplace_back();
+            sizes.push_back(cells_[size_t(cell)].size());
+        }
+        return size_t(slot);
+    };
     constexpr size_t kPrefetchAhead = 8;  // lookups in flight: the voxel table misses the cache
     for (size_t i = 0; i < n; ++i) {
+        MapPointRef ref;
+        if (options_.voxel > 0) {
+            if (i + kPrefetchAhead < n) voxelIndex_.prefetch(voxelKeys[i + kPrefetchAhead]);
+            if (const MapPointRef* found = voxelIndex_.find(voxelKeys[i])) ref = *found;
+        }
+        if (ref.valid()) {
+            lists[slotFor(ref.cell)].push_back({uint32_t(i), ref.index, false});
+            continue;
+        }
+        const Eigen::Vector3f p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+        const int cell = cellFor(p);
+        const size_t slot = slotFor(cell);
+        const int idx = sizes[slot]++;
+        if (options_.voxel > 0) voxelIndex_.insert(voxelKeys[i], MapPointRef{cell, idx});
+        lists[slot].push_back({uint32_t(i), idx, true});
+        ++points_;
+    }
+    // Then the cells in parallel, each one's points in arrival order: the same arithmetic in the
+    // same order per map point as one pass, so the same map to the bit.
+    parallelFor(
+        touched.size(),
+        [&](size_t slot) {
+            MapCell& c = cells_[size_t(touched[slot])];
+            addToCell(c, lists[slot], positions, embeddings, sizes[slot]);
+            ++c.version;
+            if (hasQ) refreshMax(c);
+        },
+        n >= kParallelAddPoints ? options_.threads : 1);
+    added_ += n;
+}
+
+void SemanticMap::addToCell(MapCell& c, const std::vector<Arrival>& arrivals,
+                            const float* positions, const uint16_t* embeddings,
+                            int finalSize) const {
+    const auto d = static_cast<size_t>(dim_);
+    const bool hasQ = hasQuery();
+    std::vector<float> x(d), old(d), scratch;
+    std::vector<uint16_t> half(d);
+    c.positions.reserve(3 * size_t(finalSize));
+    c.sumNorm.reserve(size_t(finalSize));
+    c.counts.reserve(size_t(finalSize));
+    c.visited.reserve(size_t(finalSize));
+    if (hasQ) c.similarity.reserve(size_t(finalSize));
+    for (const Arrival& a : arrivals) {
+        const size_t i = a.point;
         const Eigen::Vector3f p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
         halvesToFloats(embeddings + i * d, x.data(), d);
         Eigen::Map<Eigen::VectorXf> xv(x.data(), dim_);
         xv.normalize();
-        MapPointRef ref;
-        uint64_t voxelKey = 0;
-        if (options_.voxel > 0) {
-            if (i + kPrefetchAhead < n) voxelIndex_.prefetch(voxelKeys[i + kPrefetchAhead]);
-            voxelKey = voxelKeys[i];
-            if (const MapPointRef* found = voxelIndex_.find(voxelKey)) ref = *found;
-        }
-        if (ref.valid()) {  // merge into the voxel's point
-            MapCell& c = cells_[static_cast<size_t>(ref.cell)];
-            const auto idx = static_cast<size_t>(ref.index);
+        if (!a.fresh) {  // merge into the voxel's point
+            const auto idx = static_cast<size_t>(a.index);
             uint16_t* stored = c.embeddings.data() + idx * d;
             halvesToFloats(stored, old.data(), d);
             Eigen::Map<Eigen::VectorXf> ov(old.data(), dim_);
@@ -200,11 +244,7 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
                     }
             }
             if (hasQ) c.similarity[idx] = similarityOf(stored, scratch);
-            touch(ref.cell);
-        } else {  // a new map point
-            const int cell = cellFor(p);
-            MapCell& c = cells_[static_cast<size_t>(cell)];
-            const int idx = c.size();
+        } else {  // a new map point: its number was given in arrival order
             c.positions.insert(c.positions.end(), {p.x(), p.y(), p.z()});
             const size_t at = c.embeddings.size();
             floatsToHalves(x.data(), half.data(), d);  // appended without zero-filling first
@@ -220,16 +260,7 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
             c.visited.push_back(visited);
             c.visitedCount += visited;
             if (hasQ) c.similarity.push_back(similarityOf(c.embeddings.data() + at, scratch));
-            if (options_.voxel > 0) voxelIndex_.insert(voxelKey, MapPointRef{cell, idx});
-            ++points_;
-            touch(cell);
         }
-    }
-    added_ += n;
-    for (int cell : touchedList) {
-        MapCell& c = cells_[static_cast<size_t>(cell)];
-        ++c.version;
-        if (hasQ) refreshMax(c);
     }
 }
 

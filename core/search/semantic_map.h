@@ -48,7 +48,7 @@ struct SemanticMapOptions {
     std::vector<double> floorHeights;  ///< ground z of each floor, ascending; empty: cube cells
     double floorSlack = 0.3;           ///< points this far below a floor's ground count as on it
     double storeyHeight = 2.5;         ///< visit height above the floor without floorHeights
-    int threads = 0;                   ///< workers of the similarity scan; 0 = all. Default 0.
+    int threads = 0;  ///< workers of the similarity scan and of add(); 0 = all. Default 0.
 };
 
 /// A point of the map: cell index and index inside the cell.
@@ -128,12 +128,25 @@ class SemanticMap {
     /// The stored embedding of a point as floats (dim values).
     void embedding(MapPointRef p, float* out) const;
 
+    /// Observations of at least this many points spread their cells over the map's threads.
+    static constexpr size_t kParallelAddPoints = 2048;
+
   private:
     struct Visit {
         Eigen::Vector2f xy;
         int floor;
         double floorHeight;
     };
+    /// An observed point of add() as its cell takes it: merged into point `index`, or the new
+    /// point numbered `index`.
+    struct Arrival {
+        uint32_t point;
+        int index;
+        bool fresh;
+    };
+    /// add()'s work in one cell: its arrivals in order (finalSize: the cell's size after them).
+    void addToCell(MapCell& c, const std::vector<Arrival>& arrivals, const float* positions,
+                   const uint16_t* embeddings, int finalSize) const;
     int cellFor(const Eigen::Vector3f& p);
     bool reaches(const Visit& v, const Eigen::Vector3f& p) const;
     void refreshMax(MapCell& c) const;

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/errors.h"
+#include "core/io/float16.h"
 #include "core/search/semantic_map.h"
 #include "tests/core/search_test_util.h"
 
@@ -212,4 +214,60 @@ TEST(SemanticMap, BadObservationsAreRejectedWhole) {
 }
 
 }  // namespace
+}  // namespace proreff
+
+namespace proreff {
+
+TEST(SemanticMap, AddingOnSeveralThreadsGivesTheMapOfOnePass) {
+    // Large observations (many cells, voxels hit several times within one observation and across
+    // them, a query and visits set) built on one thread and on two: the same cells, points and
+    // values to the bit.
+    const int dim = 32;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> u(0.f, 9.f), h(0.f, 2.6f);
+    std::normal_distribution<float> g(0.f, 1.f);
+    std::vector<std::vector<float>> pos(3);
+    std::vector<std::vector<uint16_t>> emb(3);
+    for (int o = 0; o < 3; ++o) {
+        const size_t n = 3 * SemanticMap::kParallelAddPoints;
+        for (size_t i = 0; i < n; ++i) {
+            pos[size_t(o)].insert(pos[size_t(o)].end(), {u(rng), u(rng), h(rng)});
+            for (int e = 0; e < dim; ++e) emb[size_t(o)].push_back(floatToHalf(g(rng)));
+        }
+    }
+    Eigen::VectorXf q(dim);
+    for (int e = 0; e < dim; ++e) q(e) = g(rng);
+    std::vector<SemanticMap> maps;
+    for (int threads : {1, 2}) {
+        SemanticMapOptions o;
+        o.voxel = 0.3;  // coarse: many merges
+        o.cellSize = 2.0;
+        o.threads = threads;
+        SemanticMap& m = maps.emplace_back(dim, o);
+        m.setQuery(q);
+        for (int k = 0; k < 3; ++k) {
+            m.add(pos[size_t(k)].data(), emb[size_t(k)].data(), pos[size_t(k)].size() / 3);
+            m.markVisited({float(2 * k + 1), 2.f, 1.5f}, 0.0);
+        }
+    }
+    ASSERT_EQ(maps[0].cells().size(), maps[1].cells().size());
+    ASSERT_GT(maps[0].cells().size(), 10u);
+    EXPECT_EQ(maps[0].size(), maps[1].size());
+    EXPECT_LT(maps[0].size(), maps[0].addedPoints()) << "the test should merge";
+    for (size_t c = 0; c < maps[0].cells().size(); ++c) {
+        const MapCell &a = maps[0].cells()[c], &b = maps[1].cells()[c];
+        ASSERT_EQ(a.key, b.key);
+        EXPECT_EQ(a.positions, b.positions);
+        ASSERT_EQ(a.embeddings.size(), b.embeddings.size());
+        EXPECT_TRUE(std::equal(a.embeddings.data(), a.embeddings.data() + a.embeddings.size(),
+                               b.embeddings.data()));
+        EXPECT_EQ(a.sumNorm, b.sumNorm);
+        EXPECT_EQ(a.counts, b.counts);
+        EXPECT_EQ(a.visited, b.visited);
+        EXPECT_EQ(a.similarity, b.similarity);
+        EXPECT_EQ(a.version, b.version);
+        EXPECT_EQ(a.argMaxUnvisited, b.argMaxUnvisited);
+    }
+}
+
 }  // namespace proreff
