@@ -1,8 +1,10 @@
 #pragma once
 // The hot loops of the field: batched forward, cosine-NLL loss, backward and Adam, on raw
-// buffers. Implemented in field_kernel.cpp, the only file built with -O3 -march=native -fopenmp;
-// it uses Eigen under a private namespace so no Eigen code crosses into the rest of the project
-// (different vector widths would otherwise break Eigen's allocator and ODR). No Eigen here.
+// buffers. Implemented in field_kernel_body.inc, built with -O3 -fopenmp for AVX2 + FMA and for
+// AVX-512 (field_kernel_avx2.cpp, field_kernel_avx512.cpp) and picked at run time by
+// field_kernel.cpp (core/util/cpu_features.h); each build uses Eigen under a private namespace so
+// no Eigen code crosses into the rest of the project (different vector widths would otherwise
+// break Eigen's allocator and ODR). No Eigen here.
 #include <cstddef>
 #include <memory>
 #include <string>
