@@ -152,7 +152,7 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
     // key enters the index, so a later point of the same voxel merges into it.
     std::vector<int> touched;                // cells, in order of first touch
     std::vector<std::vector<Arrival>> lists;  // per touched cell: its points, in order
-    std::vector<int> sizes;                   // per touched cell: its size after this call
+    std::vector<int> sizes;                   // per touched cell: its size so far
     std::vector<int> slotOfCell(cells_.size(), -1);
     const auto slotFor = [&](int cell) {
         if (slotOfCell.size() <= size_t(cell)) slotOfCell.resize(cells_.size(), -1);
@@ -190,7 +190,7 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
         touched.size(),
         [&](size_t slot) {
             MapCell& c = cells_[size_t(touched[slot])];
-            addToCell(c, lists[slot], positions, embeddings, sizes[slot]);
+            addToCell(c, lists[slot], positions, embeddings);
             ++c.version;
             if (hasQ) refreshMax(c);
         },
@@ -199,17 +199,11 @@ void SemanticMap::add(const float* positions, const uint16_t* embeddings, size_t
 }
 
 void SemanticMap::addToCell(MapCell& c, const std::vector<Arrival>& arrivals,
-                            const float* positions, const uint16_t* embeddings,
-                            int finalSize) const {
+                            const float* positions, const uint16_t* embeddings) const {
     const auto d = static_cast<size_t>(dim_);
     const bool hasQ = hasQuery();
     std::vector<float> x(d), old(d), scratch;
     std::vector<uint16_t> half(d);
-    c.positions.reserve(3 * size_t(finalSize));
-    c.sumNorm.reserve(size_t(finalSize));
-    c.counts.reserve(size_t(finalSize));
-    c.visited.reserve(size_t(finalSize));
-    if (hasQ) c.similarity.reserve(size_t(finalSize));
     for (const Arrival& a : arrivals) {
         const size_t i = a.point;
         const Eigen::Vector3f p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);

@@ -144,9 +144,9 @@ class SemanticMap {
         int index;
         bool fresh;
     };
-    /// add()'s work in one cell: its arrivals in order (finalSize: the cell's size after them).
+    /// add()'s work in one cell: its arrivals in order.
     void addToCell(MapCell& c, const std::vector<Arrival>& arrivals, const float* positions,
-                   const uint16_t* embeddings, int finalSize) const;
+                   const uint16_t* embeddings) const;
     int cellFor(const Eigen::Vector3f& p);
     bool reaches(const Visit& v, const Eigen::Vector3f& p) const;
     void refreshMax(MapCell& c) const;
