@@ -57,6 +57,9 @@ class AgentsMode : public StudioMode {
     ~AgentsMode() override;  ///< waits for decisions in flight
     const char* name() const override { return "agents"; }
     void drawPanels(Studio& s) override;
+    /// The controls on the left, the colour bar on the right once opened, each agent's panel in
+    /// the strip under its view.
+    DockNeeds dock(const Studio& s) const override;
     int viewportCount(const Studio& s) const override;
     std::string viewportTitle(const Studio& s, int i) const override;
     void drawViewport(Studio& s, int i, const Viewport& vp) override;
@@ -118,6 +121,9 @@ class AgentsMode : public StudioMode {
 
     /// The most agents side by side.
     static constexpr size_t kMaxAgentsShown = 4;
+    /// The docked layout's sizes: the controls' column, the colour bar's column, the strip of
+    /// agent panels under the views.
+    static constexpr float kPanelColumn = 316.f, kBarColumn = 150.f, kAgentStrip = 210.f;
     /// Track i's quantity in the shown colouring (its cell D when colouring by cells and it has
     /// scored a decision up to the timeline, else its similarity); null past the tracks.
     PointQuantity* trackQuantity(Studio& s, size_t i);
@@ -154,8 +160,8 @@ class AgentsMode : public StudioMode {
     const StepRecord* cellDecision(const Studio& s, size_t i) const;
     /// Track i's cell D at the level from decision d, recomputed when d or the level changed.
     void fillCells(Studio& s, AgentTrack& t, const StepRecord& d);
-    void drawAgentPanel(Studio& s, size_t i);
-    void drawControls(Studio& s);
+    void drawAgentPanel(Studio& s, size_t i, const Rect& slot);
+    void drawControls(Studio& s, const Rect& slot);
     /// The agents' checkboxes (known agents live, the run's in a replay), "Show these", the
     /// live seed and "Run these live".
     void drawAgentPicker(Studio& s);

@@ -140,10 +140,8 @@ void AgentsMode::drawAgentPicker(Studio& s) {
     }
 }
 
-void AgentsMode::drawControls(Studio& s) {
-    ImGui::SetNextWindowPos(ImVec2(8, 30), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Agents");
+void AgentsMode::drawControls(Studio& s, const Rect& slot) {
+    beginDocked("Agents", slot);
     if (ImGui::BeginCombo("mode", s.mode().name())) {
         for (const auto& m : s.modes())
             if (ImGui::Selectable(m->name(), m.get() == &s.mode()))
@@ -221,17 +219,10 @@ void AgentsMode::drawControls(Studio& s) {
     }
 }
 
-void AgentsMode::drawAgentPanel(Studio& s, size_t i) {
+void AgentsMode::drawAgentPanel(Studio& s, size_t i, const Rect& slot) {
     const AgentTrack& t = tracks_[i];
     const Episode& e = t.episode();
-    const auto vps = s.viewports();
-    const float x = i < vps.size() ? float(vps[i].x) + 8.f : 8.f;
-    const float w = i < vps.size() ? std::min(float(vps[i].width) - 16.f, 380.f) : 380.f;
-    const float h = std::min(300.f, 0.4f * float(s.context().height()));
-    ImGui::SetNextWindowPos(ImVec2(x, float(s.context().height()) - h - 30.f),
-                            ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(std::max(w, 200.f), h), ImGuiCond_FirstUseEver);
-    ImGui::Begin(fmt::format("{}##agent{}", t.name, i).c_str());
+    beginDocked(fmt::format("{}##agent{}", t.name, i).c_str(), slot);
     const int shown = clampSteps(e, timeline_);
     ImGui::Text("decision %d of %zu, path %zu viewpoints", shown, e.decisions.size(),
                 pathPrefix(e, timeline_).size());
@@ -256,11 +247,17 @@ void AgentsMode::drawAgentPanel(Studio& s, size_t i) {
     ImGui::End();
 }
 
+DockNeeds AgentsMode::dock(const Studio&) const {
+    return {kPanelColumn, opened() ? kBarColumn : 0.f, tracks_.empty() ? 0.f : kAgentStrip};
+}
+
 void AgentsMode::drawPanels(Studio& s) {
     act(s, [&] { poll(s); });
-    drawControls(s);
-    if (opened()) drawColorBar(s);
-    for (size_t i = 0; i < tracks_.size(); ++i) drawAgentPanel(s, i);
+    const StudioLayout l = s.layout();
+    drawControls(s, l.left);
+    if (opened()) drawColorBar(s, l.right);
+    for (size_t i = 0; i < tracks_.size() && i < l.under.size(); ++i)
+        drawAgentPanel(s, i, l.under[i]);
 }
 
 }  // namespace proreff::app

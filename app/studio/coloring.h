@@ -4,6 +4,8 @@
 // each view shows (app/studio/point_quantity.h); the quantities own values, map and range.
 #include <string>
 
+#include "app/studio/studio_layout.h"
+
 namespace proreff::app {
 
 class PointQuantity;
@@ -28,8 +30,11 @@ class Coloring {
     virtual std::string caption2() const { return ""; }
     /// Its own controls in the Colour panel (the cells: field and level). Default none.
     virtual void drawControls(Studio&) {}
-    /// Its own windows (the cells: the best cells' table). Default none.
-    virtual void drawWindows(Studio&) {}
+    /// True when it has a window of its own to show now (the cells: the best cells' table, once
+    /// scored). Default false.
+    virtual bool hasWindow(const Studio&) const { return false; }
+    /// Draws that window docked in `slot` (window pixels).
+    virtual void drawWindow(Studio&, const Rect& slot) {}
 };
 
 }  // namespace proreff::app

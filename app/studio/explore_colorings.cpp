@@ -94,8 +94,9 @@ class SimilarityColoring : public Coloring {
     PointQuantity* quantity(Studio& s, int) override { return shown(s, s.quantities().similarity); }
     std::string title(const Studio& s, int) const override {
         const StudioState& st = s.state();
+        if (st.similarityOfPick && st.pick)
+            return fmt::format("similarity to point {}", st.pick->index);
         if (!st.queryText.empty()) return fmt::format("similarity to \"{}\"", st.queryText);
-        if (st.pick) return fmt::format("similarity to point {}", st.pick->index);
         return "";
     }
 };
@@ -156,7 +157,8 @@ class CellsColoring : public Coloring {
     std::string caption() const override { return "Wasserstein D"; }
     std::string caption2() const override { return "(low = promising)"; }
     void drawControls(Studio& s) override { drawCellControls(s); }
-    void drawWindows(Studio& s) override { drawCellTable(s); }
+    bool hasWindow(const Studio& s) const override { return s.cellScores() != nullptr; }
+    void drawWindow(Studio& s, const Rect& slot) override { drawCellTable(s, slot); }
 };
 
 }  // namespace

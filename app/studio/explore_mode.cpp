@@ -20,18 +20,32 @@ class ExploreMode : public StudioMode {
         return out;
     }
 
+    /// Left: Scene over Colour. Right: the colour bar, then the picked point and the
+    /// colouring's window (the best cells) sharing what is left.
     void drawPanels(Studio& s) override {
-        drawScenePanel(s);
-        drawHeatmapPanel(s);
-        drawColorBar(s);
-        if (Coloring* c = s.coloring(); c && s.hasData()) c->drawWindows(s);
-        drawPickInspector(s);
+        const StudioLayout l = s.layout();
+        const auto left = stackRects(l.left, {s.hasData() ? 0.56f * l.left.h : l.left.h, 0});
+        drawScenePanel(s, left[0]);
+        drawHeatmapPanel(s, left[1]);
+        if (s.hasData()) {
+            Rect rest = l.right;
+            const float bar = drawColorBar(s, rest);
+            rest.y += bar;
+            rest.h -= bar;
+            Coloring* c = s.coloring();
+            const bool table = c && c->hasWindow(s), pick = s.state().pick.has_value();
+            const auto slots = stackRects(rest, std::vector<float>(size_t(table) + pick, 0.f));
+            if (pick) drawPickInspector(s, slots[0]);
+            if (table) c->drawWindow(s, slots.back());
+        }
         drawObjectLabels(s);
     }
 
-    /// The Scene and Colour panels' column (panels_scene.cpp, panels_heatmap.cpp): the views
-    /// start beside it, so no panel covers a view.
-    int panelColumn(const Studio&) const override { return 316; }
+    /// The Scene and Colour panels on the left; the colour bar and inspectors on the right
+    /// once a building is loaded. The views take the rest, so no panel covers a view.
+    DockNeeds dock(const Studio& s) const override {
+        return {kPanelColumn, s.hasData() ? kInspectorColumn : 0.f, 0.f};
+    }
 
     int viewportCount(const Studio& s) const override {
         const Coloring* c = s.coloring();
@@ -50,6 +64,7 @@ class ExploreMode : public StudioMode {
     }
 
   private:
+    static constexpr float kPanelColumn = 316.f, kInspectorColumn = 300.f;
     std::vector<std::unique_ptr<Coloring>> colorings_;
 };
 

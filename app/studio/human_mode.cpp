@@ -161,6 +161,11 @@ void finishJob(Studio& studio, HumanState& s, bool rethrow) {
                 fmt::format("{}: the session file was empty (no action written); "
                             "starting at the first challenge",
                             s.study->session().path().string()));
+        if (s.study->resumed())
+            studio.notify(fmt::format(
+                "resumed {}'s session at challenge {} of {}; the {:.0f} s the studio was closed "
+                "do not count",
+                s.participant, s.study->index() + 1, s.study->total(), s.study->closedSeconds()));
         if (!s.study->session().repairedProblem().empty())
             studio.notify(fmt::format("{}: {}: a partial last action was cut off; resuming",
                                       s.study->session().path().string(),

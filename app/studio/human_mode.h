@@ -30,6 +30,7 @@ class HumanMode : public StudioMode {
     void drawViewport(Studio& studio, int i, const Viewport& vp) override;
     void settle(Studio& studio) override;
     bool ownsKeyboard() const override { return true; }  ///< a participant's keys only
+    bool drawsScene() const override { return false; }   ///< the panorama, in its window
 
     // The actions (buttons and script lines). UsageError when not possible now.
     /// Enters the participant ID: resumes an existing session, else shows the instructions.

@@ -91,6 +91,23 @@ void drawImage(const HumanState& s, const PanoramaWindow& w) {
                      ImVec2(float((w.spanX - first) / w.width), v1));
 }
 
+/// Zooms by 1.15 a wheel notch, keeping the panorama pixel under `mouse` where it is (the view's
+/// centre moves towards the cursor when zooming in), within zoom 1 to 4.
+void zoomAt(HumanState& s, const PanoramaWindow& w, ImVec2 mouse, float notches) {
+    const double zoom = std::clamp(s.zoom * std::pow(1.15, notches), 1.0, 4.0);
+    if (zoom == s.zoom) return;
+    const Eigen::Vector2d under = w.toPanorama(mouse);
+    const double scale = w.scale * zoom / s.zoom;
+    const double dx = mouse.x - (w.topLeft.x + w.spanX * w.scale / 2);
+    const double dy = mouse.y - (w.topLeft.y + w.spanY * w.scale / 2);
+    const PanoramaLayout& l = s.panorama.layout;
+    const double y = std::clamp(under.y() - dy / scale, 0.0, double(w.height) - 1e-6);
+    const Eigen::Vector3d d = s.panorama.directionOf(wrap(under.x() - dx / scale, w.width), y);
+    s.zoom = zoom;
+    s.yaw = azimuthOf(d) / kRadians;
+    s.pitch = std::clamp(pitchOf(d) / kRadians, l.pitchMin / kRadians, l.pitchMax / kRadians);
+}
+
 void clickMove(Studio& studio, HumanState& s, int k) {
     if (!s.gate.accept(nowSeconds(), s.busy())) return;
     act(studio, [&] { studio.human().moveNeighbour(studio, k); });
@@ -109,6 +126,10 @@ void drawPanorama(Studio& studio, HumanState& s, ImVec2 size) {
     if (s.texture.id() == 0) return;
     PanoramaWindow w = windowOf(s, origin, size);
     drawImage(s, w);
+    studio.addViewBox(
+        "view: panorama",
+        {w.topLeft.x, w.topLeft.y, float(w.spanX * w.scale), float(w.spanY * w.scale)},
+        "panel: Human baseline");
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 mouse = ImGui::GetIO().MousePos;
 
@@ -183,8 +204,7 @@ void drawPanorama(Studio& studio, HumanState& s, ImVec2 size) {
             s.aim = w.toPanorama(mouse);
         }
     }
-    if (hovered && ImGui::GetIO().MouseWheel != 0)
-        s.zoom = std::clamp(s.zoom * std::pow(1.15, ImGui::GetIO().MouseWheel), 1.0, 4.0);
+    if (hovered && ImGui::GetIO().MouseWheel != 0) zoomAt(s, w, mouse, ImGui::GetIO().MouseWheel);
 }
 
 void drawActions(Studio& studio, HumanState& s) {
@@ -298,12 +318,21 @@ void drawChallengeScreen(Studio& studio, HumanState& s) {
         return;
     }
     if (s.view.practice)
-        ImGui::Text("Practice (not scored).  Find: %s", s.view.target.c_str());
+        ImGui::TextUnformatted("Practice (not scored).  Find:");
     else
-        ImGui::Text("Challenge %d of %d.  Find: %s", s.view.index + 1, s.view.total,
-                    s.view.target.c_str());
+        ImGui::Text("Challenge %d of %d.  Find:", s.view.index + 1, s.view.total);
+    ImGui::SameLine();
+    ImGui::SetWindowFontScale(2.2f);  // the object's name, large, in the markers' yellow
+    ImGui::TextColored(ImVec4(1.f, 0.86f, 0.16f, 1.f), "%s", s.view.target.c_str());
+    ImGui::SetWindowFontScale(1.5f);
     ImGui::SameLine(0, 40);
     ImGui::TextDisabled("steps: %d", s.view.steps);
+    // How the last challenge ended ("I found it": reached or not), until this one ends.
+    if (!s.lastResult.empty() && !s.view.practice && s.view.index > 0) {
+        ImGui::SetWindowFontScale(1.1f);
+        ImGui::TextColored(ImVec4(0.55f, 0.85f, 1.f, 1.f), "Last challenge: %s",
+                           s.lastResult.c_str());
+    }
     ImGui::SetWindowFontScale(1.1f);
     ImGui::TextDisabled(
         "Drag to look around, scroll to zoom; click a green circle to walk there; click on the "

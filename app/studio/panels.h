@@ -3,17 +3,23 @@
 #include <functional>
 #include <string>
 
+#include "app/studio/studio_layout.h"
+
 namespace proreff::app {
 
 class Studio;
+
+/// Begins an ImGui window docked at `slot` (placed and sized every frame, not movable or
+/// resizable); end it with ImGui::End() as any window.
+void beginDocked(const char* name, const Rect& slot, int extraFlags = 0);
 
 /// Runs a UI action; a failure goes to the status bar (the ImGui frame stays balanced).
 void act(Studio& studio, const std::function<void()>& action);
 
 /// Data: scan and encoder selectors, floors, layers, viewpoints (click: fly to it).
-void drawScenePanel(Studio& studio);
+void drawScenePanel(Studio& studio, const Rect& slot);
 /// Colouring: mode, colour map, range, text query, pick, field radius.
-void drawHeatmapPanel(Studio& studio);
+void drawHeatmapPanel(Studio& studio, const Rect& slot);
 /// Floor radio buttons (all floors, 0, 1, ...).
 void drawFloorSelector(Studio& studio);
 /// Level radio buttons of the cells colouring, labelled by radius ("r = 0.1 m").
@@ -22,12 +28,15 @@ void drawLevelSelector(Studio& studio);
 void drawCellControls(Studio& studio);
 /// The cells colouring's window: a sortable table of the best scored cells (centre, points, D per
 /// level), the lowest D at the selected level first.
-void drawCellTable(Studio& studio);
+void drawCellTable(Studio& studio, const Rect& slot);
 /// Buttons that open the file dialog: a data folder, a field, a base field, a run folder.
 void drawOpenButtons(Studio& studio);
 /// The colour bar of the shown colouring (its first view's quantity with values, when it shows
-/// scalars), captioned by the colouring.
-void drawColorBar(Studio& studio);
+/// scalars), captioned by the colouring, at the top of `slot`. Returns the height it took (0 when
+/// nothing shows scalars).
+float drawColorBar(Studio& studio, const Rect& slot);
+/// The colour bar's height when shown (bar, ticks and two caption lines).
+constexpr float kColorBarHeight = 330.f;
 /// The shown quantity's colour map, range fit (auto, percentile, manual), range and histogram,
 /// for every view of the colouring.
 void drawQuantityControls(Studio& studio);
@@ -35,7 +44,7 @@ void drawQuantityControls(Studio& studio);
 void drawStatusBar(Studio& studio);
 /// The pick inspector: position, object and room, viewpoint, prediction per field, cell D per
 /// level (when a point is picked).
-void drawPickInspector(Studio& studio);
+void drawPickInspector(Studio& studio, const Rect& slot);
 /// "on kettle (object 12), in the kitchen (region 3)" for the pick; "" when the .house says
 /// nothing of its place or there is no pick.
 std::string pickPlace(const Studio& studio);

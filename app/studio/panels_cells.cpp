@@ -110,13 +110,11 @@ void drawCellControls(Studio& s) {
     }
 }
 
-void drawCellTable(Studio& s) {
+void drawCellTable(Studio& s, const Rect& slot) {
     const CellLevelScores* scores = s.cellScores();
     if (!scores) return;
-    const float w = float(s.context().width()), h = float(s.context().height());
-    ImGui::SetNextWindowPos(ImVec2(w - 388, h - 236), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 204), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Best cells (Wasserstein D, low = promising; click: fly there)");
+    beginDocked("Best cells", slot);
+    ImGui::TextDisabled("Wasserstein D, low = promising; click: fly there");
     cellTable(s, *scores, s.state().level);
     ImGui::End();
 }

@@ -14,11 +14,9 @@
 
 namespace proreff::app {
 
-void drawHeatmapPanel(Studio& s) {
+void drawHeatmapPanel(Studio& s, const Rect& slot) {
     if (!s.hasData()) return;
-    ImGui::SetNextWindowPos(ImVec2(8, 436), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300, 250), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Colour");
+    beginDocked("Colour", slot);
     const StudioState& st = s.state();
     Coloring* shown = s.coloring();
     if (ImGui::BeginCombo("colour by", shown ? shown->name() : "")) {

@@ -14,16 +14,13 @@ namespace proreff::app {
 namespace {
 
 /// A colour bar of `map` from the value at the bottom to the one at the top, with up to two
-/// lines of caption under it.
-void drawBar(Studio& s, const std::string& map, float bottom, float top, const std::string& caption,
-             const std::string& caption2) {
+/// lines of caption under it (wrapped to the slot's width), docked at the top of `slot`.
+void drawBar(const Rect& slot, const std::string& map, float bottom, float top,
+             const std::string& caption, const std::string& caption2) {
     const bool wide = !caption.empty();
-    const float w = float(s.context().width()), width = wide ? 130.f : 88.f;
-    ImGui::SetNextWindowPos(ImVec2(w - width - 8, 40), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(width, wide ? 330.f : 300.f), ImGuiCond_Always);
-    ImGui::Begin("##colourbar", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
-                     ImGuiWindowFlags_NoSavedSettings);
+    beginDocked(
+        "Colour bar", {slot.x, slot.y, slot.w, std::min(slot.h, kColorBarHeight)},
+        ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoScrollbar);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 o = ImGui::GetCursorScreenPos();
     const float barH = 260.f, barW = 20.f;
@@ -45,34 +42,37 @@ void drawBar(Studio& s, const std::string& map, float bottom, float top, const s
                     (fine && wide ? fmt::format("{:.3f}", v) : fmt::format("{:.2f}", v)).c_str());
     }
     const ImU32 white = IM_COL32(255, 255, 255, 255);
-    if (wide) dl->AddText(ImVec2(o.x, o.y + barH + 6), white, caption.c_str());
-    if (!caption2.empty()) dl->AddText(ImVec2(o.x, o.y + barH + 22), white, caption2.c_str());
+    const float wrap = slot.w - 16.f;
+    float y = o.y + barH + 6;
+    for (const std::string* line : {&caption, &caption2}) {
+        if (line->empty()) continue;
+        dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(o.x, y), white, line->c_str(),
+                    nullptr, wrap);
+        y += ImGui::CalcTextSize(line->c_str(), nullptr, false, wrap).y + 2;
+    }
     ImGui::End();
 }
 
 }  // namespace
 
-void drawColorBar(Studio& s) {
+float drawColorBar(Studio& s, const Rect& slot) {
     Coloring* c = s.coloring();
-    if (!s.hasData() || !c) return;
+    if (!s.hasData() || !c) return 0;
     for (int i = 0; i < c->views(s); ++i) {
         const PointQuantity* q = c->quantity(s, i);
         if (!q || q->isColor() || !q->hasValues()) continue;
         const ValueRange r = q->range();
         // Reversed (the cells' D): the lowest value at the bright top.
-        drawBar(s, q->colormap(), q->reversed() ? r.hi : r.lo, q->reversed() ? r.lo : r.hi,
+        drawBar(slot, q->colormap(), q->reversed() ? r.hi : r.lo, q->reversed() ? r.lo : r.hi,
                 c->caption(), c->caption2());
-        return;
+        return std::min(slot.h, kColorBarHeight);
     }
+    return 0;
 }
 
 void drawStatusBar(Studio& s) {
-    const float w = float(s.context().width()), h = float(s.context().height());
-    ImGui::SetNextWindowPos(ImVec2(0, h - 24), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(w, 24), ImGuiCond_Always);
-    ImGui::Begin("##status", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
-                     ImGuiWindowFlags_NoSavedSettings);
+    beginDocked("##status", s.layout().status,
+                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs);
     std::string points;
     if (s.view().pointCount() > 0)
         points = fmt::format(

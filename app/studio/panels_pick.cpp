@@ -29,13 +29,10 @@ std::string pickPlace(const Studio& s) {
     return out;
 }
 
-void drawPickInspector(Studio& s) {
+void drawPickInspector(Studio& s, const Rect& slot) {
     const auto& pick = s.state().pick;
     if (!pick) return;
-    const float w = float(s.context().width());
-    ImGui::SetNextWindowPos(ImVec2(w - 388, 360), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Picked point");
+    beginDocked("Picked point", slot);
     const size_t i = pick->index;
     ImGui::Text("point %zu at (%.2f, %.2f, %.2f)", i, pick->position.x(), pick->position.y(),
                 pick->position.z());

@@ -64,10 +64,8 @@ void drawOpenButtons(Studio& s) {
     if (ImGui::Button("Keys (F1)")) s.state().help = !s.state().help;
 }
 
-void drawScenePanel(Studio& s) {
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300, 420), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Scene");
+void drawScenePanel(Studio& s, const Rect& slot) {
+    beginDocked("Scene", slot);
     std::vector<std::string> modes;
     for (const auto& m : s.modes()) modes.push_back(m->name());
     nameCombo("mode", s.mode().name(), modes,

@@ -66,6 +66,7 @@ void Studio::initImGui() {
     io.IniFilename = nullptr;
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 3.f;
+    ImGui::GetStyle().WindowMinSize = ImVec2(16.f, 16.f);  // the status bar is one line tall
     if (context_->glfwWindow()) {
         glfwBackend_ = ImGui_ImplGlfw_InitForOpenGL(context_->glfwWindow(), true);
     }
@@ -80,15 +81,25 @@ void Studio::notify(const std::string& message) {
     std::fflush(stdout);
 }
 
+StudioLayout Studio::layout() const {
+    const StudioMode& m = mode();
+    return dockLayout(float(context_->width()), float(context_->height()), m.dock(*this),
+                      m.viewportCount(*this), state_.ui);
+}
+
 std::vector<Viewport> Studio::viewports() const {
-    const int n = std::max(1, modes_[size_t(mode_)]->viewportCount(*this));
-    const StudioMode& m = *modes_[size_t(mode_)];
-    const int left = state_.ui ? std::clamp(m.panelColumn(*this), 0, context_->width() / 2) : 0;
-    const int w = context_->width() - left, h = context_->height(), gap = n > 1 ? 4 : 0;
-    const int each = std::max(1, (w - gap * (n - 1)) / n);
+    const float h = float(context_->height());
     std::vector<Viewport> out;
-    for (int i = 0; i < n; ++i) out.push_back({left + i * (each + gap), 0, each, h});
+    for (const Rect& r : layout().views) {
+        const int x = int(std::lround(r.x)), y = int(std::lround(r.y));
+        out.push_back({x, int(std::lround(h - r.bottom())), std::max(1, int(r.w)),
+                       std::max(1, int(std::lround(r.bottom())) - y)});
+    }
     return out;
+}
+
+void Studio::addViewBox(const std::string& name, const Rect& rect, const std::string& host) {
+    uiBoxes_.push_back({name, rect, host});
 }
 
 std::optional<Eigen::Vector2f> Studio::pointPixel(size_t index) const {
@@ -129,6 +140,7 @@ void Studio::frame() {
     ImGui::NewFrame();
     if (glfwBackend_) handleMouse();
     if (glfwBackend_ && !mode().ownsKeyboard()) handleKeys();
+    uiBoxes_.clear();
     if (state_.ui) drawUi();
     ImGui::Render();
 

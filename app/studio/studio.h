@@ -198,8 +198,17 @@ class Studio {
     /// every change of it.
     const std::vector<uint8_t>& visibility() const { return visible_; }
     size_t visibilityVersion() const { return visibilityVersion_; }
-    /// Viewport rectangles of the current mode, left to right.
+    /// The window's docked split for the current mode (its dock() needs and view count).
+    StudioLayout layout() const;
+    /// Viewport rectangles of the current mode, left to right (layout().views in GL's rows).
     std::vector<Viewport> viewports() const;
+    /// What the last frame drew, in window pixels: every panel (ImGui window, "panel: NAME";
+    /// popups, tooltips and child windows left out), every view ("view: N", or the mode's own,
+    /// with the window it lies in as `host`) and every view title ("title: N").
+    const std::vector<UiBox>& uiBoxes() const { return uiBoxes_; }
+    /// A view the mode draws inside one of its windows (the human mode's panorama): recorded in
+    /// this frame's uiBoxes with that window as its host.
+    void addViewBox(const std::string& name, const Rect& rect, const std::string& host);
     /// A line for the status bar and stdout ("query kettle: max 0.71 at point 123").
     void notify(const std::string& message);
     /// Computes colours for `q` off the UI thread (`work` reads only the loaded cloud and
@@ -277,13 +286,14 @@ class Studio {
     size_t visibilityVersion_ = 0;
     double frameMs_ = 0;
     size_t frames_ = 0;
+    std::vector<UiBox> uiBoxes_;
     std::chrono::steady_clock::time_point lastFrame_;
     bool dragging_ = false;
     float dragDistance_ = 0;
     bool secondClick_ = false;  ///< the press was a double click's second
     std::optional<std::filesystem::path> capture_;
     cv::Mat* grab_ = nullptr;      ///< render(): where the next frame's pixels go
-    Eigen::VectorXf queryVector_;  ///< the text query's embedding (empty after a pick)
+    Eigen::VectorXf queryVector_;  ///< the typed query's embedding (empty until one is typed)
     AgentParams cellParams_;
     int cellFieldChoice_ = -1;
     std::unique_ptr<CellScoreMap> cellMap_;  ///< of the loaded cloud; built on first use

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/studio/scene_view.h"
+#include "app/studio/studio_layout.h"
 
 namespace proreff::app {
 
@@ -20,8 +21,8 @@ class StudioMode {
     virtual const char* name() const = 0;
     /// The mode's ImGui panels (called between ImGui::NewFrame and ImGui::Render).
     virtual void drawPanels(Studio& studio) = 0;
-    /// Pixels on the left kept for the mode's panels (the views start after them). Default 0.
-    virtual int panelColumn(const Studio& studio) const { return 0; }
+    /// The panel columns and strip docked around the views (studio_layout.h). Default none.
+    virtual DockNeeds dock(const Studio& studio) const { return {}; }
     /// How many viewports side by side. Default 1.
     virtual int viewportCount(const Studio& studio) const { return 1; }
     /// Title drawn over viewport i (empty: none).
@@ -39,6 +40,9 @@ class StudioMode {
     /// Called when the studio switches to this mode and away from it. Default: nothing.
     virtual void enter(Studio& studio) {}
     virtual void leave(Studio& studio) {}
+    /// False when its views draw no scene (the human mode's panorama is in its window and
+    /// recorded with Studio::addViewBox). Default true.
+    virtual bool drawsScene() const { return true; }
     /// True when the mode reads the keyboard itself (the studio's shortcuts are then off).
     virtual bool ownsKeyboard() const { return false; }
 };

@@ -40,6 +40,7 @@ void Studio::setQuery(const std::string& text) {
     quantities_.similarity.setScalars(
         cosineToQueryHalf(data_.cloud->embeddings().data(), data_.cloud->size(), q));
     state_.queryText = text;
+    state_.similarityOfPick = false;
     queryVector_ = q;
     // In the cells colouring a new query re-scores the cells (its notice comes last).
     if (state_.color != "cells") state_.color = "similarity";
@@ -53,7 +54,7 @@ void Studio::setQuery(const std::string& text) {
 bool Studio::pickPixel(float x, float y) {
     for (const Viewport& vp : viewports()) {
         const float lx = x - float(vp.x);
-        if (lx < 0 || lx >= float(vp.width)) continue;
+        if (lx < 0 || lx >= float(vp.width) || y < 0 || y >= float(vp.height)) continue;
         const Eigen::Matrix4f vpm =
             state_.camera.projection(float(vp.width) / float(vp.height)) * state_.camera.view();
         const auto hit =
@@ -79,8 +80,7 @@ void Studio::pickPoint(size_t index) {
     p.position = data_.positions[index];
     p.viewpoint = cloud.meta().viewpoints[size_t(cloud.viewpoints()[index])];
     state_.pick = p;
-    state_.queryText.clear();
-    queryVector_.resize(0);
+    state_.similarityOfPick = true;  // the text query stays the cells colouring's
     Eigen::VectorXf q(cloud.dim());
     cloud.embedding(index, q.data());
     quantities_.similarity.setScalars(

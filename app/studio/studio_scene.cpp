@@ -85,6 +85,7 @@ void Studio::uploadScene() {
     textSide_.reset();
     queryVector_.resize(0);
     state_.queryText.clear();
+    state_.similarityOfPick = false;
     cellMap_.reset();
     cellScores_.reset();
     cellKey_.clear();

@@ -35,9 +35,12 @@ struct StudioState {
     /// without it shows its first). Default "pca".
     std::string color = "pca";
     float pointSize = 2.f;
-    float radius = 3.f;     ///< metres around a pick where the field is queried. Default 3.
-    std::string queryText;  ///< the typed object name; empty when the query is a pick
-    int level = 0;          ///< context level of the cells colouring (index into the radii)
+    float radius = 3.f;  ///< metres around a pick where the field is queried. Default 3.
+    /// The last typed object name: the cells colouring scores for it, and the similarity shows
+    /// it unless similarityOfPick.
+    std::string queryText;
+    bool similarityOfPick = false;  ///< the similarity is to the picked point's embedding
+    int level = 0;                  ///< context level of the cells colouring (index into the radii)
     std::optional<PickedPoint> pick;
     bool ui = true;
     bool help = false;  ///< the keyboard shortcuts overlay (F1, H)

@@ -2,6 +2,10 @@
 // that fails in the UI shows its message in the status bar instead of ending the studio.
 #include <fmt/core.h>
 #include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <string_view>
 
 #include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
@@ -16,16 +20,23 @@ void Studio::drawUi() {
     } catch (const std::exception& e) {
         notify(fmt::format("error: {}", e.what()));
     }
-    const auto vps = viewports();
+    const StudioLayout l = layout();
     ImDrawList* fg = ImGui::GetBackgroundDrawList();
-    for (size_t i = 0; i < vps.size(); ++i) {
+    for (size_t i = 0; i < l.views.size(); ++i) {
+        const Rect& view = l.views[i];
+        if (mode().drawsScene()) uiBoxes_.push_back({fmt::format("view: {}", i), view, ""});
         const std::string title = mode().viewportTitle(*this, int(i));
         if (title.empty()) continue;
-        const ImVec2 at(float(vps[i].x) + 10.f, 8.f);
-        const ImVec2 size = ImGui::CalcTextSize(title.c_str());
-        fg->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
+        // Wrapped to the view's width, so two views' titles never run into each other.
+        const float wrap = std::max(40.f, view.w - 28.f);
+        const ImVec2 at(view.x + 10.f, view.y + 8.f);
+        const ImVec2 size = ImGui::CalcTextSize(title.c_str(), nullptr, false, wrap);
+        const Rect box{at.x - 4, at.y - 2, size.x + 8, size.y + 4};
+        fg->AddRectFilled(ImVec2(box.x, box.y), ImVec2(box.right(), box.bottom()),
                           IM_COL32(0, 0, 0, 160));
-        fg->AddText(at, IM_COL32(255, 255, 255, 255), title.c_str());
+        fg->AddText(ImGui::GetFont(), ImGui::GetFontSize(), at, IM_COL32(255, 255, 255, 255),
+                    title.c_str(), nullptr, wrap);
+        uiBoxes_.push_back({fmt::format("title: {}", i), box, ""});
     }
     drawStatusBar(*this);
     drawHelpOverlay(*this);
@@ -35,11 +46,28 @@ void Studio::drawUi() {
     } catch (const std::exception& e) {
         notify(fmt::format("error: {}", e.what()));
     }
+    constexpr ImGuiWindowFlags kTransient =
+        ImGuiWindowFlags_Popup | ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_ChildWindow;
+    for (const ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+        if (!w->Active || w->Hidden || (w->Flags & kTransient) ||
+            std::string_view(w->Name).substr(0, 7) == "Debug##")
+            continue;
+        uiBoxes_.push_back(
+            {fmt::format("panel: {}", w->Name), {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y}, ""});
+    }
 }
 
 }  // namespace proreff::app
 
 namespace proreff::app {
+
+void beginDocked(const char* name, const Rect& slot, int extraFlags) {
+    ImGui::SetNextWindowPos(ImVec2(slot.x, slot.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(slot.w, slot.h), ImGuiCond_Always);
+    ImGui::Begin(name, nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings | extraFlags);
+}
 
 void act(Studio& studio, const std::function<void()>& action) {
     try {

@@ -17,14 +17,12 @@ std::vector<Episode> exportEpisodes(const std::vector<HumanAction>& actions,
     std::vector<Episode> out;
     std::unique_ptr<HumanTrial> trial;
     std::string participant;
-    double begun = 0;
     for (size_t k = 0; k < actions.size(); ++k) {
         const HumanAction& a = actions[k];
         const std::string where = "action " + std::to_string(k + 1) + " (" + a.type + "): ";
         auto fail = [&](const std::string& why) { throw DataError(nameForErrors, where + why); };
-        double at = 0;
         try {
-            at = isoSeconds(a.time);
+            (void)isoSeconds(a.time);  // every time stamp is checked, the seconds use them later
         } catch (const std::invalid_argument& e) {
             fail(e.what());
         }
@@ -39,12 +37,13 @@ std::vector<Episode> exportEpisodes(const std::vector<HumanAction>& actions,
                      "')");
             trial = std::make_unique<HumanTrial>(world(it->second->scan), *it->second, options,
                                                  participant);
-            begun = at;
+        } else if (a.type == "resume") {
+            continue;  // its dead time is left out by challengeSeconds
         } else if (!trial) {
             fail("outside a challenge");
         } else if (a.type != "done") {
             try {
-                trial->apply(a, at - begun);
+                trial->apply(a, challengeSeconds(actions, k));
             } catch (const std::invalid_argument& e) {
                 fail(e.what());
             }

@@ -31,6 +31,7 @@ void apply(HumanProgress& p, const HumanAction& a) {
         return;
     }
     if (!p.started()) fail("before \"start\"");
+    if (a.type == "resume") return;
     if (a.type == "challenge") {
         if (p.inChallenge) fail("while challenge " + p.challenge + " is not done");
         if (p.finished()) fail("after every assigned challenge ended");
@@ -175,10 +176,23 @@ HumanAction parseHumanAction(std::string_view line) {
         const json& s = jsonField(j, "success");
         if (!s.is_boolean()) throw std::invalid_argument("\"success\" is not a boolean");
         a.success = s.get<bool>();
-    } else if (a.type != "give_up") {
+    } else if (a.type != "give_up" && a.type != "resume") {
         throw std::invalid_argument("unknown action type '" + a.type + "'");
     }
     return a;
+}
+
+double challengeSeconds(const std::vector<HumanAction>& actions, size_t upTo) {
+    if (upTo >= actions.size()) return 0;
+    size_t begin = upTo + 1;
+    while (begin > 0 && actions[begin - 1].type != "challenge") --begin;
+    if (begin == 0) return 0;
+    const double begun = isoSeconds(actions[begin - 1].time);
+    double dead = 0;
+    for (size_t k = begin; k <= upTo; ++k)
+        if (actions[k].type == "resume")
+            dead += isoSeconds(actions[k].time) - isoSeconds(actions[k - 1].time);
+    return isoSeconds(actions[upTo].time) - begun - dead;
 }
 
 HumanProgress replayHumanSession(const std::vector<HumanAction>& actions) {
@@ -291,6 +305,12 @@ void HumanSession::appendDirection(const std::string& type, double yaw, double p
 void HumanSession::giveUp() {
     HumanAction a;
     a.type = "give_up";
+    append(std::move(a));
+}
+
+void HumanSession::resume() {
+    HumanAction a;
+    a.type = "resume";
     append(std::move(a));
 }
 

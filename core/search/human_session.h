@@ -8,6 +8,8 @@
 //   {"type":"found","t",..,"yaw":DEG,"pitch":DEG}             ("I found it", pointing there)
 //   {"type":"give_up","t",..}
 //   {"type":"done","t",..,"success":BOOL}                     (the challenge ended)
+//   {"type":"resume","t",..}     (a studio reopened the session: the time since the action
+//                                 before it, while no studio ran, is not the challenge's)
 // yaw is the world azimuth in degrees (counter-clockwise from +x, z up), pitch the elevation.
 // A challenge ends ("done") after "found", "give_up" or the step limit; arriving at a goal
 // scores it (the paper's rule) but the participant goes on until declaring.
@@ -26,7 +28,8 @@
 namespace proreff {
 
 struct HumanAction {
-    std::string type;                     ///< "start", "challenge", "move", "give_up", "done"
+    std::string
+        type;  ///< "start", "challenge", "move", "look", "found", "give_up", "done", "resume"
     std::string time;                     ///< ISO 8601 UTC, e.g. "2026-12-13T21:20:05.123Z"
     std::string participant;              ///< start
     uint64_t seed = 0;                    ///< start
@@ -65,6 +68,12 @@ struct HumanProgress {
     /// assigned one; "" when finished().
     std::string nextChallenge() const;
 };
+
+/// Seconds of the challenge under way at actions[upTo]: from its "challenge" action (the last at or
+/// before upTo) to actions[upTo], less the time no studio ran (for each "resume" between them, the
+/// gap since the action before it). 0 when no challenge began by then. Throws
+/// std::invalid_argument on a bad time stamp.
+double challengeSeconds(const std::vector<HumanAction>& actions, size_t upTo);
 
 /// Replays actions in order. Throws std::invalid_argument("action <k>: ...") when they are out
 /// of order (a move outside a challenge, a move not from the current viewpoint, a second start,
@@ -114,6 +123,8 @@ class HumanSession {
     void look(double yaw, double pitch);
     void found(double yaw, double pitch);
     void giveUp();
+    /// Marks that a studio reopened the session (its dead time is left out of the challenge's).
+    void resume();
     void done(bool success);
 
   private:

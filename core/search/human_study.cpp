@@ -33,6 +33,11 @@ HumanStudy::HumanStudy(const ChallengeSet& challenges, const HumanStudyOptions& 
         session_->start(options.participant, options.seed, ids);
     } else if (p.participant != options.participant) {
         throw UsageError(file.string() + " is the session of '" + p.participant + "'");
+    } else if (!p.finished()) {
+        session_->resume();
+        resumed_ = true;
+        const auto& a = session_->actions();
+        closedSeconds_ = isoSeconds(a.back().time) - isoSeconds(a[a.size() - 2].time);
     }
     options_.episode.seed = p.seed;
     for (const std::string& id : p.challenges)
@@ -45,10 +50,10 @@ HumanStudy::HumanStudy(const ChallengeSet& challenges, const HumanStudyOptions& 
         size_t begin = actions.size();
         while (begin > 0 && actions[begin - 1].type != "challenge") --begin;
         openTrial(*byId_.at(p.challenge));
-        challengeStart_ = isoSeconds(actions[begin - 1].time);
         for (size_t k = begin; k < actions.size(); ++k) {
+            if (actions[k].type == "resume") continue;
             try {
-                trial_->apply(actions[k], isoSeconds(actions[k].time) - challengeStart_);
+                trial_->apply(actions[k], challengeSeconds(actions, k));
             } catch (const std::invalid_argument& e) {
                 throw DataError(file.string(), "action " + std::to_string(k + 1) + ": " + e.what());
             }
@@ -76,7 +81,7 @@ void HumanStudy::openTrial(const Challenge& challenge) {
 }
 
 double HumanStudy::sinceStart() const {
-    return isoSeconds(session_->actions().back().time) - challengeStart_;
+    return challengeSeconds(session_->actions(), session_->actions().size() - 1);
 }
 
 void HumanStudy::settle() {
@@ -95,7 +100,6 @@ void HumanStudy::settle() {
         const Challenge& next = *byId_.at(p.nextChallenge());
         openTrial(next);
         session_->beginChallenge(next.id, next.start);
-        challengeStart_ = isoSeconds(session_->actions().back().time);
     }
 }
 

@@ -58,6 +58,11 @@ class HumanStudy {
     /// The episodes ended in this process, in order (the export gives them all).
     const std::vector<Episode>& ended() const { return ended_; }
     const HumanSession& session() const { return *session_; }
+    /// True when this opened a session begun earlier and not finished: a "resume" action was
+    /// written, so the time no studio ran is not the challenge's.
+    bool resumed() const { return resumed_; }
+    /// When resumed: seconds between the last action before and the "resume" mark.
+    double closedSeconds() const { return closedSeconds_; }
 
     /// Moves to a viewpoint of the current building (a neighbour, in the UI). When the episode
     /// ends, "done" is written and the next challenge begins. UsageError for an unknown
@@ -95,7 +100,8 @@ class HumanStudy {
     const Challenge* current_ = nullptr;
     const SearchWorld* world_ = nullptr;
     std::unique_ptr<HumanTrial> trial_;
-    double challengeStart_ = 0;  ///< isoSeconds of the current challenge's "challenge" action
+    bool resumed_ = false;
+    double closedSeconds_ = 0;
     std::vector<Episode> ended_;
 };
 

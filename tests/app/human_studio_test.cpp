@@ -243,9 +243,11 @@ TEST_F(HumanStudio, KilledMidSessionResumesWithEveryCompletedAction) {
                scratch());
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     const HumanSessionFile after = readHumanSession(session);
-    ASSERT_GT(after.actions.size(), count);
-    EXPECT_EQ(after.actions[count].type, "move");
-    EXPECT_EQ(after.actions[count].from, now.current);
+    ASSERT_GT(after.actions.size(), count + 1);
+    EXPECT_EQ(after.actions[count].type, "resume");  // the dead time is not the challenge's
+    EXPECT_NE(r.out.find("resumed p2's session at challenge"), std::string::npos) << r.out;
+    EXPECT_EQ(after.actions[count + 1].type, "move");
+    EXPECT_EQ(after.actions[count + 1].from, now.current);
 }
 
 TEST_F(HumanStudio, KilledAtThirtyRandomMomentsLosesNoActionAndResumesInPlace) {

@@ -158,11 +158,12 @@ TEST_F(StudioAgents, TheColourBarShowsTheSimilarityRange) {
     const cv::Mat a = cv::imread(on.string()), b = cv::imread(off.string());
     ASSERT_FALSE(a.empty());
     ASSERT_EQ(a.size(), b.size());
-    // The bar's top (viridis yellow) in the top-right corner, only with the UI drawn.
+    // The bar's top (viridis yellow) in the top-right corner (the right column), only with the
+    // UI drawn.
     auto yellow = [](const cv::Mat& img) {
         int n = 0;
-        for (int y = 40; y < 120; ++y)
-            for (int x = img.cols - 100; x < img.cols - 8; ++x) {
+        for (int y = 0; y < 120; ++y)
+            for (int x = img.cols - 150; x < img.cols - 8; ++x) {
                 const cv::Vec3b p = img.at<cv::Vec3b>(y, x);  // BGR
                 n += p[2] > 200 && p[1] > 180 && p[0] < 90;
             }

@@ -186,11 +186,13 @@ TEST_F(StudioCells, ANewQueryKeepsTheCellsColouringAndReusesTheClusters) {
 
 // A row of the cells table flies the camera to its cell (the script action the row click runs).
 TEST_F(StudioCells, TheBestCellsRowFliesTheCameraThere) {
+    // Where it flies is checked in-process
+    // (StudioInProcess.TheBestCellsRowFliesTheCameraToItsCell); here the script line and its
+    // errors.
     CliResult r = view("color cells\nquery kettle\nfly-to-cell 1\n");
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(
-        r.out, m, std::regex(R"(flew to cell 1 at \((-?[0-9.]+), (-?[0-9.]+), (-?[0-9.]+)\))")))
+    EXPECT_TRUE(std::regex_search(
+        r.out, std::regex(R"(flew to cell 1 at \((-?[0-9.]+), (-?[0-9.]+), (-?[0-9.]+)\))")))
         << r.out;
     r = view("color cells\nquery kettle\nfly-to-cell 9999\n");
     EXPECT_NE(r.exitCode, 0);

@@ -1,5 +1,6 @@
 // The human-baseline session store (append, fsync, read back, partial and corrupt lines, the
 // lock, resume), challenge assignment, the HumanAgent in the simulator, and the export.
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include <ctime>
@@ -442,6 +443,66 @@ TEST_F(HumanTrialTest, ExportReplaysEndedChallengesThroughTheSimulator) {
     EXPECT_THROW(exportEpisodes(actions, set_, loader, "sess.jsonl"), DataError);
     set_.challenges.erase(set_.challenges.begin());
     EXPECT_THROW(exportEpisodes(file, set_, loader), DataError);
+}
+
+// A studio closed mid-challenge and reopened writes "resume": the time between the last action
+// before it and the mark is not the challenge's, in the export and in the study's own clock.
+TEST_F(HumanTrialTest, TheTimeNoStudioRanIsLeftOutOfTheChallengesSeconds) {
+    const auto at = [](int s) {
+        return fmt::format("2026-12-24T00:{:02d}:{:02d}.000Z", s / 60, s % 60);
+    };
+    std::vector<HumanAction> actions(7);
+    actions[0].type = "start";
+    actions[0].participant = "p";
+    actions[0].challenges = {"mini-0"};
+    actions[1].type = "challenge";
+    actions[1].challenge = "mini-0";
+    actions[1].start = "v0";
+    actions[2].type = "move";
+    actions[2].from = "v0", actions[2].to = "v1";
+    actions[3].type = "resume";  // closed for 100 s
+    actions[4].type = "move";
+    actions[4].from = "v1", actions[4].to = "v4";
+    actions[5].type = "found";
+    actions[6].type = "done";
+    actions[6].success = true;
+    const int times[7] = {0, 10, 15, 115, 118, 120, 121};
+    for (size_t k = 0; k < 7; ++k) actions[k].time = at(times[k]);
+    EXPECT_DOUBLE_EQ(challengeSeconds(actions, 2), 5.0);
+    EXPECT_DOUBLE_EQ(challengeSeconds(actions, 3), 5.0);
+    EXPECT_DOUBLE_EQ(challengeSeconds(actions, 4), 8.0);
+    EXPECT_DOUBLE_EQ(challengeSeconds(actions, 0), 0.0);  // no challenge yet
+    EXPECT_EQ(replayHumanSession(actions).completed, 1);
+    EXPECT_EQ(parseHumanAction(formatHumanAction(actions[3])).type, "resume");
+    const WorldLoader loader = [&](const std::string&) -> const SearchWorld& { return *search_; };
+    const std::vector<Episode> episodes = exportEpisodes(actions, set_, loader, "p.jsonl");
+    ASSERT_EQ(episodes.size(), 1u);
+    ASSERT_TRUE(episodes[0].human);
+    ASSERT_EQ(episodes[0].human->actions.size(), 3u);  // two moves and the find
+    EXPECT_DOUBLE_EQ(episodes[0].human->actions[0].seconds, 5.0);
+    EXPECT_DOUBLE_EQ(episodes[0].human->actions[1].seconds, 8.0);
+    EXPECT_DOUBLE_EQ(episodes[0].human->actions[2].seconds, 10.0);
+    EXPECT_DOUBLE_EQ(episodes[0].human->seconds, 10.0);
+    // Before "start" a resume is out of order.
+    actions.insert(actions.begin(), actions[3]);
+    EXPECT_THROW(replayHumanSession(actions), std::invalid_argument);
+
+    // The study writes the mark when it reopens an unfinished session, and only then.
+    HumanStudyOptions o;
+    o.data = world_->root();
+    o.sessions = dir_.path() / "resume";
+    o.participant = "r";
+    {
+        HumanStudy study(set_, o);
+        EXPECT_FALSE(study.resumed());
+    }
+    {
+        HumanStudy study(set_, o);
+        EXPECT_TRUE(study.resumed());
+        EXPECT_GE(study.closedSeconds(), 0.0);
+        EXPECT_EQ(study.session().actions().back().type, "resume");
+        study.moveNeighbour(0);
+    }
 }
 
 TEST_F(HumanTrialTest, StudyAssignsResumesAndFinishes) {

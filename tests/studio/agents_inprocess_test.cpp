@@ -3,6 +3,8 @@
 // the mode outlives the tracks when another challenge opens.
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 #include "app/studio/agents_mode.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_script.h"
@@ -73,8 +75,14 @@ TEST_F(AgentsInProcess, OpensOffTheUiThreadAndKeepsTheColourRange) {
 
     run("color cells");
     EXPECT_EQ(std::string(s.coloring()->name()), "cells");
+    const cv::Mat before = s.render().clone();
     run("step 1");
-    EXPECT_FALSE(s.render().empty());
+    for (size_t i = 0; i < 2; ++i) EXPECT_EQ(m.tracks()[i].episode().decisions.size(), 1u) << i;
+    const cv::Mat after = s.render();
+    ASSERT_EQ(before.size(), after.size());
+    cv::Mat diff;
+    cv::absdiff(before, after, diff);
+    EXPECT_GT(cv::countNonZero(diff.reshape(1) > 30), 20) << "a step drew nothing new (paths)";
 }
 
 }  // namespace

@@ -269,6 +269,31 @@ TEST_F(StudioInProcess, EveryFieldHasItsOwnPredictionRange) {
     EXPECT_FLOAT_EQ(p1.range().hi, 1.f);
 }
 
+// A row of the best cells' table flies the camera to that cell: rank 1 is the cell of lowest D
+// at the shown level.
+TEST_F(StudioInProcess, TheBestCellsRowFliesTheCameraToItsCell) {
+    FieldFileInfo info;
+    info.encoder = "synth-dino";
+    const fs::path a = dir_ / "a.safetensors";
+    saveField(a, FieldModel(768, 1), nullptr, info);
+    Studio& s = open(a.string());
+    run("color cells");
+    run("query kettle");
+    const CellLevelScores* scores = s.cellScores();
+    ASSERT_NE(scores, nullptr);
+    for (int level = 0; level < int(scores->radii.size()); ++level) {
+        run("level " + std::to_string(level));
+        const CellScore* lowest = nullptr;
+        for (const CellScore& c : scores->cells)
+            if (c.score.size() > size_t(level) && std::isfinite(c.score[size_t(level)]) &&
+                (!lowest || c.score[size_t(level)] < lowest->score[size_t(level)]))
+                lowest = &c;
+        ASSERT_NE(lowest, nullptr) << level;
+        run("fly-to-cell 1");
+        EXPECT_LT((s.state().camera.target - lowest->center).norm(), 1e-5f) << level;
+    }
+}
+
 // The building loads off the UI thread: with the cloud's meta.json a named pipe, the loader
 // blocks on it until the test writes, and meanwhile the studio draws frames and says what runs.
 TEST_F(StudioInProcess, TheViewKeepsDrawingWhileABuildingLoads) {
@@ -304,7 +329,10 @@ TEST_F(StudioInProcess, TheViewKeepsDrawingWhileABuildingLoads) {
 TEST_F(StudioInProcess, TheCloudExportIsWrittenInTheBackground) {
     Studio& s = open();
     run("query kettle");
-    run("export-cloud " + (dir_ / "kettle.ply").string());
+    s.exportCloud(dir_ / "kettle.ply");  // not the script line: it would wait for the export
+    EXPECT_NE(s.busyWith().find("exporting"), std::string::npos)
+        << "the export returned with no job in the background: " << s.busyWith();
+    s.settle();
     EXPECT_TRUE(fs::exists(dir_ / "kettle.ply"));
     EXPECT_NE(s.state().message.find("exported " + std::to_string(world_.points) + " points"),
               std::string::npos)
