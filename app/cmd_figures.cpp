@@ -6,8 +6,11 @@
 // training logs (app/figures_training.h).
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
+#include <opencv2/imgproc.hpp>
 
 #include "app/commands.h"
 #include "app/figures_eval.h"
@@ -63,6 +66,33 @@ std::string categoryOf(const House& house, const HouseObject& o) {
     return o.category >= 0 ? house.categories[size_t(o.category)].name : "";
 }
 
+/// A strip under a floor plan drawn at pxPerMetre: the legend of its marks (a viewpoint, a graph
+/// edge) and a scale bar of whole metres.
+cv::Mat withPlanLegend(const cv::Mat& plan, float pxPerMetre) {
+    constexpr int kStrip = 30;
+    cv::Mat out(plan.rows + kStrip, plan.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+    plan.copyTo(out(cv::Rect(0, 0, plan.cols, plan.rows)));
+    const int y = plan.rows + kStrip / 2;
+    const cv::Scalar ink(0, 0, 0), point(25, 75, 230), edge(50, 115, 255);  // RGB
+    const auto text = [&](const std::string& s, int x) {
+        cv::putText(out, s, {x, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.42, ink, 1, cv::LINE_AA);
+        int baseline = 0;
+        return x + cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, &baseline).width;
+    };
+    int x = 10;
+    cv::circle(out, {x + 5, y}, 5, point, cv::FILLED, cv::LINE_AA);
+    x = text("viewpoint", x + 16) + 18;
+    cv::line(out, {x, y}, {x + 24, y}, edge, 2, cv::LINE_AA);
+    x = text("unobstructed pair (graph edge)", x + 30) + 18;
+    const int metres = std::max(1, int(std::floor(0.15f * float(plan.cols) / pxPerMetre)));
+    const int bar = int(std::lround(metres * pxPerMetre));
+    const int x1 = std::max(x + 10, plan.cols - 20 - bar - 40);
+    cv::line(out, {x1, y}, {x1 + bar, y}, ink, 2);
+    for (int end : {x1, x1 + bar}) cv::line(out, {end, y - 5}, {end, y + 5}, ink, 2);
+    text(fmt::format("{} m", metres), x1 + bar + 6);
+    return out;
+}
+
 cv::Mat overviewFigure(const TriangleMesh& mesh, const House& house,
                        const std::vector<Viewpoint>& viewpoints, const std::vector<int>& floors,
                        const std::string& scan) {
@@ -90,10 +120,11 @@ cv::Mat overviewFigure(const TriangleMesh& mesh, const House& house,
                 edges.push_back({pa, pb, {0.2f, 0.45f, 1.f}});
             }
         }
+        constexpr float kPxPerMetre = 40.f;
         cv::Mat plan = renderFloorPlan(floorMesh, edges, markers, level.boxMin.cast<float>(),
-                                       level.boxMax.cast<float>());
-        panels.push_back(
-            withTitle(plan, fmt::format("{} floor {}: {} viewpoints", scan, f, count)));
+                                       level.boxMax.cast<float>(), kPxPerMetre);
+        panels.push_back(withTitle(withPlanLegend(plan, kPxPerMetre),
+                                   fmt::format("{} floor {}: {} viewpoints", scan, f, count)));
     }
     return sideBySide(panels, 8);
 }
@@ -265,7 +296,7 @@ void run(const FiguresOptions& o) {
         cv::Mat framed(image.rows, image.cols + 110, CV_8UC3, cv::Scalar(255, 255, 255));
         image.copyTo(framed(cv::Rect(0, 0, image.cols, image.rows)));
         drawColorBar(framed, cv::Rect(image.cols + 12, 40, 24, image.rows - 80), heat.colormap,
-                     heat.lo, heat.hi, 8);
+                     heat.lo, heat.hi, 8, "cosine");
         const float best = *std::max_element(heat.scalars.begin(), heat.scalars.end());
         const fs::path heatPath = o.out / fmt::format("similarity_{}.png", o.query);
         writePng(heatPath.string(),

@@ -191,7 +191,8 @@ fs::path writeQualitativeFigure(const QualitativeFigureOptions& o) {
     cv::Mat row = sideBySide(panels, 6);
     cv::Mat framed(row.rows, row.cols + 110, CV_8UC3, cv::Scalar(255, 255, 255));
     row.copyTo(framed(cv::Rect(0, 0, row.cols, row.rows)));
-    drawColorBar(framed, cv::Rect(row.cols + 14, 50, 24, row.rows - 100), "viridis", lo, hi, 7);
+    drawColorBar(framed, cv::Rect(row.cols + 14, 50, 24, row.rows - 100), "viridis", lo, hi, 7,
+                 "cosine");
     const fs::path out = o.outDir / "eval_qualitative.png";
     writePng(out.string(),
              withTitle(framed,

@@ -125,11 +125,12 @@ OrbitCamera figureCamera(const PathFigureData& d, float cellSize) {
 
 /// A rendered panel with a colour bar (or a legend) on its right and a title.
 cv::Mat framedPanel(const cv::Mat& image, const std::string& title, const std::string& map,
-                    float lo, float hi) {
+                    float lo, float hi, const std::string& caption = "") {
     cv::Mat framed(image.rows, image.cols + 120, CV_8UC3, cv::Scalar(255, 255, 255));
     image.copyTo(framed(cv::Rect(0, 0, image.cols, image.rows)));
     if (!map.empty())
-        drawColorBar(framed, cv::Rect(image.cols + 12, 40, 24, image.rows - 80), map, lo, hi, 6);
+        drawColorBar(framed, cv::Rect(image.cols + 12, 40, 24, image.rows - 80), map, lo, hi, 6,
+                     caption);
     return withTitle(framed, title);
 }
 
@@ -236,7 +237,7 @@ fs::path writeSearchPathFigure(const SearchPathFigureOptions& o) {
     const cv::Mat b = framedPanel(
         renderCloud(d.positions, heat, cam, w, h, marks),
         fmt::format("(b) cosine similarity to \"{}\" (max {:.2f})", challenge.target, heat.hi),
-        kHeatMap, heat.lo, heat.hi);
+        kHeatMap, heat.lo, heat.hi, "cosine");
 
     std::vector<cv::Mat> panels{a, b};
     std::vector<LineSegment> scoreMarks = marks;
@@ -254,7 +255,7 @@ fs::path writeSearchPathFigure(const SearchPathFigureOptions& o) {
             framedPanel(renderCloud(d.positions, score, cam, w, h, scoreMarks),
                         fmt::format("({}) ProReFF step {} ({}): Wasserstein D per cell, r = {:g} m",
                                     char('c' + l), d.scoredStep, d.scoredMode, radius),
-                        kScoreMap, d.scoreMin, d.scoreMax));
+                        kScoreMap, d.scoreMin, d.scoreMax, "Wasserstein D"));
     }
     if (d.cellScores.empty())
         fmt::print(stderr, "no ProReFF explore decision with cell scores on {}: no score panels\n",

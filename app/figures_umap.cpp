@@ -31,11 +31,10 @@ std::optional<LoadedField> loadIfGiven(const fs::path& path, int dim, const std:
 cv::Mat drawPanels(const UmapScene& scene) {
     Eigen::Vector2f lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
     for (const UmapSet& s : scene.sets)
-        for (const Eigen::MatrixX2f* m : {&s.points, &s.centroids})
-            for (Eigen::Index i = 0; i < m->rows(); ++i) {
-                lo = lo.cwiseMin(m->row(i).transpose());
-                hi = hi.cwiseMax(m->row(i).transpose());
-            }
+        for (Eigen::Index i = 0; i < s.points.rows(); ++i) {  // centroids lie among them
+            lo = lo.cwiseMin(s.points.row(i).transpose());
+            hi = hi.cwiseMax(s.points.row(i).transpose());
+        }
     const Eigen::Vector2f span = (hi - lo).cwiseMax(1e-6f);
     const auto at = [&](const Eigen::Vector2f& p) {
         const Eigen::Vector2f u = (p - lo).cwiseQuotient(span);
@@ -53,6 +52,7 @@ cv::Mat drawPanels(const UmapScene& scene) {
             cv::circle(img, at(s.points.row(i).transpose()), 3,
                        chartColor(size_t(s.cluster[size_t(i)])), cv::FILLED, cv::LINE_AA);
         for (Eigen::Index c = 0; c < s.centroids.rows(); ++c) {
+            if (!s.centroids.row(c).allFinite()) continue;  // an empty cluster
             const cv::Point p = at(s.centroids.row(c).transpose());
             cv::circle(img, p, 10, chartColor(size_t(c)), cv::FILLED, cv::LINE_AA);
             cv::circle(img, p, 11, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
@@ -93,12 +93,13 @@ fs::path writeUmapFigure(const UmapFigureOptions& o) {
                              model ? &*model->align : nullptr, o.threads);
     const UmapScene scene = umapQueryScene(cloud, predictor, uo);
     const fs::path out = o.outDir / "umap.png";
-    writePng(out.string(),
-             withTitle(drawPanels(scene),
-                       fmt::format("UMAP, one query of {} viewpoint {}: GT within {} m, "
-                                   "predictions at its offsets, circles = K centroids",
-                                   scan, scene.viewpoint, o.radius),
-                       28));
+    writePng(
+        out.string(),
+        withTitle(drawPanels(scene),
+                  fmt::format("UMAP, one query of {} viewpoint {}: GT within {} m, "
+                              "predictions at its offsets, circles = each cluster's mean position",
+                              scan, scene.viewpoint, o.radius),
+                  28));
     return out;
 }
 

@@ -29,6 +29,13 @@ class AgentsColoring : public Coloring {
     const char* name_;
 };
 
+class AgentsSimilarityColoring : public AgentsColoring {
+  public:
+    explicit AgentsSimilarityColoring(AgentsMode& mode) : AgentsColoring(mode, "similarity") {}
+    std::string caption() const override { return "cosine similarity"; }
+    std::string caption2() const override { return "(to the target)"; }
+};
+
 class AgentsCellsColoring : public AgentsColoring {
   public:
     explicit AgentsCellsColoring(AgentsMode& mode) : AgentsColoring(mode, "cells") {}
@@ -39,7 +46,7 @@ class AgentsCellsColoring : public AgentsColoring {
 }  // namespace
 
 AgentsMode::AgentsMode()
-    : similarityColoring_(std::make_unique<AgentsColoring>(*this, "similarity")),
+    : similarityColoring_(std::make_unique<AgentsSimilarityColoring>(*this)),
       cellsColoring_(std::make_unique<AgentsCellsColoring>(*this)) {}
 
 std::vector<Coloring*> AgentsMode::colorings() const {

@@ -31,6 +31,7 @@ constexpr size_t kMaxAgents = AgentsMode::kMaxAgentsShown;
 
 const Eigen::Vector3f kPathColors[kMaxAgents] = {
     {1.f, 0.55f, 0.1f}, {0.2f, 0.9f, 0.4f}, {0.3f, 0.6f, 1.f}, {0.95f, 0.3f, 0.8f}};
+const Eigen::Vector3f kGoalColor{1.f, 0.15f, 0.15f}, kStartColor{1.f, 1.f, 1.f};
 
 std::vector<std::filesystem::path> episodeFiles(const std::filesystem::path& runs) {
     if (!std::filesystem::is_directory(runs))
@@ -80,6 +81,16 @@ void appendArrow(std::vector<LineSegment>& out, const Eigen::Vector3f& a, const 
 }
 
 }  // namespace
+
+std::vector<AgentsMode::LegendEntry> AgentsMode::legend() const {
+    std::vector<LegendEntry> out;
+    for (size_t i = 0; i < tracks_.size(); ++i)
+        out.push_back({kPathColors[i % kMaxAgents], false,
+                       tracks_[i].name + ": path (arrows), viewpoints seen (squares), now (disc)"});
+    out.push_back({kStartColor, true, "start viewpoint"});
+    out.push_back({kGoalColor, true, "goal viewpoints (the success region's)"});
+    return out;
+}
 
 void AgentsMode::requireOpened() const {
     if (!opening_.empty())
@@ -208,6 +219,9 @@ void AgentsMode::finishWorld(Studio& s, bool wait) {
     }
     std::optional<WorldJob> job = takeFinished(worldJob_, wait);
     if (!job) return;
+    // The tracks' runners hold the world they were made on: they go before it does.
+    rememberStyles();
+    tracks_.clear();
     try {
         world_ = job->result.get();
     } catch (...) {
@@ -361,6 +375,13 @@ void AgentsMode::setAgents(Studio& s, const std::vector<std::string>& names) {
         throw UsageError(fmt::format("agents takes 2 to {} names", kMaxAgents));
     const std::vector<std::string> old = agentNames_;
     agentNames_ = names;
+    if (!replay_ && worldKey(s, challenges_[challenge_]).second != worldScan_) {
+        // Agents of another encoder: their world loads off the UI thread (the view keeps
+        // drawing the shown agents), then poll() makes the tracks.
+        opening_ = challenges_[challenge_].id;
+        startWorld(s, challenge_);
+        return;
+    }
     try {
         reopen(s);
     } catch (...) {
@@ -548,9 +569,9 @@ void AgentsMode::upload(Studio& s, size_t i) {
     for (int node : visited) markers.push_back({at(node), color, 7.f, MarkerShape::Square});
     for (const std::string& id : e.goals)
         if (const int node = g.nodeOf(id); node >= 0)
-            markers.push_back({at(node), {1.f, 0.15f, 0.15f}, 9.f, MarkerShape::Sphere});
+            markers.push_back({at(node), kGoalColor, 9.f, MarkerShape::Sphere});
     if (!path.empty()) {
-        markers.push_back({at(path.front()), {1.f, 1.f, 1.f}, 10.f, MarkerShape::Sphere});
+        markers.push_back({at(path.front()), kStartColor, 10.f, MarkerShape::Sphere});
         markers.push_back({at(path.back()), color, 14.f, MarkerShape::Sphere});
     }
     if (!t.path) t.path = std::make_unique<LineRenderer>();

@@ -77,7 +77,9 @@ class AgentsMode : public StudioMode {
     /// Opens challenge `id`; in another building, once its scan has loaded off the UI thread
     /// (Studio::selectScan; scripts settle). Throws UsageError listing the known ids.
     void selectChallenge(Studio& s, const std::string& id);
-    /// Live: 2-4 agent names; replay: the run's agents to show. Throws UsageError.
+    /// Live: 2-4 agent names; replay: the run's agents to show. Live agents that need another
+    /// encoder's cloud load it off the UI thread (busyWith says so; settle waits), then show.
+    /// Throws UsageError.
     void setAgents(Studio& s, const std::vector<std::string>& names);
     /// Live: n decisions of every agent not done; the timeline follows the latest step.
     /// Replay: moves the timeline n steps on. wait = false (the UI): the decisions run on a
@@ -121,6 +123,15 @@ class AgentsMode : public StudioMode {
 
     /// The most agents side by side.
     static constexpr size_t kMaxAgentsShown = 4;
+    /// One line of the views' legend: a mark's colour, whether it is a disc (else a line) and
+    /// what it means.
+    struct LegendEntry {
+        Eigen::Vector3f color;
+        bool disc = false;
+        std::string text;
+    };
+    /// The marks the agent views draw: each agent's path colour, the start, the goals.
+    std::vector<LegendEntry> legend() const;
     /// The docked layout's sizes: the controls' column, the colour bar's column, the strip of
     /// agent panels under the views.
     static constexpr float kPanelColumn = 316.f, kBarColumn = 150.f, kAgentStrip = 210.f;

@@ -197,6 +197,22 @@ void AgentsMode::drawControls(Studio& s, const Rect& slot) {
         ImGui::TextDisabled("Wasserstein D: low (bright) = promising");
         ImGui::TextDisabled("grey: cell not scored");
     }
+    if (!tracks_.empty() && ImGui::CollapsingHeader("legend", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        for (const LegendEntry& e : legend()) {
+            const ImVec2 p = ImGui::GetCursorScreenPos();
+            const float h = ImGui::GetTextLineHeight();
+            const ImU32 c =
+                ImGui::ColorConvertFloat4ToU32(ImVec4(e.color.x(), e.color.y(), e.color.z(), 1.f));
+            if (e.disc)
+                dl->AddCircleFilled(ImVec2(p.x + 9, p.y + h / 2), 5.f, c);
+            else
+                dl->AddLine(ImVec2(p.x, p.y + h / 2), ImVec2(p.x + 18, p.y + h / 2), c, 3.f);
+            ImGui::Dummy(ImVec2(24, h));
+            ImGui::SameLine();
+            ImGui::TextWrapped("%s", e.text.c_str());
+        }
+    }
     ImGui::End();
 
     if (playing) {

@@ -75,6 +75,8 @@ class RgbColoring : public Coloring {
 class HeightColoring : public Coloring {
   public:
     const char* name() const override { return "height"; }
+    std::string caption() const override { return "height z (m)"; }
+    std::string caption2() const override { return "(world frame)"; }
     PointQuantity* quantity(Studio& s, int) override {
         PointQuantity& q = s.quantities().height;
         const auto& p = s.data().positions;
@@ -90,6 +92,8 @@ class HeightColoring : public Coloring {
 class SimilarityColoring : public Coloring {
   public:
     const char* name() const override { return "similarity"; }
+    std::string caption() const override { return "cosine similarity"; }
+    std::string caption2() const override { return "(to the query)"; }
     std::string unavailable(const Studio& s) const override { return noCloud(s); }
     PointQuantity* quantity(Studio& s, int) override { return shown(s, s.quantities().similarity); }
     std::string title(const Studio& s, int) const override {
@@ -105,6 +109,8 @@ class SimilarityColoring : public Coloring {
 class PredictionColoring : public Coloring {
   public:
     const char* name() const override { return "prediction"; }
+    std::string caption() const override { return "cosine of predicted"; }
+    std::string caption2() const override { return "and observed embedding"; }
     std::string unavailable(const Studio& s) const override {
         return s.fields().empty() ? "colouring by prediction needs a field (--model)" : "";
     }

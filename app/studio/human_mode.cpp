@@ -127,7 +127,9 @@ void startJob(HumanState& s, const std::string& label, std::function<void()> act
         if (v.scan.empty()) return;
         const std::string key = v.scan + "/" + v.viewpoint;
         if (key == s.shownKey) return;
-        s.nextPanorama = stitchPanorama(readPanoramaImages(s.options.data, v.scan, v.viewpoint));
+        // Cut to the rows the rig covers: no black scallops between the tilted cameras.
+        s.nextPanorama =
+            coveredBand(stitchPanorama(readPanoramaImages(s.options.data, v.scan, v.viewpoint)));
         s.nextKey = key;
     });
 }

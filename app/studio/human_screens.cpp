@@ -3,14 +3,18 @@
 #include <fmt/core.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <vector>
 
 #include "app/studio/human_mode.h"
 #include "app/studio/human_state.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
+#include "core/geometry/marker_spread.h"
 #include "core/search/human_summary.h"
 
 namespace proreff::app {
@@ -134,15 +138,38 @@ void drawPanorama(Studio& studio, HumanState& s, ImVec2 size) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
 
     int overMarker = -1, leftOut = 0, rightOut = 0;
+    std::vector<int> shown;  // visible neighbours, nearest first
+    std::vector<Eigen::Vector2f> at;
     for (size_t k = 0; k < s.view.neighbours.size(); ++k) {
         bool visible = false;
-        const auto& n = s.view.neighbours[k];
-        const Eigen::Vector2d at = s.panorama.pixelOf(n.offset);
-        const ImVec2 p = w.toScreen(at, visible);
+        const Eigen::Vector2d pixel = s.panorama.pixelOf(s.view.neighbours[k].offset);
+        const ImVec2 p = w.toScreen(pixel, visible);
         if (!visible) {  // behind: count it on the nearer side
-            const double dx = wrap(at.x() - w.x0, w.width) - w.spanX;
+            const double dx = wrap(pixel.x() - w.x0, w.width) - w.spanX;
             (dx < (w.width - w.spanX) / 2 ? rightOut : leftOut) += 1;
             continue;
+        }
+        shown.push_back(int(k));
+        at.emplace_back(p.x, p.y);
+    }
+    std::vector<int> byDistance(shown.size());
+    std::iota(byDistance.begin(), byDistance.end(), 0);
+    std::stable_sort(byDistance.begin(), byDistance.end(), [&](int a, int b) {
+        return s.view.neighbours[size_t(shown[size_t(a)])].metres <
+               s.view.neighbours[size_t(shown[size_t(b)])].metres;
+    });
+    // Markers in one direction (a near and a far neighbour) stack upwards with a line to where
+    // they lie, so none hides another or its label.
+    const std::vector<Eigen::Vector2f> placed =
+        spreadMarks(at, kMarkerRadius, ImGui::GetTextLineHeight(), byDistance);
+    for (size_t m = 0; m < shown.size(); ++m) {
+        const size_t k = size_t(shown[m]);
+        const auto& n = s.view.neighbours[k];
+        const ImVec2 p(placed[m].x(), placed[m].y());
+        if (placed[m] != at[m]) {
+            dl->AddLine(ImVec2(at[m].x(), at[m].y()), ImVec2(p.x, p.y + kMarkerRadius),
+                        IM_COL32(255, 255, 255, 200), 1.5f);
+            dl->AddCircleFilled(ImVec2(at[m].x(), at[m].y()), 3.f, IM_COL32(255, 255, 255, 220));
         }
         const float dx = mouse.x - p.x, dy = mouse.y - p.y;
         const bool over = hovered && dx * dx + dy * dy < kMarkerRadius * kMarkerRadius;
@@ -218,11 +245,13 @@ void drawActions(Studio& studio, HumanState& s) {
     ImGui::BeginDisabled(!idle || !s.aim);
     if (ImGui::Button("I found it")) declareAim(studio, s);
     ImGui::EndDisabled();
-    if (!s.aim) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("(click on the object first)");
-    }
-    ImGui::SameLine(0, 60);
+    ImGui::SameLine();
+    ImGui::TextDisabled(s.aim ? "(aimed: the cross)" : "(click on the object first)");
+    // At the window's right edge, so it stays put whatever the hint says.
+    const float giveUpWidth =
+        ImGui::CalcTextSize("Give up").x + 2 * ImGui::GetStyle().FramePadding.x;
+    const float hintEnd = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
+    ImGui::SameLine(std::max(hintEnd + 60, ImGui::GetWindowContentRegionMax().x - giveUpWidth));
     ImGui::BeginDisabled(!idle);
     if (ImGui::Button("Give up")) ImGui::OpenPopup("Give up?");
     ImGui::EndDisabled();

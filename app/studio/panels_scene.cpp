@@ -2,6 +2,8 @@
 #include <fmt/core.h>
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
@@ -90,7 +92,10 @@ void drawScenePanel(Studio& s, const Rect& slot) {
     float height = s.state().cutHeight;
     const bool cutChanged = ImGui::Checkbox("cut at", &cut);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(120);
+    // The slider takes what the line has left after its label, so the label is never cut.
+    ImGui::SetNextItemWidth(std::max(50.f, ImGui::GetContentRegionAvail().x -
+                                               ImGui::CalcTextSize("m above floor").x -
+                                               ImGui::GetStyle().ItemInnerSpacing.x));
     const bool heightChanged = ImGui::SliderFloat("m above floor", &height, 0.3f, 4.f, "%.1f");
     if (cutChanged || heightChanged) act(s, [&] { s.setCeilingCut(cut, height); });
 

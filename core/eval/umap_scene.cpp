@@ -1,6 +1,7 @@
 #include "core/eval/umap_scene.h"
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/cluster/spherical_kmeans.h"
@@ -30,18 +31,18 @@ Clustered cluster(std::string name, Eigen::MatrixXf columns, const UmapSceneOpti
     return c;
 }
 
-/// One UMAP of every set's points and centroids; the layout split back into the sets.
+/// One UMAP of every set's points; the layout split back into the sets, each centroid at the mean
+/// of its cluster's laid-out points. (Laid out itself, the unit mean of a spread cluster is no
+/// point's neighbour and lands where no point is drawn.)
 UmapScene layOut(const std::vector<Clustered>& sets, const UmapSceneOptions& o) {
     Eigen::Index total = 0;
-    for (const Clustered& c : sets) total += c.columns.cols() + c.km.centroids.rows();
+    for (const Clustered& c : sets) total += c.columns.cols();
     const int dim = int(sets.front().columns.rows());
     Eigen::MatrixXf all(dim, total);  // column-major: the rows umapLayout reads
     Eigen::Index at = 0;
     for (const Clustered& c : sets) {
         all.middleCols(at, c.columns.cols()) = c.columns;
         at += c.columns.cols();
-        all.middleCols(at, c.km.centroids.rows()) = c.km.centroids.transpose();
-        at += c.km.centroids.rows();
     }
     UmapOptions uo;
     uo.seed = o.seed;
@@ -54,9 +55,18 @@ UmapScene layOut(const std::vector<Clustered>& sets, const UmapSceneOptions& o) 
         s.name = c.name;
         s.points = y.middleRows(at, c.columns.cols());
         at += c.columns.cols();
-        s.centroids = y.middleRows(at, c.km.centroids.rows());
-        at += c.km.centroids.rows();
         s.cluster = c.km.assignment;
+        const Eigen::Index k = c.km.centroids.rows();
+        s.centroids = Eigen::MatrixX2f::Constant(k, 2, std::numeric_limits<float>::quiet_NaN());
+        std::vector<int> members(size_t(k), 0);
+        Eigen::MatrixX2f total = Eigen::MatrixX2f::Zero(k, 2);
+        for (size_t i = 0; i < s.cluster.size(); ++i) {
+            total.row(s.cluster[i]) += s.points.row(Eigen::Index(i));
+            ++members[size_t(s.cluster[i])];
+        }
+        for (Eigen::Index j = 0; j < k; ++j)
+            if (members[size_t(j)] > 0)
+                s.centroids.row(j) = total.row(j) / float(members[size_t(j)]);
         double sum = 0;
         for (float a : c.km.angles) sum += a;
         s.meanAngleToCentroid = c.km.angles.empty() ? 0.0 : sum / double(c.km.angles.size());

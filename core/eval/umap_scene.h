@@ -3,9 +3,10 @@
 // per-viewpoint protocol's scene, cluster_eval.h; the viewpoint and the query drawn seeded), the
 // ground-truth embeddings (the viewpoint's points within `radius`, a seeded subsample of `cap`),
 // the base field's predictions and the aligned field's (oracle g) at the same offsets, each set
-// clustered into K (spherical k-means) and laid out by one joint UMAP (core/cluster/umap.h) with
-// the K centroids of every set, so the sets share one map. Without fields: a seeded sample of a
-// whole cloud, clustered and laid out (a map of any feature cloud).
+// clustered into K (spherical k-means) and laid out by one joint UMAP (core/cluster/umap.h), so
+// the sets share one map; each centroid is drawn at the mean of its cluster's laid-out points.
+// Without fields: a seeded sample of a whole cloud, clustered and laid out (a map of any feature
+// cloud).
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -29,7 +30,7 @@ struct UmapSet {
     std::string name;                ///< "ground truth", "base", "aligned", or the cloud's
     Eigen::MatrixX2f points;         ///< layout of the set's embeddings
     std::vector<int> cluster;        ///< each point's cluster (of the set's own k-means)
-    Eigen::MatrixX2f centroids;      ///< layout of the set's K centroids
+    Eigen::MatrixX2f centroids;      ///< each cluster's mean laid-out point (NaN when empty)
     double meanAngleToCentroid = 0;  ///< radians: how spread the set is on the sphere
 };
 

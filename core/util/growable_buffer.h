@@ -3,7 +3,8 @@
 // an anonymous mapping grown with mremap, which moves its pages instead of copying them (glibc's
 // realloc copies blocks below its adaptive mmap threshold, up to 32 MiB, and std::vector always
 // allocates, copies and frees): the semantic map's per-cell embedding rows grow this way by
-// megabytes every observation.
+// megabytes every observation. Released mappings go back to core/util/mapping_pool.h for the
+// next buffer (the next episode's map).
 #include <sys/mman.h>
 #include <algorithm>
 #include <cstddef>
@@ -12,6 +13,8 @@
 #include <new>
 #include <type_traits>
 #include <utility>
+
+#include "core/util/mapping_pool.h"
 
 namespace proreff {
 
@@ -38,6 +41,7 @@ class GrowableBuffer {
         : data_(std::exchange(other.data_, nullptr)),
           size_(std::exchange(other.size_, 0)),
           capacity_(std::exchange(other.capacity_, 0)),
+          mappedBytes_(std::exchange(other.mappedBytes_, 0)),
           mapped_(std::exchange(other.mapped_, false)) {}
     GrowableBuffer& operator=(GrowableBuffer&& other) noexcept {
         if (this != &other) {
@@ -45,6 +49,7 @@ class GrowableBuffer {
             data_ = std::exchange(other.data_, nullptr);
             size_ = std::exchange(other.size_, 0);
             capacity_ = std::exchange(other.capacity_, 0);
+            mappedBytes_ = std::exchange(other.mappedBytes_, 0);
             mapped_ = std::exchange(other.mapped_, false);
         }
         return *this;
@@ -77,37 +82,46 @@ class GrowableBuffer {
             capacity_ = want;
             return;
         }
-        constexpr std::size_t kPage = 4096;
-        bytes = (bytes + kPage - 1) / kPage * kPage;
-        void* grown = MAP_FAILED;
+        void* grown = nullptr;
+        std::size_t got = 0;
         if (mapped_) {
-            grown = mremap(data_, capacity_ * sizeof(T), bytes, MREMAP_MAYMOVE);
+            // A kept mapping (an earlier map's, already faulted in) beats growing this one into
+            // fresh pages; without one, mremap moves the pages instead of copying them.
+            grown = mapping_pool::take(bytes, &got, /*keptOnly=*/true);
+            if (grown) {
+                std::memcpy(grown, data_, size_ * sizeof(T));
+                mapping_pool::give(data_, mappedBytes_);
+            } else {
+                constexpr std::size_t kPage = 4096;
+                got = (bytes + kPage - 1) / kPage * kPage;
+                grown = mremap(data_, mappedBytes_, got, MREMAP_MAYMOVE);
+                if (grown == MAP_FAILED) grown = nullptr;
+                if (grown) mapping_pool::adviseHugePages(grown, got);
+            }
         } else {
-            grown =
-                mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-            if (grown != MAP_FAILED) {
+            grown = mapping_pool::take(bytes, &got);
+            if (grown) {
                 if (size_) std::memcpy(grown, data_, size_ * sizeof(T));
                 std::free(data_);
             }
         }
-        if (grown == MAP_FAILED) throw std::bad_alloc();
-        // Transparent huge pages where the system offers them on request: one page fault and
-        // one clear per 2 MiB instead of per 4 KiB as the rows grow. Advice only; errors ignored.
-        madvise(grown, bytes, MADV_HUGEPAGE);
+        if (!grown) throw std::bad_alloc();
         data_ = static_cast<T*>(grown);
-        capacity_ = bytes / sizeof(T);
+        capacity_ = got / sizeof(T);
+        mappedBytes_ = got;
         mapped_ = true;
     }
 
     void release() noexcept {
         if (mapped_)
-            munmap(data_, capacity_ * sizeof(T));
+            mapping_pool::give(data_, mappedBytes_);
         else
             std::free(data_);
     }
 
     T* data_ = nullptr;
     std::size_t size_ = 0, capacity_ = 0;
+    std::size_t mappedBytes_ = 0;  ///< the mapping's size, when mapped_
     bool mapped_ = false;
 };
 

@@ -82,7 +82,7 @@ cv::Mat readPng(const std::string& path) {
 }
 
 void drawColorBar(cv::Mat& image, const cv::Rect& rect, const std::string& map, float minValue,
-                  float maxValue, int ticks) {
+                  float maxValue, int ticks, const std::string& caption) {
     if (image.type() != CV_8UC3) throw UsageError("drawColorBar needs an RGB (CV_8UC3) image");
     ticks = std::max(ticks, 2);
     const auto lut = colormapLut(map);  // throws for an unknown map before drawing anything
@@ -98,6 +98,9 @@ void drawColorBar(cv::Mat& image, const cv::Rect& rect, const std::string& map, 
     }
     cv::rectangle(image, rect, cv::Scalar(0, 0, 0), 1);
     const double fontScale = 0.35;
+    if (!caption.empty())
+        cv::putText(image, caption, {rect.x, rect.y - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                    cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     for (int k = 0; k < ticks; ++k) {
         const float f = static_cast<float>(k) / static_cast<float>(ticks - 1);
         const float value = minValue + f * (maxValue - minValue);

@@ -17,9 +17,10 @@ cv::Mat readPng(const std::string& path);
 
 /// Draws a colour bar of the map into rect of an RGB image with `ticks` (>= 2) labelled values from
 /// minValue to maxValue: vertical (min at the bottom) when rect is taller than wide, labels to its
-/// right; horizontal otherwise, labels below. Parts outside the image are clipped.
+/// right; horizontal otherwise, labels below. A caption (what the values are) goes above the bar,
+/// starting at its left edge. Parts outside the image are clipped.
 void drawColorBar(cv::Mat& image, const cv::Rect& rect, const std::string& map, float minValue,
-                  float maxValue, int ticks = 5);
+                  float maxValue, int ticks = 5, const std::string& caption = "");
 
 /// Images placed left to right, `gap` pixels apart, top-aligned on a background colour (RGB).
 /// Grey images are converted to RGB. An empty list gives an empty Mat.

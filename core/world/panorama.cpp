@@ -195,6 +195,7 @@ Panorama stitchPanorama(const std::vector<PanoramaImage>& images, const Panorama
             std::min(M_PI, std::acos(std::clamp(cams[i].minCos, -1.0, 1.0)) + blockRadius));
 
     const size_t tasks = (static_cast<size_t>(layout.height) + kRowsPerTask - 1) / kRowsPerTask;
+    std::vector<uint8_t> rowSeen(size_t(layout.height), 1);  // every pixel of the row sampled
     parallelFor(
         tasks,
         [&](size_t task) {
@@ -219,7 +220,10 @@ Panorama stitchPanorama(const std::vector<PanoramaImage>& images, const Panorama
                                               cams[i].axis.y() * cp, cams[i].axis.z() * sp,
                                               cams[i].minCos, 0.0});
                     }
-                    if (candidates.empty()) continue;
+                    if (candidates.empty()) {
+                        rowSeen[size_t(r)] = 0;
+                        continue;
+                    }
                     uchar* out = pano.rgb.ptr<uchar>(r) + 3 * c0;
                     for (int c = c0; c < c1; ++c, out += 3) {
                         const double ca = cosAzimuth[c], sa = sinAzimuth[c];
@@ -230,6 +234,7 @@ Panorama stitchPanorama(const std::vector<PanoramaImage>& images, const Panorama
                             for (Candidate& k : candidates)
                                 if (k.cosine >= k.minCos && (!best || k.cosine > best->cosine))
                                     best = &k;
+                            if (!best) rowSeen[size_t(r)] = 0;
                             if (!best || sampleRay(*best->cam, d, out)) break;
                             best->cosine = -std::numeric_limits<double>::infinity();
                         }
@@ -238,7 +243,33 @@ Panorama stitchPanorama(const std::vector<PanoramaImage>& images, const Panorama
             }
         },
         threads);
+    // The covered band: from the horizon's row (or the middle one) up and down while every pixel
+    // of the row was sampled.
+    const double horizon = layout.pitchMax / (layout.pitchMax - layout.pitchMin) * layout.height;
+    const int mid = std::clamp(int(horizon), 0, layout.height - 1);
+    if (rowSeen[size_t(mid)]) {
+        pano.coveredTop = mid;
+        pano.coveredBottom = mid + 1;
+        while (pano.coveredTop > 0 && rowSeen[size_t(pano.coveredTop - 1)]) --pano.coveredTop;
+        while (pano.coveredBottom < layout.height && rowSeen[size_t(pano.coveredBottom)])
+            ++pano.coveredBottom;
+    }
     return pano;
+}
+
+Panorama coveredBand(const Panorama& p) {
+    const int h = p.layout.height;
+    if (p.coveredBottom <= p.coveredTop || (p.coveredTop == 0 && p.coveredBottom >= h)) return p;
+    Panorama out;
+    out.rgb = p.rgb.rowRange(p.coveredTop, p.coveredBottom).clone();
+    out.layout = p.layout;
+    out.layout.height = p.coveredBottom - p.coveredTop;
+    const double perRow = (p.layout.pitchMax - p.layout.pitchMin) / h;
+    out.layout.pitchMax = p.layout.pitchMax - p.coveredTop * perRow;
+    out.layout.pitchMin = p.layout.pitchMax - p.coveredBottom * perRow;
+    out.coveredTop = 0;
+    out.coveredBottom = out.layout.height;
+    return out;
 }
 
 }  // namespace proreff

@@ -50,6 +50,9 @@ double pitchOf(const Eigen::Vector3d& direction);
 struct Panorama {
     cv::Mat rgb;  ///< CV_8UC3, RGB, layout.height rows x layout.width columns
     PanoramaLayout layout;
+    /// The band of rows [coveredTop, coveredBottom) around the horizon in which some image sees
+    /// every pixel (stitchPanorama); the whole height when nothing is known.
+    int coveredTop = 0, coveredBottom = -1;
 
     /// Continuous pixel (x, y) of a world direction of any non-zero length. x is wrapped into
     /// [0, width); y falls outside [0, height) when the pitch is outside the window.
@@ -69,5 +72,11 @@ struct Panorama {
 /// [-pi/2, pi/2].
 Panorama stitchPanorama(const std::vector<PanoramaImage>& images, const PanoramaLayout& layout = {},
                         int threads = 0);
+
+/// The panorama cut to its covered band (no black gaps between the tilted cameras above and
+/// below): its rows and a layout whose pitch window is that band's, so pixelOf and directionOf
+/// still agree with what is shown. The panorama itself when the band is the whole height or
+/// unknown, or when no row around the horizon is covered.
+Panorama coveredBand(const Panorama& panorama);
 
 }  // namespace proreff

@@ -12,6 +12,8 @@
 #include <set>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "core/features/feature_store.h"
 #include "core/geometry/camera.h"
 #include "core/matterport/camera_conf.h"
@@ -301,6 +303,14 @@ TEST_F(TinyWorld, FiguresRenderHeadlesslyAndAreNotBlank) {
         EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 20.0) << name << " looks blank";
         EXPECT_NE(r.out.find(name), std::string::npos) << "the verb says where " << name << " is";
     }
+    // The overview's legend and scale bar: ink in the white strip under each floor plan.
+    const cv::Mat overview = cv::imread((out / "building_overview.png").string());
+    ASSERT_GT(overview.rows, 40);
+    const cv::Mat strip = overview(cv::Rect(0, overview.rows - 30, overview.cols, 30));
+    cv::Mat grey, ink;
+    cv::cvtColor(strip, grey, cv::COLOR_BGR2GRAY);
+    cv::threshold(grey, ink, 100, 255, cv::THRESH_BINARY_INV);
+    EXPECT_GT(cv::countNonZero(ink), 150) << "no legend or scale under the plan";
 }
 
 TEST_F(TinyWorld, GoalViewpointsFromImagesAgreeWithTheGeneratorsLineOfSight) {

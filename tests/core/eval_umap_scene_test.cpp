@@ -36,6 +36,15 @@ TEST(UmapScene, QuerySceneHasGroundTruthBaseAndAlignedOnOneMap) {
         EXPECT_LE(set.points.rows(), 50);
         EXPECT_TRUE(set.points.allFinite());
         EXPECT_EQ(set.centroids.rows(), 3);
+        // Each centroid is drawn at the mean of its cluster's points (on the map, among them).
+        for (Eigen::Index j = 0; j < 3; ++j) {
+            Eigen::RowVector2f sum(0, 0);
+            int n = 0;
+            for (size_t i = 0; i < set.cluster.size(); ++i)
+                if (set.cluster[i] == j) sum += set.points.row(Eigen::Index(i)), ++n;
+            if (n == 0) continue;
+            EXPECT_LT((set.centroids.row(j) - sum / float(n)).norm(), 1e-4f) << set.name << j;
+        }
     }
     // A constant field predicts one direction: no spread; the ground truth has some.
     EXPECT_NEAR(s.sets[1].meanAngleToCentroid, 0.0, 1e-3);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/util/growable_buffer.h"
+#include "core/util/mapping_pool.h"
 
 using proreff::GrowableBuffer;
 
@@ -73,6 +74,32 @@ TEST(GrowableBuffer, CopiesAreDeepAndMovesLeaveTheSourceEmpty) {
     EXPECT_FALSE(m.mapped());  // NOLINT(bugprone-use-after-move)
     mm = std::move(mc);
     EXPECT_EQ(mm.data()[big.size() - 1], big.back());
+}
+
+// A released mapping goes back to core/util/mapping_pool.h and the next large buffer takes it
+// (a new episode's map reuses the last one's faulted-in pages), holding its own values.
+TEST(GrowableBuffer, ReleasedMappingsAreReusedByTheNextBuffer) {
+    std::vector<uint16_t> row(768);
+    const auto fill = [&](GrowableBuffer<uint16_t>& b, uint16_t seed) {
+        for (int r = 0; r < 1500; ++r) {  // 2.3 MB: mapped
+            std::iota(row.begin(), row.end(), uint16_t(seed + r));
+            b.append(row.data(), row.size());
+        }
+    };
+    const size_t before = proreff::mapping_pool::keptBytes();
+    {
+        GrowableBuffer<uint16_t> a;
+        fill(a, 1);
+        ASSERT_TRUE(a.mapped());
+    }
+    const size_t kept = proreff::mapping_pool::keptBytes();
+    EXPECT_GT(kept, before) << "the released mapping was unmapped, not kept";
+    GrowableBuffer<uint16_t> b;
+    fill(b, 5);
+    EXPECT_LT(proreff::mapping_pool::keptBytes(), kept) << "the next buffer mapped anew";
+    for (int r = 0; r < 1500; r += 499)
+        for (int e = 0; e < 768; e += 97)
+            ASSERT_EQ(b.data()[size_t(r) * 768 + size_t(e)], uint16_t(5 + r + e)) << r << " " << e;
 }
 
 }  // namespace

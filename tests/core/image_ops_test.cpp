@@ -125,6 +125,16 @@ TEST(ImageCompose, ColorBarRunsTheMapWithTicks) {
         return cv::Vec3b(l[1][0], l[1][1], l[1][2]);
     }());
     EXPECT_THROW(drawColorBar(h, cv::Rect(0, 0, 5, 5), "nope", 0, 1), UsageError);
+    // A caption is written above the bar.
+    cv::Mat c(200, 120, CV_8UC3, cv::Scalar(255, 255, 255));
+    drawColorBar(c, cv::Rect(10, 40, 16, 150), "magma", 0.f, 1.f, 5, "cosine");
+    cv::Mat above;
+    cv::cvtColor(c(cv::Rect(8, 20, 100, 16)), above, cv::COLOR_RGB2GRAY);
+    EXPECT_GT(cv::countNonZero(above < 128), 20);
+    cv::Mat none(200, 120, CV_8UC3, cv::Scalar(255, 255, 255));
+    drawColorBar(none, cv::Rect(10, 40, 16, 150), "magma", 0.f, 1.f, 5);
+    cv::cvtColor(none(cv::Rect(8, 20, 100, 16)), above, cv::COLOR_RGB2GRAY);
+    EXPECT_EQ(cv::countNonZero(above < 128), 0);
 }
 
 TEST(Colorize, ScalarsDepthAndInstances) {

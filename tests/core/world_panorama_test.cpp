@@ -93,6 +93,35 @@ TEST(PanoramaStitch, SixCameraRingCoversTheHorizon) {
     EXPECT_EQ(cv::countNonZero(grey.rowRange(below, p.rgb.rows)), 0);
 }
 
+// A ring of cameras with a narrow vertical field leaves the top and bottom rows black: the
+// covered band holds only rows every pixel of which an image saw, and the cut panorama keeps
+// pixels and directions in step.
+TEST(PanoramaStitch, TheCoveredBandLeavesOutTheGapsAboveAndBelow) {
+    const Panorama full = stitchPanorama(sixCameraRing());  // 70 degrees square: +-35 vertical
+    ASSERT_GT(full.coveredTop, 0);
+    ASSERT_LT(full.coveredBottom, full.rgb.rows);
+    const auto black = [](const cv::Mat& m, int row) {
+        int n = 0;
+        for (int c = 0; c < m.cols; ++c) n += m.at<cv::Vec3b>(row, c) == cv::Vec3b(0, 0, 0);
+        return n;
+    };
+    EXPECT_GT(black(full.rgb, 0), 0);
+    EXPECT_GT(black(full.rgb, full.coveredTop - 1), 0) << "the band could be taller";
+    EXPECT_GT(black(full.rgb, full.coveredBottom), 0) << "the band could be taller";
+    const Panorama band = coveredBand(full);
+    ASSERT_EQ(band.rgb.rows, full.coveredBottom - full.coveredTop);
+    EXPECT_EQ(band.layout.height, band.rgb.rows);
+    for (int r = 0; r < band.rgb.rows; ++r) ASSERT_EQ(black(band.rgb, r), 0) << r;
+    for (const Eigen::Vector3d& d : {heading(0.3, 0.1), heading(-2.0, -0.2), heading(2.5, 0.25)}) {
+        const Eigen::Vector2d a = full.pixelOf(d), b = band.pixelOf(d);
+        EXPECT_NEAR(a.x(), b.x(), 1e-9);
+        EXPECT_NEAR(a.y() - full.coveredTop, b.y(), 1e-6);
+        EXPECT_EQ(colourAt(full, d), colourAt(band, d));
+    }
+    const Panorama again = coveredBand(band);  // already the band: unchanged
+    EXPECT_EQ(again.rgb.rows, band.rgb.rows);
+}
+
 TEST(PanoramaStitch, FallsBackToAFartherCameraThatSeesTheRay) {
     const cv::Vec3b narrowColour(250, 10, 10), wideColour(10, 10, 250);
     const std::vector<PanoramaImage> images = {

@@ -55,6 +55,15 @@ TEST_F(AgentsInProcess, OpensOffTheUiThreadAndKeepsTheColourRange) {
     ASSERT_NE(m.challenge(), nullptr);
     EXPECT_EQ(s.data().scan, m.challenge()->scan);
     EXPECT_EQ(s.viewports().size(), 2u);
+    // The legend names every mark the views draw: each agent's colour, the start, the goals.
+    const auto legend = m.legend();
+    ASSERT_EQ(legend.size(), 4u);
+    EXPECT_NE(legend[0].text.find("qf-dino"), std::string::npos) << legend[0].text;
+    EXPECT_NE(legend[1].text.find("bfs"), std::string::npos) << legend[1].text;
+    EXPECT_NE(legend[0].color, legend[1].color);
+    EXPECT_NE(legend[2].text.find("start"), std::string::npos);
+    EXPECT_NE(legend[3].text.find("goal"), std::string::npos);
+    EXPECT_TRUE(legend[2].disc && legend[3].disc && !legend[0].disc);
 
     run("range 0.1 0.3");  // every agent's view
     for (size_t i = 0; i < 2; ++i) {
@@ -83,6 +92,35 @@ TEST_F(AgentsInProcess, OpensOffTheUiThreadAndKeepsTheColourRange) {
     cv::Mat diff;
     cv::absdiff(before, after, diff);
     EXPECT_GT(cv::countNonZero(diff.reshape(1) > 30), 20) << "a step drew nothing new (paths)";
+}
+
+// "Show these" with agents of another encoder: their world (the CLIP cloud) loads off the UI
+// thread; the shown agents keep drawing meanwhile, and the new ones come in when it is done.
+TEST_F(AgentsInProcess, AgentsOfAnotherEncoderLoadOffTheUiThread) {
+    StudioOptions o;
+    o.data = dir_->path / "data";
+    o.challenges = dir_->path / "c.json";
+    o.agents = {"qf-dino", "bfs"};
+    o.width = 480;
+    o.height = 320;
+    studio_ = std::make_unique<Studio>(o, true);
+    Studio& s = *studio_;
+    s.settle();
+    AgentsMode& m = s.agents();
+    m.setAgents(s, {"qf-clip", "bfs"});  // not the script line: it would wait
+    EXPECT_NE(s.busyWith().find("opening challenge"), std::string::npos)
+        << "the CLIP world loaded on the UI thread: " << s.busyWith();
+    EXPECT_FALSE(s.render().empty());  // frames go on meanwhile
+    s.settle();
+    EXPECT_EQ(s.busyWith(), "");
+    ASSERT_EQ(m.tracks().size(), 2u);
+    EXPECT_EQ(m.tracks()[0].name, "qf-clip");
+    EXPECT_EQ(m.tracks()[1].name, "bfs");
+    run("step 1");
+    EXPECT_EQ(m.tracks()[0].episode().decisions.size(), 1u);
+    m.setAgents(s, {"qf-clip", "dfs"});  // the same world: the tracks change at once
+    EXPECT_EQ(s.busyWith(), "");
+    EXPECT_EQ(m.tracks()[1].name, "dfs");
 }
 
 }  // namespace

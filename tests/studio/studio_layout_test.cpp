@@ -153,6 +153,13 @@ TEST(StudioLayout, NoPanelCoversAViewInTheExploreMode) {
     runScriptLine(s, "color cells");
     expectNothingCovered(s, "explore, cells", 1,
                          {"Scene", "Colour", "Colour bar", "Picked point", "Best cells"});
+    // Every colour bar is labelled: each colouring that shows scalars has a caption.
+    for (Coloring* c : s.mode().colorings()) {
+        if (!c->unavailable(s).empty()) continue;
+        const PointQuantity* q = c->quantity(s, 0);
+        if (!q || q->isColor() || !q->hasValues()) continue;  // no bar: drawColorBar's rule
+        EXPECT_FALSE(c->caption().empty()) << c->name() << "'s colour bar has no label";
+    }
 }
 
 TEST(StudioLayout, NoPanelCoversAViewInTheAgentsMode) {
@@ -177,6 +184,8 @@ TEST(StudioLayout, NoPanelCoversAViewInTheAgentsMode) {
             panels.push_back(fmt::format("{}##agent{}", s.agents().tracks()[i].name, i));
         expectNothingCovered(s, fmt::format("agents, {} of them", agents.size()), agents.size(),
                              panels);
+        for (Coloring* c : s.mode().colorings())
+            EXPECT_FALSE(c->caption().empty()) << c->name() << "'s colour bar has no label";
     }
 }
 
