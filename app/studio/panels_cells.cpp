@@ -114,7 +114,9 @@ void drawCellTable(Studio& s, const Rect& slot) {
     const CellLevelScores* scores = s.cellScores();
     if (!scores) return;
     beginDocked("Best cells", slot);
-    ImGui::TextDisabled("Wasserstein D, low = promising; click: fly there");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("Wasserstein D, low = promising; click: fly there");
+    ImGui::PopStyleColor();
     cellTable(s, *scores, s.state().level);
     ImGui::End();
 }

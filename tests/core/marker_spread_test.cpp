@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/geometry/marker_spread.h"
 
@@ -35,4 +36,18 @@ TEST(MarkerSpread, FreeMarksStayAndCrowdedOnesMoveUpInPriorityOrder) {
         EXPECT_EQ(out[size_t(i)].x(), crowded[size_t(i)].x()) << i;
     }
     EXPECT_TRUE(anyMeet(crowded, 2 * r + 2, 2 * r + label + 2));
+}
+
+// Many marks, many on one spot, at coordinates whose sums round (a human-study screen hung in
+// this loop once): it ends, and no two boxes meet beyond rounding.
+TEST(MarkerSpread, EndsAndSeparatesManyCrowdedMarks) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> x(0.f, 1280.f), y(100.f, 720.f);
+    std::vector<Eigen::Vector2f> at;
+    for (int i = 0; i < 60; ++i) at.emplace_back(x(rng), y(rng));
+    for (int i = 0; i < 20; ++i) at.emplace_back(640.37f, 471.13f);
+    const float r = 16, label = 17.f / 3.f;
+    const std::vector<Eigen::Vector2f> out = spreadMarks(at, r, label);
+    ASSERT_EQ(out.size(), at.size());
+    EXPECT_FALSE(anyMeet(out, 2 * r + 2 - 0.01f, 2 * r + label + 2 - 0.1f));
 }
