@@ -31,6 +31,18 @@ class AgentsInProcess : public ::testing::Test {
         dir_ = nullptr;
     }
     void run(const std::string& line) { runScriptLine(*studio_, line); }
+    /// A studio on the tiny world's challenges with qf-dino and bfs (480 x 320, headless); its
+    /// building and world still loading.
+    Studio& open() {
+        StudioOptions o;
+        o.data = dir_->path / "data";
+        o.challenges = dir_->path / "c.json";
+        o.agents = {"qf-dino", "bfs"};
+        o.width = 480;
+        o.height = 320;
+        studio_ = std::make_unique<Studio>(o, true);
+        return *studio_;
+    }
 
     static TempDir* dir_;
     std::unique_ptr<Studio> studio_;
@@ -39,14 +51,7 @@ class AgentsInProcess : public ::testing::Test {
 TempDir* AgentsInProcess::dir_ = nullptr;
 
 TEST_F(AgentsInProcess, OpensOffTheUiThreadAndKeepsTheColourRange) {
-    StudioOptions o;
-    o.data = dir_->path / "data";
-    o.challenges = dir_->path / "c.json";
-    o.agents = {"qf-dino", "bfs"};
-    o.width = 480;
-    o.height = 320;
-    studio_ = std::make_unique<Studio>(o, true);
-    Studio& s = *studio_;
+    Studio& s = open();
     EXPECT_EQ(std::string(s.mode().name()), "agents");
     s.settle();  // its building and world were loading
     EXPECT_EQ(s.busyWith(), "");
@@ -73,7 +78,7 @@ TEST_F(AgentsInProcess, OpensOffTheUiThreadAndKeepsTheColourRange) {
         EXPECT_FLOAT_EQ(q->range().lo, 0.1f);
         EXPECT_FLOAT_EQ(q->range().hi, 0.3f);
     }
-    const ChallengeSet set = readChallenges(o.challenges);
+    const ChallengeSet set = readChallenges(dir_->path / "c.json");
     ASSERT_GE(set.challenges.size(), 2u);
     const std::string other = set.challenges.back().id;
     run("challenge " + other);
@@ -97,14 +102,7 @@ TEST_F(AgentsInProcess, OpensOffTheUiThreadAndKeepsTheColourRange) {
 // "Show these" with agents of another encoder: their world (the CLIP cloud) loads off the UI
 // thread; the shown agents keep drawing meanwhile, and the new ones come in when it is done.
 TEST_F(AgentsInProcess, AgentsOfAnotherEncoderLoadOffTheUiThread) {
-    StudioOptions o;
-    o.data = dir_->path / "data";
-    o.challenges = dir_->path / "c.json";
-    o.agents = {"qf-dino", "bfs"};
-    o.width = 480;
-    o.height = 320;
-    studio_ = std::make_unique<Studio>(o, true);
-    Studio& s = *studio_;
+    Studio& s = open();
     s.settle();
     AgentsMode& m = s.agents();
     m.setAgents(s, {"qf-clip", "bfs"});  // not the script line: it would wait
