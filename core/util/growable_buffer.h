@@ -92,8 +92,7 @@ class GrowableBuffer {
                 std::memcpy(grown, data_, size_ * sizeof(T));
                 mapping_pool::give(data_, mappedBytes_);
             } else {
-                constexpr std::size_t kPage = 4096;
-                got = (bytes + kPage - 1) / kPage * kPage;
+                got = mapping_pool::roundToPages(bytes);
                 grown = mremap(data_, mappedBytes_, got, MREMAP_MAYMOVE);
                 if (grown == MAP_FAILED) grown = nullptr;
                 if (grown) mapping_pool::adviseHugePages(grown, got);

@@ -48,8 +48,7 @@ void adviseHugePages(void* mapping, std::size_t bytes) noexcept {
 }
 
 void* take(std::size_t bytes, std::size_t* got, bool keptOnly) {
-    constexpr std::size_t kPage = 4096;
-    bytes = (bytes + kPage - 1) / kPage * kPage;
+    bytes = roundToPages(bytes);
     {
         std::lock_guard lock(poolMutex());
         auto& kept = pool();

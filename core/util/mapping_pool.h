@@ -13,6 +13,11 @@ namespace proreff::mapping_pool {
 /// the machine's memory, at most 8 GiB.
 std::size_t keepBytes();
 
+/// `bytes` rounded up to whole 4 KiB pages, the size every mapping here has.
+constexpr std::size_t roundToPages(std::size_t bytes) {
+    return (bytes + 4095) / 4096 * 4096;
+}
+
 /// A mapping of at least `bytes` (rounded up to whole pages): the smallest kept one that is large
 /// enough and at most 4x as large, else (unless keptOnly) a new one. Its size goes to *got.
 /// Returns nullptr when the system has no memory for it, or keptOnly and none is kept.
