@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "core/viz/colormap.h"
 #include "renderer/gl_api.h"
+#include "renderer/point_positions.h"
 #include "renderer/point_splatter.h"
 #include "renderer/shader_program.h"
 
@@ -72,19 +73,39 @@ void PointRenderer::requireCount(size_t n, const char* what) const {
     }
 }
 
-void PointRenderer::setPositions(const std::vector<Eigen::Vector3f>& positions) {
-    if (positions.size() != count_) {
+void PointRenderer::resetCount(size_t n) {
+    if (n != count_) {
         hasScalars_ = hasColors_ = hasMask_ = false;
         scalars_.clear();
         colors_.clear();
         visible_.clear();
         if (coloring_ != PointColoring::Uniform) coloring_ = PointColoring::Uniform;
     }
-    count_ = positions.size();
+    count_ = n;
+}
+
+void PointRenderer::bindPositionBuffer(unsigned vbo) {
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
+}
+
+void PointRenderer::setPositions(const std::vector<Eigen::Vector3f>& positions) {
+    resetCount(positions.size());
+    if (shared_) bindPositionBuffer(positionVbo_), shared_ = nullptr;
     positions_ = positions;
     static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
     uploadArray(positionVbo_, positions);
     ++uploads_.positions;
+}
+
+void PointRenderer::usePositions(const PointPositions& shared) {
+    resetCount(shared.size());
+    positions_.clear();
+    positions_.shrink_to_fit();
+    if (shared_ != &shared) bindPositionBuffer(shared.buffer());
+    shared_ = &shared;
 }
 
 void PointRenderer::setScalars(const std::vector<float>& values) {
@@ -166,7 +187,7 @@ void PointRenderer::draw(const Eigen::Matrix4f& view, const Eigen::Matrix4f& pro
         if (!splatter_) splatter_ = std::make_unique<detail::PointSplatter>();
         const auto lut = colormapLut(colormap_);
         detail::SplatInput in;
-        in.positions = &positions_;
+        in.positions = shared_ ? &shared_->positions() : &positions_;
         in.scalars = &scalars_;
         in.colors = &colors_;
         in.visible = hasMask_ ? &visible_ : nullptr;

@@ -11,6 +11,7 @@
 
 namespace proreff {
 
+class PointPositions;
 class ShaderProgram;
 namespace detail {
 class PointSplatter;
@@ -31,6 +32,10 @@ class PointRenderer {
 
     /// Uploads the positions; drops scalars, colours and mask when the count changes.
     void setPositions(const std::vector<Eigen::Vector3f>& positions);
+    /// Draws over `shared` positions instead of its own (nothing is uploaded; scalars, colours
+    /// and mask go when the count changes). `shared` must outlive the draws; call again when it
+    /// was set() anew.
+    void usePositions(const PointPositions& shared);
     /// One value per point (NaN draws in the NaN colour); switches colouring to Scalar.
     /// Throws UsageError when the count differs from the positions'.
     void setScalars(const std::vector<float>& values);
@@ -79,6 +84,10 @@ class PointRenderer {
 
   private:
     void requireCount(size_t n, const char* what) const;
+    /// A new point count: the values and the mask go.
+    void resetCount(size_t n);
+    /// Points the VAO's position attribute at `vbo`.
+    void bindPositionBuffer(unsigned vbo);
     void uploadColormap();
 
     std::unique_ptr<ShaderProgram> program_;
@@ -86,6 +95,7 @@ class PointRenderer {
     PointPath path_ = PointPath::Auto;
     bool softwareGl_ = false;
     std::vector<Eigen::Vector3f> positions_, colors_;
+    const PointPositions* shared_ = nullptr;  ///< drawn over instead of positions_ when set
     std::vector<uint8_t> visible_;
     unsigned vao_ = 0, positionVbo_ = 0, scalarVbo_ = 0, colorVbo_ = 0, visibleVbo_ = 0;
     unsigned lutTexture_ = 0;

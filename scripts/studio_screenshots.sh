@@ -2,7 +2,7 @@
 # The README's studio screenshots (issue 13): studio_kettle.png, studio_cells.png and
 # studio_agents.png, rendered headlessly (`proreff view --script`, OSMesa without a display), and
 # each one's caption written from what that run printed (the studio's notices on stdout:
-# app/studio/studio_query.cpp, studio_cells.cpp, studio_export.cpp, agents_mode.cpp), not typed.
+# app/studio/explore_actions.cpp, cells_coloring.cpp, agents_mode.cpp), not typed.
 # A caption whose line is missing from the run's output stops the script (non-zero exit).
 # Writes the screenshots, the scripts, the logs and the captions under OUT and prints the captions;
 # UPDATE_README=1 copies the screenshots into screenshots/ and the captions into README.md's

@@ -1,77 +1,60 @@
-// The explore mode: the scene, its layers and its colourings (app/studio/explore_colorings.h);
-// side by side per field when colouring by the fields' prediction.
-#include "app/studio/explore_colorings.h"
+#include "app/studio/explore_mode.h"
+
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 
 namespace proreff::app {
 
-namespace {
+ExploreMode::ExploreMode()
+    : pca_(std::make_unique<PcaColoring>()),
+      rgb_(std::make_unique<RgbColoring>(*pca_)),
+      height_(std::make_unique<HeightColoring>()),
+      similarity_(std::make_unique<SimilarityColoring>()),
+      prediction_(std::make_unique<PredictionColoring>()),
+      cells_(std::make_unique<CellsColoring>(*similarity_)) {}
 
-class ExploreMode : public StudioMode {
-  public:
-    ExploreMode() : colorings_(makeExploreColorings()) {}
+std::vector<Coloring*> ExploreMode::colorings() const {
+    return {rgb_.get(),        pca_.get(),        height_.get(),
+            similarity_.get(), prediction_.get(), cells_.get()};
+}
 
-    const char* name() const override { return "explore"; }
-
-    std::vector<Coloring*> colorings() const override {
-        std::vector<Coloring*> out;
-        for (const auto& c : colorings_) out.push_back(c.get());
-        return out;
-    }
-
-    /// Left: Scene over Colour. Right: the colour bar, then the picked point and the
-    /// colouring's window (the best cells) sharing what is left.
-    void drawPanels(Studio& s) override {
-        const StudioLayout l = s.layout();
-        const auto left = stackRects(l.left, {s.hasData() ? 0.56f * l.left.h : l.left.h, 0});
-        drawScenePanel(s, left[0]);
-        drawHeatmapPanel(s, left[1]);
-        if (s.hasData()) {
-            Rect rest = l.right;
-            const float bar = drawColorBar(s, rest);
-            rest.y += bar;
-            rest.h -= bar;
-            Coloring* c = s.coloring();
-            const bool table = c && c->hasWindow(s), pick = s.state().pick.has_value();
-            const auto slots = stackRects(rest, std::vector<float>(size_t(table) + pick, 0.f));
-            if (pick) drawPickInspector(s, slots[0]);
-            if (table) c->drawWindow(s, slots.back());
-        }
-        drawObjectLabels(s);
-    }
-
-    /// The Scene and Colour panels on the left; the colour bar and inspectors on the right
-    /// once a building is loaded. The views take the rest, so no panel covers a view.
-    DockNeeds dock(const Studio& s) const override {
-        return {kPanelColumn, s.hasData() ? kInspectorColumn : 0.f, 0.f};
-    }
-
-    int viewportCount(const Studio& s) const override {
-        const Coloring* c = s.coloring();
-        return c ? c->views(s) : 1;
-    }
-
-    std::string viewportTitle(const Studio& s, int i) const override {
-        const Coloring* c = s.coloring();
-        return c ? c->title(s, i) : "";
-    }
-
-    void drawViewport(Studio& s, int i, const Viewport& vp) override {
+void ExploreMode::drawPanels(Studio& s) {
+    const StudioLayout l = s.layout();
+    const auto left = stackRects(l.left, {s.hasData() ? 0.56f * l.left.h : l.left.h, 0});
+    drawScenePanel(s, left[0]);
+    drawHeatmapPanel(s, left[1]);
+    if (s.hasData()) {
+        Rect rest = l.right;
+        const float bar = drawColorBar(s, rest);
+        rest.y += bar;
+        rest.h -= bar;
         Coloring* c = s.coloring();
-        s.view().draw(vp, s.state().camera, s.state().layers, c ? c->quantity(s, i) : nullptr,
-                      s.visibility(), s.visibilityVersion(), s.state().pointSize);
+        const bool table = c && c->hasWindow(s), pick = s.state().pick.has_value();
+        const auto slots = stackRects(rest, std::vector<float>(size_t(table) + pick, 0.f));
+        if (pick) drawPickInspector(s, *this, slots[0]);
+        if (table) c->drawWindow(s, slots.back());
     }
+    drawObjectLabels(s);
+}
 
-  private:
-    static constexpr float kPanelColumn = 316.f, kInspectorColumn = 300.f;
-    std::vector<std::unique_ptr<Coloring>> colorings_;
-};
+DockNeeds ExploreMode::dock(const Studio& s) const {
+    return {kPanelColumn, s.hasData() ? kInspectorColumn : 0.f, 0.f};
+}
 
-}  // namespace
+int ExploreMode::viewportCount(const Studio& s) const {
+    const Coloring* c = s.coloring();
+    return c ? c->views(s) : 1;
+}
 
-std::unique_ptr<StudioMode> makeExploreMode() {
-    return std::make_unique<ExploreMode>();
+std::string ExploreMode::viewportTitle(const Studio& s, int i) const {
+    const Coloring* c = s.coloring();
+    return c ? c->title(s, i) : "";
+}
+
+void ExploreMode::drawViewport(Studio& s, int i, const Viewport& vp) {
+    Coloring* c = s.coloring();
+    s.view().draw(vp, s.state().camera, s.state().layers, c ? c->quantity(s, i) : nullptr,
+                  s.visibility(), s.visibilityVersion(), s.state().pointSize);
 }
 
 }  // namespace proreff::app

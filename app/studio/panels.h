@@ -7,6 +7,8 @@
 
 namespace proreff::app {
 
+class CellsColoring;
+class ExploreMode;
 class Studio;
 
 /// Begins an ImGui window docked at `slot` (placed and sized every frame, not movable or
@@ -22,13 +24,13 @@ void drawScenePanel(Studio& studio, const Rect& slot);
 void drawHeatmapPanel(Studio& studio, const Rect& slot);
 /// Floor radio buttons (all floors, 0, 1, ...).
 void drawFloorSelector(Studio& studio);
-/// Level radio buttons of the cells colouring, labelled by radius ("r = 0.1 m").
+/// Level radio buttons of the cells colourings, labelled by radius ("r = 0.1 m").
 void drawLevelSelector(Studio& studio);
 /// The cells colouring's controls in the colour panel: field (when several) and level.
-void drawCellControls(Studio& studio);
+void drawCellControls(Studio& studio, CellsColoring& cells);
 /// The cells colouring's window: a sortable table of the best scored cells (centre, points, D per
 /// level), the lowest D at the selected level first.
-void drawCellTable(Studio& studio, const Rect& slot);
+void drawCellTable(Studio& studio, CellsColoring& cells, const Rect& slot);
 /// Buttons that open the file dialog: a data folder, a field, a base field, a run folder.
 void drawOpenButtons(Studio& studio);
 /// The colour bar of the shown colouring (its first view's quantity with values, when it shows
@@ -44,7 +46,7 @@ void drawQuantityControls(Studio& studio);
 void drawStatusBar(Studio& studio);
 /// The pick inspector: position, object and room, viewpoint, prediction per field, cell D per
 /// level (when a point is picked).
-void drawPickInspector(Studio& studio, const Rect& slot);
+void drawPickInspector(Studio& studio, const ExploreMode& explore, const Rect& slot);
 /// "on kettle (object 12), in the kitchen (region 3)" for the pick; "" when the .house says
 /// nothing of its place or there is no pick.
 std::string pickPlace(const Studio& studio);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "app/studio/cells_coloring.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 
@@ -28,7 +29,7 @@ double cellKey(const CellScore& c, int column, int index) {
 }
 
 /// The table; a click on a row flies the camera to that cell.
-void cellTable(Studio& s, const CellLevelScores& scores, int level) {
+void cellTable(Studio& s, CellsColoring& cells, const CellLevelScores& scores, int level) {
     std::vector<int> order = cellsByScore(scores, level);
     if (order.size() > size_t(kMaxRows)) order.resize(size_t(kMaxRows));
     ImGui::Text("best %zu of %d scored cells (of %zu)", order.size(), scores.scored,
@@ -62,7 +63,7 @@ void cellTable(Studio& s, const CellLevelScores& scores, int level) {
         ImGui::TableNextColumn();
         if (ImGui::Selectable(fmt::format("{}##cell{}", rank[size_t(c)], c).c_str(), false,
                               ImGuiSelectableFlags_SpanAllColumns))
-            act(s, [&] { s.flyToCell(rank[size_t(c)]); });
+            act(s, [&] { cells.flyTo(s, rank[size_t(c)]); });
         ImGui::TableNextColumn();
         ImGui::Text("%.1f %.1f %.1f", cell.center.x(), cell.center.y(), cell.center.z());
         ImGui::TableNextColumn();
@@ -82,42 +83,42 @@ void cellTable(Studio& s, const CellLevelScores& scores, int level) {
 }  // namespace
 
 void drawLevelSelector(Studio& s) {
-    const auto& radii = s.levelRadii();
+    const auto& radii = cellParams().radii;
     ImGui::TextUnformatted("level");
     for (size_t l = 0; l < radii.size(); ++l) {
         ImGui::SameLine();
         if (ImGui::RadioButton(fmt::format("r = {:.1f} m", radii[l]).c_str(),
                                s.state().level == int(l)))
-            act(s, [&] { s.setLevel(int(l)); });
+            act(s, [&] { setCellLevel(s, int(l)); });
     }
 }
 
-void drawCellControls(Studio& s) {
+void drawCellControls(Studio& s, CellsColoring& cells) {
     if (s.fields().size() > 1) {
-        const int current = s.cellField();
+        const int current = cells.field(s);
         if (ImGui::BeginCombo("cell field", s.fields()[size_t(current)].label.c_str())) {
             for (size_t f = 0; f < s.fields().size(); ++f)
                 if (ImGui::Selectable(s.fields()[f].label.c_str(), int(f) == current))
-                    act(s, [&] { s.setCellField(int(f)); });
+                    act(s, [&] { cells.setField(s, int(f)); });
             ImGui::EndCombo();
         }
     }
     drawLevelSelector(s);
     if (s.fields().empty()) {
         ImGui::TextDisabled("cells: no field loaded (--model)");
-    } else if (!s.cellScores()) {
+    } else if (!cells.scores()) {
         ImGui::TextDisabled("cells: type a query to score them");
     }
 }
 
-void drawCellTable(Studio& s, const Rect& slot) {
-    const CellLevelScores* scores = s.cellScores();
+void drawCellTable(Studio& s, CellsColoring& cells, const Rect& slot) {
+    const CellLevelScores* scores = cells.scores();
     if (!scores) return;
     beginDocked("Best cells", slot);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped("Wasserstein D, low = promising; click: fly there");
     ImGui::PopStyleColor();
-    cellTable(s, *scores, s.state().level);
+    cellTable(s, cells, *scores, s.state().level);
     ImGui::End();
 }
 

@@ -8,6 +8,7 @@
 #include <cfloat>
 #include <cstring>
 
+#include "app/studio/explore_mode.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 #include "core/viz/colormap.h"
@@ -39,13 +40,13 @@ void drawHeatmapPanel(Studio& s, const Rect& slot) {
         ImGui::InputText("query", query.data(), query.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if ((ImGui::Button("search") || enter) && query[0] != 0)
-        act(s, [&] { s.setQuery(query.data()); });
+        act(s, [&] { s.explore().setQuery(s, query.data()); });
     if (st.pick) {
         const PickedPoint& p = *st.pick;
         ImGui::Text("picked %zu at (%.2f, %.2f, %.2f)", p.index, p.position.x(), p.position.y(),
                     p.position.z());
         ImGui::Text("viewpoint %s", p.viewpoint.c_str());
-        if (ImGui::Button("clear pick")) act(s, [&] { s.clearPick(); });
+        if (ImGui::Button("clear pick")) act(s, [&] { s.explore().clearPick(s); });
     } else {
         ImGui::TextDisabled("click a point to pick it");
     }
@@ -54,18 +55,21 @@ void drawHeatmapPanel(Studio& s, const Rect& slot) {
         for (const auto& f : s.fields()) ImGui::BulletText("%s", f.label.c_str());
         float r = st.radius;
         if (ImGui::SliderFloat("radius (m)", &r, 0.5f, 8.f, "%.1f"))
-            act(s, [&] { s.setRadius(r); });
+            act(s, [&] { s.explore().setRadius(s, r); });
     }
     ImGui::End();
 }
 
 void drawQuantityControls(Studio& s) {
-    const std::vector<PointQuantity*> qs = s.shownQuantities();
+    Coloring* c = s.coloring();
+    if (!c) return;
+    const std::vector<PointQuantity*> qs = c->shownQuantities(s);
     if (qs.empty() || qs.front()->isColor()) return;
     const PointQuantity& q = *qs.front();
     if (ImGui::BeginCombo("colour map", q.colormap().c_str())) {
         for (const auto& n : knownColormaps())
-            if (ImGui::Selectable(n.c_str(), n == q.colormap())) act(s, [&] { s.setColormap(n); });
+            if (ImGui::Selectable(n.c_str(), n == q.colormap()))
+                act(s, [&] { c->setColormap(s, n); });
         ImGui::EndCombo();
     }
     ImGui::TextUnformatted("range");
@@ -74,15 +78,15 @@ void drawQuantityControls(Studio& s) {
         if (ImGui::RadioButton(rangeFitName(fit), q.fit() == fit))
             act(s, [&] {
                 if (fit == RangeFit::Manual)
-                    s.setRange(q.range().lo, q.range().hi);
+                    c->setRange(s, q.range().lo, q.range().hi);
                 else
-                    s.setRangeFit(fit);
+                    c->setRangeFit(s, fit);
             });
     }
     float lo = q.range().lo, hi = q.range().hi;
     const float speed = std::max(1e-4f, 0.005f * (hi - lo));
     if (ImGui::DragFloatRange2("##range", &lo, &hi, speed, 0.f, 0.f, "%.3f", "%.3f") && lo < hi)
-        act(s, [&] { s.setRange(lo, hi); });
+        act(s, [&] { c->setRange(s, lo, hi); });
     const std::vector<uint32_t>& h = q.histogram();
     if (!h.empty()) {
         std::vector<float> bins(h.begin(), h.end());

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "app/studio/explore_mode.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
 #include "core/matterport/house_lookup.h"
@@ -29,7 +30,7 @@ std::string pickPlace(const Studio& s) {
     return out;
 }
 
-void drawPickInspector(Studio& s, const Rect& slot) {
+void drawPickInspector(Studio& s, const ExploreMode& explore, const Rect& slot) {
     const auto& pick = s.state().pick;
     if (!pick) return;
     beginDocked("Picked point", slot);
@@ -40,20 +41,19 @@ void drawPickInspector(Studio& s, const Rect& slot) {
         ImGui::TextUnformatted(place.c_str());
     ImGui::Text("seen from viewpoint %s", pick->viewpoint.c_str());
     for (size_t f = 0; f < s.fields().size(); ++f) {
-        static const std::vector<float> none;
-        const auto& prediction = s.quantities().prediction;
-        const std::vector<float>& pred = f < prediction.size() ? prediction[f].scalars() : none;
-        if (i >= pred.size()) {
+        const PredictionColoring& prediction = explore.prediction();
+        const PointQuantity* pred = prediction.values(f);
+        if (!pred || i >= pred->scalars().size()) {
             ImGui::TextDisabled("%s: computing", s.fields()[f].label.c_str());
             continue;
         }
-        ImGui::Text("%s: predicted vs observed here %.3f", s.fields()[f].label.c_str(), pred[i]);
-        if (f < s.predictionStats().size())
-            ImGui::TextDisabled("  mean %.3f over %zu points within %.1f m",
-                                s.predictionStats()[f].mean, s.predictionStats()[f].points,
-                                s.state().radius);
+        ImGui::Text("%s: predicted vs observed here %.3f", s.fields()[f].label.c_str(),
+                    pred->scalars()[i]);
+        const PredictionStats& stats = prediction.stats()[f];
+        ImGui::TextDisabled("  mean %.3f over %zu points within %.1f m", stats.mean, stats.points,
+                            s.state().radius);
     }
-    if (const CellLevelScores* cells = s.cellScores())
+    if (const CellLevelScores* cells = explore.cells().scores())
         for (size_t l = 0; l < cells->points.size(); ++l)
             if (i < cells->points[l].size()) {
                 const float d = cells->points[l][i];
@@ -62,7 +62,7 @@ void drawPickInspector(Studio& s, const Rect& slot) {
                 else
                     ImGui::TextDisabled("cell at r = %.1f m: not scored", cells->radii[l]);
             }
-    if (ImGui::Button("Clear pick (Esc)")) act(s, [&] { s.clearPick(); });
+    if (ImGui::Button("Clear pick (Esc)")) act(s, [&] { s.explore().clearPick(s); });
     ImGui::End();
 }
 

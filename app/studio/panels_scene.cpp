@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "app/studio/explore_mode.h"
 #include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio.h"
@@ -56,7 +57,7 @@ void drawOpenButtons(Studio& s) {
         if (ImGui::Button(fmt::format("Export .{}", ext).c_str()) && s.hasData()) {
             const std::string file =
                 fmt::format("proreff_{}_{}.{}", s.data().scan, s.frameCount(), ext);
-            act(s, [&] { s.exportCloud(file); });
+            act(s, [&] { s.explore().exportCloud(s, file); });
         }
         ImGui::SameLine();
     }

@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/viz/colormap.h"
+#include "renderer/point_positions.h"
 #include "renderer/point_renderer.h"
 
 namespace proreff::app {
@@ -94,19 +95,20 @@ void PointQuantity::prepare(const std::vector<uint8_t>& mask, uint64_t maskKey) 
     histogram_ = valueHistogram(scalars_, shown, range_.lo, range_.hi, kHistogramBins);
 }
 
-void PointQuantity::draw(const std::vector<Eigen::Vector3f>& positions, uint64_t positionsKey,
-                         const std::vector<uint8_t>& mask, uint64_t maskKey, float pointSize,
-                         const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
-    if (positions.empty()) return;
+void PointQuantity::draw(const PointPositions& points, const std::vector<uint8_t>& mask,
+                         uint64_t maskKey, float pointSize, const Eigen::Matrix4f& view,
+                         const Eigen::Matrix4f& projection) {
+    const size_t n = points.size();
+    if (n == 0) return;
     prepare(mask, maskKey);
     if (!gpu_) gpu_ = std::make_unique<PointRenderer>();
-    if (gpuPositions_ != positionsKey || gpu_->pointCount() != positions.size()) {
-        gpu_->setPositions(positions);
-        gpuPositions_ = positionsKey;
+    if (gpuPositions_ != points.version() || gpu_->pointCount() != n) {
+        gpu_->usePositions(points);
+        gpuPositions_ = points.version();
         gpuVersion_ = 0;
         gpuMaskValid_ = false;
     }
-    const bool fits = scalars_.size() == positions.size() || colors_.size() == positions.size();
+    const bool fits = scalars_.size() == n || colors_.size() == n;
     if (gpuVersion_ != version_) {
         if (fits && !scalars_.empty()) gpu_->setScalars(scalars_);
         if (fits && !colors_.empty()) gpu_->setColors(colors_);
@@ -116,7 +118,7 @@ void PointQuantity::draw(const std::vector<Eigen::Vector3f>& positions, uint64_t
                       : scalars_.empty() ? PointColoring::Rgb
                                          : PointColoring::Scalar);
     if (!gpuMaskValid_ || gpuMask_ != maskKey) {
-        if (mask.size() == positions.size())
+        if (mask.size() == n)
             gpu_->setVisibility(mask);
         else
             gpu_->clearVisibility();

@@ -1,8 +1,9 @@
 #pragma once
 // A per-point quantity the studio shows (the Polyscope idea): scalars through a colour map over a
 // range, or a colour per point. It owns its values, its colour map, its range (fitted: auto,
-// percentile; or manual; reversed where low is good), its histogram and its GPU side, created on
-// the first draw; a draw re-sends only what changed since the quantity last drew.
+// percentile; or manual; reversed where low is good), its histogram and the GPU side of its
+// values, created on the first draw over the cloud's shared positions
+// (renderer/point_positions.h); a draw re-sends only what changed since the quantity last drew.
 // A current GlContext must outlive a quantity that has drawn.
 #include <Eigen/Core>
 #include <cstdint>
@@ -13,8 +14,9 @@
 #include "core/viz/value_range.h"
 
 namespace proreff {
+class PointPositions;
 class PointRenderer;
-}
+}  // namespace proreff
 
 namespace proreff::app {
 
@@ -64,12 +66,11 @@ class PointQuantity {
     const std::vector<uint32_t>& histogram() const { return histogram_; }
     static constexpr int kHistogramBins = 48;
 
-    /// prepare(), then draws the points: positions go to the GPU on the first draw (and when
-    /// positionsKey changes), values, colour map and mask only when they changed since this
-    /// quantity drew.
-    void draw(const std::vector<Eigen::Vector3f>& positions, uint64_t positionsKey,
-              const std::vector<uint8_t>& mask, uint64_t maskKey, float pointSize,
-              const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
+    /// prepare(), then draws the cloud `points` (its positions are on the GPU once, shared by
+    /// every quantity drawn over it): values, colour map and mask go to the GPU only when they
+    /// changed since this quantity drew, or when the positions are new.
+    void draw(const PointPositions& points, const std::vector<uint8_t>& mask, uint64_t maskKey,
+              float pointSize, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
     /// The GPU side (null before the first draw): tests read what it re-sent.
     const PointRenderer* gpu() const { return gpu_.get(); }
 

@@ -6,7 +6,7 @@
 
 namespace proreff::app {
 
-SceneView::SceneView() {
+SceneView::SceneView() : points_(std::make_unique<PointPositions>()) {
     graph_.setLineWidth(2.f);
     pick_.setLineWidth(2.f);
 }
@@ -16,15 +16,16 @@ void SceneView::setMesh(const TriangleMesh& mesh) {
     if (hasMesh_) mesh_.upload(mesh);
 }
 
+SceneView::~SceneView() = default;
+
 void SceneView::setPoints(const std::vector<Eigen::Vector3f>& positions) {
-    positions_ = positions;
-    visibleCount_ = positions_.size();
-    ++positionsKey_;
+    points_->set(positions);
+    visibleCount_ = positions.size();
 }
 
 void SceneView::setVisibility(const std::vector<uint8_t>& visible) {
     visibleCount_ =
-        visible.empty() ? positions_.size() : size_t(std::count(visible.begin(), visible.end(), 1));
+        visible.empty() ? points_->size() : size_t(std::count(visible.begin(), visible.end(), 1));
 }
 
 void SceneView::setGraph(const std::vector<LineSegment>& edges,
@@ -59,9 +60,8 @@ void SceneView::draw(const Viewport& vp, const OrbitCamera& camera, const Layers
     const Eigen::Matrix4f view = camera.view();
     const Eigen::Matrix4f proj = camera.projection(float(vp.width) / float(std::max(vp.height, 1)));
     if (layers.mesh && hasMesh_) mesh_.draw(view, proj);
-    if (layers.points && !positions_.empty())
-        (points ? *points : grey_)
-            .draw(positions_, positionsKey_, mask, maskKey, pointSize, view, proj);
+    if (layers.points && points_->size() > 0)
+        (points ? *points : grey_).draw(*points_, mask, maskKey, pointSize, view, proj);
     if (layers.cells) cells_.draw(view, proj);
     if (layers.objects) objects_.draw(view, proj);
     if (layers.graph) graph_.draw(view, proj);

@@ -1,6 +1,7 @@
 #pragma once
 // SceneView: what the studio draws, on the renderer classes: the building mesh, the point cloud
-// (through the point quantity a view shows: app/studio/point_quantity.h), the navigation graph,
+// (its positions on the GPU once, coloured by the point quantity a view shows:
+// app/studio/point_quantity.h), the navigation graph,
 // the 3 m cells, object boxes and the pick marker. A current GlContext must outlive it.
 #include <Eigen/Core>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "core/geometry/mesh.h"
 #include "core/geometry/view_math.h"
 #include "renderer/line_renderer.h"
+#include "renderer/point_positions.h"
 #include "renderer/point_renderer.h"
 #include "renderer/scene_renderer.h"
 
@@ -25,9 +27,10 @@ struct Viewport {
 class SceneView {
   public:
     SceneView();
+    ~SceneView();
 
     void setMesh(const TriangleMesh& mesh);
-    /// The cloud's positions (the quantities drawn send them to the GPU once each).
+    /// The cloud's positions: to the GPU once, shared by every quantity drawn over them.
     void setPoints(const std::vector<Eigen::Vector3f>& positions);
     /// The floor / ceiling-cut mask, counted for the status bar; empty: all shown.
     void setVisibility(const std::vector<uint8_t>& visible);
@@ -42,20 +45,17 @@ class SceneView {
     void draw(const Viewport& vp, const OrbitCamera& camera, const Layers& layers,
               PointQuantity* points, const std::vector<uint8_t>& mask, uint64_t maskKey,
               float pointSize);
-    const std::vector<Eigen::Vector3f>& positions() const { return positions_; }
-    /// Bumped by every setPoints().
-    uint64_t positionsKey() const { return positionsKey_; }
-
-    size_t pointCount() const { return positions_.size(); }
+    /// The cloud on the GPU (renderer/point_positions.h).
+    const PointPositions& points() const { return *points_; }
+    size_t pointCount() const { return points_->size(); }
     size_t visibleCount() const { return visibleCount_; }
 
   private:
     SceneRenderer mesh_;
     bool hasMesh_ = false;
     PointQuantity grey_{"none"};  ///< what a view without a quantity draws
-    std::vector<Eigen::Vector3f> positions_;
+    std::unique_ptr<PointPositions> points_;
     size_t visibleCount_ = 0;
-    uint64_t positionsKey_ = 0;
     LineRenderer graph_, cells_, objects_, pick_;
 };
 

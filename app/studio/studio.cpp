@@ -1,6 +1,7 @@
 #include "app/studio/studio.h"
 
 #include "app/studio/agents_mode.h"
+#include "app/studio/explore_mode.h"
 #include "app/studio/file_dialog.h"
 
 #include <fmt/core.h>
@@ -22,7 +23,9 @@ Studio::Studio(const StudioOptions& options, bool headless) : options_(options) 
     renderer_ = context_->description();
     view_ = std::make_unique<SceneView>();
     fileDialog_ = std::make_unique<FileDialog>();
-    modes_.push_back(makeExploreMode());
+    auto explore = std::make_unique<ExploreMode>();
+    explore_ = explore.get();
+    modes_.push_back(std::move(explore));
     auto agents = std::make_unique<AgentsMode>();
     agents_ = agents.get();
     modes_.push_back(std::move(agents));
@@ -121,11 +124,7 @@ HumanMode& Studio::human() {
 void Studio::frame() {
     context_->makeCurrent();
     context_->pollEvents();
-    finishLoad(false);
-    finishColors(false);
-    finishExport(false, false);
-    finishPrediction(false);
-    finishCells(false);
+    pollBackground();
     ImGuiIO& io = ImGui::GetIO();
     const auto now = std::chrono::steady_clock::now();
     const auto t0 = now;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "app/studio/agents_mode.h"
+#include "app/studio/explore_mode.h"
 #include "app/studio/file_dialog.h"
 #include "app/studio/human_mode.h"
 #include "app/studio/studio.h"
@@ -80,20 +81,22 @@ ActionRegistry makeActions() {
     r.add("query", 1, 8, "OBJECT NAME", [](Studio& s, const Args& a) {
         std::string text;
         for (const auto& w : a) text += (text.empty() ? "" : " ") + w;
-        s.setQuery(text);
+        s.explore().setQuery(s, text);
     });
     r.add(
         "pick", 2, 2, "X Y (window pixels, y down)",
-        [](Studio& s, const Args& a) { s.pickPixel(pixelArg(a[0]), pixelArg(a[1])); },
+        [](Studio& s, const Args& a) { s.explore().pickPixel(s, pixelArg(a[0]), pixelArg(a[1])); },
         [](const Args& a) {
             pixelArg(a[0]);
             pixelArg(a[1]);
         });
     r.add(
         "pick-point", 1, 1, "INDEX",
-        [](Studio& s, const Args& a) { s.pickPoint(size_t(scriptInteger(a[0], 0, 1000000000L))); },
+        [](Studio& s, const Args& a) {
+            s.explore().pickPoint(s, size_t(scriptInteger(a[0], 0, 1000000000L)));
+        },
         [](const Args& a) { scriptInteger(a[0], 0, 1000000000L); });
-    r.add("clear-pick", 0, 0, "", [](Studio& s, const Args&) { s.clearPick(); });
+    r.add("clear-pick", 0, 0, "", [](Studio& s, const Args&) { s.explore().clearPick(s); });
     r.add(
         "floor", 1, 1, "N|all", [](Studio& s, const Args& a) { s.setFloor(floorArg(a[0])); },
         [](const Args& a) { floorArg(a[0]); });
@@ -112,19 +115,21 @@ ActionRegistry makeActions() {
     r.add("frame-all", 0, 0, "", [](Studio& s, const Args&) { s.frameAll(); });
     r.add("fly-to", 1, 1, "VIEWPOINT", [](Studio& s, const Args& a) { s.flyTo(a[0]); });
     r.add("colormap", 1, 1, "viridis|magma|turbo|coolwarm",
-          [](Studio& s, const Args& a) { s.setColormap(a[0]); });
+          [](Studio& s, const Args& a) { shownColoring(s).setColormap(s, a[0]); });
     r.add(
         "range", 1, 3,
         "LO HI | auto | percentile [LOW HIGH] (the shown quantity's colour range: manual, the "
         "shown points' min to max, or between two percentiles, default 2 98)",
         [](Studio& s, const Args& a) {
-            if (a[0] == "auto" && a.size() == 1) return s.setRangeFit(RangeFit::Auto);
+            if (a[0] == "auto" && a.size() == 1)
+                return shownColoring(s).setRangeFit(s, RangeFit::Auto);
             if (a[0] == "percentile" && a.size() != 2)
-                return a.size() == 1 ? s.setRangeFit(RangeFit::Percentile)
-                                     : s.setRangeFit(RangeFit::Percentile, percentArg(a[1]),
-                                                     percentArg(a[2]));
+                return a.size() == 1
+                           ? shownColoring(s).setRangeFit(s, RangeFit::Percentile)
+                           : shownColoring(s).setRangeFit(s, RangeFit::Percentile, percentArg(a[1]),
+                                                          percentArg(a[2]));
             if (a.size() != 2) throw UsageError("range takes LO HI, auto or percentile [LOW HIGH]");
-            s.setRange(scriptNumber(a[0]), scriptNumber(a[1]));
+            shownColoring(s).setRange(s, scriptNumber(a[0]), scriptNumber(a[1]));
         },
         [](const Args& a) {
             if (a[0] == "percentile" && a.size() == 3) {
@@ -139,14 +144,14 @@ ActionRegistry makeActions() {
         });
     r.add(
         "level", 1, 1, "N (cells colouring: context level, 0-based)",
-        [](Studio& s, const Args& a) { s.setLevel(int(scriptInteger(a[0], 0, 1000))); },
+        [](Studio& s, const Args& a) { setCellLevel(s, int(scriptInteger(a[0], 0, 1000))); },
         [](const Args& a) { scriptInteger(a[0], 0, 1000); });
     r.add(
         "radius", 1, 32,
         "METRES [METRES...] (several: set one after another without waiting, "
         "as a slider drag does)",
         [](Studio& s, const Args& a) {
-            for (const std::string& m : a) s.setRadius(metresArg(m));
+            for (const std::string& m : a) s.explore().setRadius(s, metresArg(m));
         },
         [](const Args& a) {
             for (const std::string& m : a) metresArg(m);
@@ -177,7 +182,7 @@ ActionRegistry makeActions() {
         [](const Args& a) { scriptInteger(a[0], 0, 100000); });
     r.add("screenshot", 1, 1, "FILE.png", [](Studio& s, const Args& a) { s.screenshot(a[0]); });
     r.add("export-cloud", 1, 1, "FILE.pcd|FILE.ply",
-          [](Studio& s, const Args& a) { s.exportCloud(a[0]); });
+          [](Studio& s, const Args& a) { s.explore().exportCloud(s, a[0]); });
     r.add("key", 1, 1, "KEY (a keyboard shortcut, as the help overlay lists it: F, P, 4, F1 ...)",
           [](Studio& s, const Args& a) {
               const Shortcut* k = findShortcut(a[0]);
@@ -186,7 +191,9 @@ ActionRegistry makeActions() {
           });
     r.add(
         "fly-to-cell", 1, 1, "RANK (cells colouring: 1 = the lowest D at the level)",
-        [](Studio& s, const Args& a) { s.flyToCell(int(scriptInteger(a[0], 1, 1000000))); },
+        [](Studio& s, const Args& a) {
+            s.explore().cells().flyTo(s, int(scriptInteger(a[0], 1, 1000000)));
+        },
         [](const Args& a) { scriptInteger(a[0], 1, 1000000); });
     r.add("quit", 0, 0, "", [](Studio& s, const Args&) { s.state().quit = true; });
     addAgentsActions(r);

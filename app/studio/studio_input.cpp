@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app/studio/panels.h"
+#include "app/studio/explore_mode.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_keys.h"
 
@@ -29,7 +30,7 @@ void Studio::handleMouse() {
     }
     if (dragging_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
         dragging_ = false;
-        if (dragDistance_ < 3.f && !secondClick_) pickPixel(io.MousePos.x, io.MousePos.y);
+        if (dragDistance_ < 3.f && !secondClick_) explore_->pickPixel(*this, io.MousePos.x, io.MousePos.y);
     }
     if (overUi) return;
     for (ImGuiMouseButton b : {ImGuiMouseButton_Right, ImGuiMouseButton_Middle}) {

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "app/studio/explore_mode.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
 
@@ -94,7 +95,7 @@ void runShortcut(Studio& s, int key) {
             st.ui = !st.ui;
             break;
         case GLFW_KEY_ESCAPE:
-            s.clearPick();
+            s.explore().clearPick(s);
             break;
         case '1':
         case '2':

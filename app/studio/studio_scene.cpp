@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/studio/background_job.h"
+#include "app/studio/cells_coloring.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
 #include "core/geometry/grid_cells.h"
@@ -65,36 +65,23 @@ void Studio::loadFields() {
     };
     add(options_.base, "base");
     add(options_.model, "base");
-    cellFieldChoice_ = -1;
-    cellKey_.clear();
-    cellScores_.reset();
-    quantities_.prediction.clear();
-    quantities_.cells.clear();
-    predictionStats_.clear();
+    for (Coloring* c : allColorings()) c->onFields(*this);
 }
 
 void Studio::uploadScene() {
     context_->makeCurrent();
     view_->setMesh(floorMesh(data_, state_.floor));
     view_->setPoints(data_.positions);
-    // New values, the same maps and ranges (each quantity keeps what the user set); the
-    // fields' quantities go with the fields (loadFields).
-    for (PointQuantity* q :
-         {&quantities_.rgb, &quantities_.pca, &quantities_.height, &quantities_.similarity})
-        q->clear();
-    textSide_.reset();
-    queryVector_.resize(0);
+    // New values, the same maps and ranges (each quantity keeps what the user set).
+    for (Coloring* c : allColorings()) c->onScene(*this);
     state_.queryText.clear();
     state_.similarityOfPick = false;
-    cellMap_.reset();
-    cellScores_.reset();
-    cellKey_.clear();
     state_.pick.reset();
-    view_->setPickMarker(std::nullopt);
     refreshVisibility();
 }
 
 void Studio::refreshVisibility() {
+    context_->makeCurrent();
     const size_t n = data_.positions.size();
     visible_.assign(n, 1);
     bool all = true;
@@ -112,6 +99,8 @@ void Studio::refreshVisibility() {
 }
 
 void Studio::refreshOverlays() {
+    context_->makeCurrent();
+    view_->setPickMarker(state_.pick ? std::optional(state_.pick->position) : std::nullopt);
     std::vector<LineSegment> edges;
     std::vector<Marker> markers;
     const auto& vps = data_.viewpoints;
@@ -164,14 +153,6 @@ Coloring* Studio::coloring() const {
     return list.empty() ? nullptr : list.front();
 }
 
-std::vector<PointQuantity*> Studio::shownQuantities() {
-    std::vector<PointQuantity*> out;
-    if (Coloring* c = coloring())
-        for (int i = 0; i < c->views(*this); ++i)
-            if (PointQuantity* q = c->quantity(*this, i)) out.push_back(q);
-    return out;
-}
-
 void Studio::setColoring(const std::string& name) {
     std::string known;
     for (Coloring* c : mode().colorings()) {
@@ -193,31 +174,17 @@ void Studio::selectScan(const std::string& scan, std::function<void()> then) {
 
 void Studio::loadScene(const std::filesystem::path& root, const std::string& scan,
                        bool dropBadFields, std::function<void()> then) {
-    finishLoad(true);
-    LoadJob job;
-    job.scan = scan;
-    job.dropBadFields = dropBadFields;
-    job.then = std::move(then);
-    job.result = std::async(
-        std::launch::async,
+    jobs_.start(
+        "load", "loading scan " + scan,
         [root, scan, encoder = data_.encoder.empty() ? options_.encoder : data_.encoder] {
             SceneData d;
             loadScan(d, root, scan, encoder);
             return d;
+        },
+        [this, dropBadFields, then](SceneData d) {
+            showScene(std::move(d), dropBadFields);
+            if (then) then();
         });
-    loadJob_ = std::move(job);
-}
-
-void Studio::finishLoad(bool wait) {
-    std::optional<LoadJob> job = takeFinished(loadJob_, wait);
-    if (!job) return;
-    try {
-        showScene(job->result.get(), job->dropBadFields);
-        if (job->then) job->then();
-    } catch (const std::exception& e) {
-        if (wait) throw;
-        notify(fmt::format("scan {}: {}", job->scan, e.what()));
-    }
 }
 
 void Studio::showScene(SceneData&& scene, bool dropBadFields) {
@@ -275,7 +242,6 @@ void Studio::setLayer(const std::string& name, bool on) {
         throw UsageError(fmt::format("unknown layer '{}' (known: {})", name, known));
     }
     *layer = on;
-    context_->makeCurrent();
     refreshOverlays();
 }
 
@@ -295,57 +261,10 @@ void Studio::flyTo(const std::string& viewpoint) {
     state_.camera.pitch = std::max(state_.camera.pitch, 0.7f);
 }
 
-namespace {
-
-/// The shown colouring's quantities, refused for colours (no map, no range).
-std::vector<PointQuantity*> scalarQuantities(Studio& s, const char* what) {
-    const std::vector<PointQuantity*> qs = s.shownQuantities();
-    for (const PointQuantity* q : qs)
-        if (q->isColor())
-            throw UsageError(
-                fmt::format("the {} colouring shows colours: it has no {}", q->name(), what));
-    return qs;
-}
-
-}  // namespace
-
-void Studio::setColormap(const std::string& name) {
-    colormapLut(name);  // throws UsageError listing the maps
-    for (PointQuantity* q : scalarQuantities(*this, "colour map")) q->setColormap(name);
-}
-
-void Studio::setRange(float lo, float hi) {
-    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
-        throw UsageError(fmt::format("range needs LO < HI, got {} {}", lo, hi));
-    for (PointQuantity* q : scalarQuantities(*this, "range")) {
-        q->setManualRange(lo, hi);
-        q->prepare(visible_, visibilityVersion_);
-    }
-}
-
-void Studio::setRangeFit(RangeFit fit, float low, float high) {
-    const std::vector<PointQuantity*> qs = scalarQuantities(*this, "range");
-    for (PointQuantity* q : qs) {
-        if (fit == RangeFit::Percentile) q->setPercentiles(low, high);
-        q->setFit(fit);
-        q->prepare(visible_, visibilityVersion_);
-    }
-    if (!qs.empty())
-        notify(fmt::format("{} range {}: {:.3f} to {:.3f}", qs.front()->name(), rangeFitName(fit),
-                           qs.front()->range().lo, qs.front()->range().hi));
-}
-
-void Studio::setRadius(float metres) {
-    if (!(metres > 0.f)) throw UsageError("radius must be positive");
-    state_.radius = metres;
-    requestPrediction();
-}
-
 void Studio::setCeilingCut(bool on, float height) {
     if (!(height > 0.f)) throw UsageError("cut height must be positive");
     state_.cutCeiling = on;
     state_.cutHeight = height;
-    context_->makeCurrent();
     refreshVisibility();
 }
 
@@ -389,6 +308,14 @@ void Studio::frameAll() {
     state_.camera.frame(lo, hi, float(vp.width) / float(std::max(1, vp.height)));
     state_.camera.yaw = -1.1f;
     state_.camera.pitch = 1.0f;
+}
+
+}  // namespace proreff::app
+
+namespace proreff::app {
+
+const AgentParams& Studio::cellParams() const {
+    return proreff::app::cellParams();
 }
 
 }  // namespace proreff::app

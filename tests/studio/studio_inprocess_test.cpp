@@ -13,6 +13,7 @@
 #include <numeric>
 #include <opencv2/core.hpp>
 
+#include "app/studio/explore_mode.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_mode.h"
 #include "app/studio/studio_script.h"
@@ -87,15 +88,15 @@ TEST_F(StudioInProcess, AQueryColoursTheKettleInTheTopColour) {
     run("range 0 0.5");
     EXPECT_EQ(s.state().queryText, "kettle");
     EXPECT_EQ(s.state().color, "similarity");
-    EXPECT_EQ(s.quantities().similarity.fit(), RangeFit::Manual);
-    EXPECT_FLOAT_EQ(s.quantities().similarity.range().hi, 0.5f);
+    EXPECT_EQ(s.explore().similarity().values().fit(), RangeFit::Manual);
+    EXPECT_FLOAT_EQ(s.explore().similarity().values().range().hi, 0.5f);
     // The shown scalars are core similarity's, and their best point is a kettle point.
     const StoredFeatureCloud cloud(featureDir(world_.root, world_.scan, "synth-dino"));
     const auto expect = cosineToQueryHalf(cloud.embeddings().data(), cloud.size(),
                                           createWorldEncoder("synth-dino")->encodeText("kettle"));
-    ASSERT_EQ(s.quantities().similarity.scalars().size(), expect.size());
+    ASSERT_EQ(s.explore().similarity().values().scalars().size(), expect.size());
     for (size_t i = 0; i < expect.size(); i += 97)
-        EXPECT_FLOAT_EQ(s.quantities().similarity.scalars()[i], expect[i]);
+        EXPECT_FLOAT_EQ(s.explore().similarity().values().scalars()[i], expect[i]);
     const size_t best = size_t(std::max_element(expect.begin(), expect.end()) - expect.begin());
     ASSERT_GE(best, world_.kettleBegin);
     ASSERT_LT(best, world_.kettleEnd);
@@ -146,7 +147,7 @@ TEST_F(StudioInProcess, EachQuantityKeepsItsOwnMapAndRange) {
     run("color height");
     EXPECT_EQ(s.state().color, "height");
     // Height fits its own range to the shown points; similarity kept what it was given.
-    const PointQuantity& height = s.quantities().height;
+    const PointQuantity& height = s.explore().height().values();
     EXPECT_EQ(height.fit(), RangeFit::Auto);
     EXPECT_EQ(height.colormap(), "viridis");
     float top = -1;
@@ -154,13 +155,13 @@ TEST_F(StudioInProcess, EachQuantityKeepsItsOwnMapAndRange) {
         if (s.visibility()[i]) top = std::max(top, s.data().positions[i].z());
     EXPECT_FLOAT_EQ(height.range().hi, top);
     run("cut on 0.5");  // the fit follows the shown points
-    s.shownQuantities();
+    s.coloring()->shownQuantities(s);
     EXPECT_LE(height.range().hi, 0.5f);
     const auto& h = height.histogram();
     EXPECT_EQ(std::accumulate(h.begin(), h.end(), 0u),
               uint32_t(std::count(s.visibility().begin(), s.visibility().end(), uint8_t(1))));
     run("color similarity");
-    const PointQuantity& sim = s.quantities().similarity;
+    const PointQuantity& sim = s.explore().similarity().values();
     EXPECT_EQ(sim.colormap(), "magma");
     EXPECT_FLOAT_EQ(sim.range().lo, 0.1f);
     EXPECT_FLOAT_EQ(sim.range().hi, 0.4f);
@@ -181,7 +182,7 @@ TEST_F(StudioInProcess, TheColourPanelDrawsTheHistogram) {
     // The panel's histogram sits in the Colour window of the left column: with every bin empty
     // (a range far from the values) its bars vanish.
     run("range 5 6");
-    const auto& h = s.quantities().similarity.histogram();
+    const auto& h = s.explore().similarity().values().histogram();
     EXPECT_EQ(h.front() + h.back(), uint32_t(world_.points));  // every value in an end bin
     const cv::Mat without = s.render();
     cv::Mat diff;
@@ -206,8 +207,8 @@ TEST_F(StudioInProcess, ColouringsBelongToTheMode) {
     run("color rgb");
     EXPECT_EQ(s.state().color, "pca");
     EXPECT_NE(s.state().message.find("showing PCA"), std::string::npos) << s.state().message;
-    EXPECT_TRUE(s.quantities().pca.isColor());
-    EXPECT_EQ(s.quantities().pca.colors().size(), world_.points);
+    EXPECT_TRUE(s.explore().pca().values().isColor());
+    EXPECT_EQ(s.explore().pca().values().colors().size(), world_.points);
     run("mode agents");
     EXPECT_EQ(std::string(s.mode().name()), "agents");
     EXPECT_EQ(s.mode().colorings().size(), 2u);
@@ -252,11 +253,11 @@ TEST_F(StudioInProcess, EveryFieldHasItsOwnPredictionRange) {
     s.settle();
     run("pick-point " + std::to_string(world_.kettleBegin));
     EXPECT_EQ(s.state().color, "prediction");
-    ASSERT_EQ(s.quantities().prediction.size(), 2u);
     ASSERT_EQ(s.viewports().size(), 2u);
-    const PointQuantity& p0 = s.quantities().prediction[0];
-    const PointQuantity& p1 = s.quantities().prediction[1];
-    s.shownQuantities();
+    ASSERT_NE(s.explore().prediction().values(1), nullptr);
+    const PointQuantity& p0 = *s.explore().prediction().values(0);
+    const PointQuantity& p1 = *s.explore().prediction().values(1);
+    s.coloring()->shownQuantities(s);
     EXPECT_EQ(p0.fit(), RangeFit::Percentile);
     EXPECT_NE(p0.range().lo, p1.range().lo);  // two fields, two ranges
     // The title says each field's own range.
@@ -279,7 +280,7 @@ TEST_F(StudioInProcess, TheBestCellsRowFliesTheCameraToItsCell) {
     Studio& s = open(a.string());
     run("color cells");
     run("query kettle");
-    const CellLevelScores* scores = s.cellScores();
+    const CellLevelScores* scores = s.explore().cells().scores();
     ASSERT_NE(scores, nullptr);
     for (int level = 0; level < int(scores->radii.size()); ++level) {
         run("level " + std::to_string(level));
@@ -329,7 +330,8 @@ TEST_F(StudioInProcess, TheViewKeepsDrawingWhileABuildingLoads) {
 TEST_F(StudioInProcess, TheCloudExportIsWrittenInTheBackground) {
     Studio& s = open();
     run("query kettle");
-    s.exportCloud(dir_ / "kettle.ply");  // not the script line: it would wait for the export
+    s.explore().exportCloud(
+        s, dir_ / "kettle.ply");  // not the script line: it would wait for the export
     EXPECT_NE(s.busyWith().find("exporting"), std::string::npos)
         << "the export returned with no job in the background: " << s.busyWith();
     s.settle();
