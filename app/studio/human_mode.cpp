@@ -115,6 +115,15 @@ HumanMode::~HumanMode() {
     if (s_->job.valid()) s_->job.wait();
 }
 
+const HumanState& HumanMode::state() const {
+    return *s_;
+}
+
+std::string lastChallengeLine(const HumanState& s) {
+    if (s.lastResult.empty() || s.view.practice || s.view.index == 0) return "";
+    return "Last challenge: " + s.lastResult;
+}
+
 namespace {
 
 /// Starts `action` and, after it, the stitching of the panorama where it leaves the

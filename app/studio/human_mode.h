@@ -48,6 +48,9 @@ class HumanMode : public StudioMode {
     void found(Studio& studio, double yaw, double pitch);
     void giveUp(Studio& studio);
 
+    /// What the mode shows and where the participant stands (read by the in-process tests).
+    const HumanState& state() const;
+
   private:
     std::unique_ptr<HumanState> s_;
 };

@@ -357,10 +357,9 @@ void drawChallengeScreen(Studio& studio, HumanState& s) {
     ImGui::SameLine(0, 40);
     ImGui::TextDisabled("steps: %d", s.view.steps);
     // How the last challenge ended ("I found it": reached or not), until this one ends.
-    if (!s.lastResult.empty() && !s.view.practice && s.view.index > 0) {
+    if (const std::string last = lastChallengeLine(s); !last.empty()) {
         ImGui::SetWindowFontScale(1.1f);
-        ImGui::TextColored(ImVec4(0.55f, 0.85f, 1.f, 1.f), "Last challenge: %s",
-                           s.lastResult.c_str());
+        ImGui::TextColored(ImVec4(0.55f, 0.85f, 1.f, 1.f), "%s", last.c_str());
     }
     ImGui::SetWindowFontScale(1.1f);
     ImGui::TextDisabled(

@@ -77,6 +77,11 @@ struct HumanState {
     bool busy() const { return job.valid(); }
 };
 
+/// How the last challenge ended ("Last challenge: <id>: declared found; reached the object (5
+/// steps)"), as the challenge screen shows it until the shown one ends; empty in the practice, in
+/// the first challenge and before any challenge ended.
+std::string lastChallengeLine(const HumanState& s);
+
 /// The instruction screen's text.
 const char* humanInstructions();
 

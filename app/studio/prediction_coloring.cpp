@@ -42,6 +42,7 @@ std::string PredictionColoring::title(const Studio& s, int view) const {
 void PredictionColoring::clear() {
     for (PointQuantity& q : quantities_) q.clear();
     stats_.clear();
+    shownRadius_ = 0.f;
 }
 
 void PredictionColoring::onFields(Studio&) {
@@ -73,6 +74,7 @@ void PredictionColoring::request(Studio& s) {
     for (const StudioField& f : s.fields()) fields.push_back(&f.loaded.field);
     const size_t pick = st.pick->index;
     const float radius = st.radius;
+    ++started_;
     // The cloud and the fields stay put while the job runs: whatever replaces them settles first.
     jobs_.start(
         "prediction", "computing the fields' predictions",
@@ -95,6 +97,7 @@ void PredictionColoring::request(Studio& s) {
                     quantities_.emplace_back("prediction " + f.label, RangeFit::Percentile);
             }
             stats_.assign(s.fields().size(), {});
+            shownRadius_ = radius;
             for (size_t f = 0; f < s.fields().size(); ++f) {
                 PredictionStats& p = stats_[f];
                 double sum = 0;

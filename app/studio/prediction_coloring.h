@@ -43,10 +43,16 @@ class PredictionColoring : public Coloring {
     const std::vector<PredictionStats>& stats() const { return stats_; }
     /// Field f's values around the pick (null before they are in).
     const PointQuantity* values(size_t f) const;
+    /// The radius the shown values were computed within (0 before any).
+    float shownRadius() const { return shownRadius_; }
+    /// Predictions started so far (a slider drag's radii coalesce into few).
+    int started() const { return started_; }
 
   private:
     std::vector<PointQuantity> quantities_;  ///< per loaded field
     std::vector<PredictionStats> stats_;
+    float shownRadius_ = 0.f;
+    int started_ = 0;
 };
 
 }  // namespace proreff::app

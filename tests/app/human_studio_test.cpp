@@ -1,7 +1,9 @@
 // The human-baseline mode end to end on the tiny world (one building per split, merged into one
 // challenge file so that three buildings can be assigned): a scripted headless session of three
-// challenges exported by `proreff human-export` and scored by `proreff report`, and a studio
-// killed with SIGKILL mid-session that resumes with every completed action.
+// challenges exported by `proreff human-export` and scored by `proreff report`, a studio killed
+// with SIGKILL mid-session that resumes with every completed action, and the study in a real
+// window. The mode's state (the practice's building, the resumed view, zoom, the last
+// challenge's line) is tested in-process in tests/studio/human_inprocess_test.cpp.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,11 +15,7 @@
 #include <functional>
 #include <map>
 #include <random>
-#include <set>
 #include <thread>
-
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/search/challenge_io.h"
 #include "core/search/episode_io.h"
@@ -433,79 +431,3 @@ TEST_F(HumanStudio, ARealWindowPlaysTheStudyWithMouseAndKeys) {
     EXPECT_EQ(played[1].steps, 0) << "giving up is not a step";
     EXPECT_GT(played[0].human->seconds, 1.0);
 }
-
-// A session reopened after the studio closed shows the view it was left at (the last logged
-// look), not the default direction.
-TEST_F(HumanStudio, ResumeRestoresTheViewDirection) {
-    const fs::path sessions = scratch() / "view_sessions";
-    const fs::path script = scratch() / "view.script";
-    const auto shoot = [&](const std::string& lines, const fs::path& png) {
-        std::ofstream(script) << lines << "frames 2\nscreenshot " << png.string() << "\n";
-        const CliResult r =
-            runCli(viewArgs("v1", sessions) + " --script " + quoted(script), scratch());
-        EXPECT_EQ(r.exitCode, 0) << r.err;
-        return cv::imread(png.string(), cv::IMREAD_COLOR);
-    };
-    // The panorama band (below the title lines, above the buttons and the status bar).
-    const auto band = [](const cv::Mat& m) { return m(cv::Rect(0, 70, m.cols, m.rows - 130)); };
-    const cv::Mat turned = shoot("begin-study\nlook 120 0\n", scratch() / "turned.png");
-    const cv::Mat resumed = shoot("", scratch() / "resumed.png");
-    const cv::Mat ahead = shoot("look 0 0\n", scratch() / "ahead.png");
-    ASSERT_FALSE(turned.empty());
-    ASSERT_EQ(turned.size(), resumed.size());
-    const double same = cv::norm(band(turned), band(resumed), cv::NORM_L1) / band(turned).total();
-    const double other = cv::norm(band(turned), band(ahead), cv::NORM_L1) / band(turned).total();
-    EXPECT_LT(same, 1.0) << "the resumed view differs from the one left";
-    EXPECT_GT(other, 10.0) << "turning the view changes nothing: the test cannot tell";
-}
-
-namespace {
-
-// The practice never shows a study building (issue 25): with every building of the file
-// assigned it is refused, naming --practice; with one left over it is that one; a --practice file
-// whose challenges all lie in assigned buildings is refused too, naming it.
-TEST_F(HumanStudio, ThePracticeIsNeverInAStudyBuilding) {
-    const fs::path script = scratch() / "practice.script";
-    std::ofstream(script) << "practice\n";
-    const auto view = [&](const std::string& participant, int count, const std::string& extra) {
-        return runCli("view --human --data " + quoted(data()) + " --challenges " +
-                          quoted(challenges()) + " --participant " + participant + " --sessions " +
-                          quoted(scratch() / ("practice_" + participant)) + " --count " +
-                          std::to_string(count) + " --seed 4 --size 320x240 " + extra +
-                          " --script " + quoted(script),
-                      scratch());
-    };
-    const ChallengeSet set = readChallenges(challenges());
-    std::set<std::string> scans;
-    for (const Challenge& c : set.challenges) scans.insert(c.scan);
-    const int all = int(scans.size());
-    ASSERT_GE(all, 2);
-
-    CliResult r = view("pa", all, "");
-    EXPECT_EQ(r.exitCode, 1) << r.out;
-    EXPECT_NE(r.err.find("no practice building"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("--practice FILE"), std::string::npos) << r.err;
-
-    r = view("pb", all - 1, "");
-    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    std::set<std::string> assigned;
-    for (const Challenge& c : assignChallenges(set.challenges, "pb", all - 1, 4))
-        assigned.insert(c.scan);
-    const size_t at = r.out.find("practice in ");
-    ASSERT_NE(at, std::string::npos) << r.out;
-    const std::string scan = r.out.substr(at + 12, r.out.find(' ', at + 12) - at - 12);
-    EXPECT_TRUE(scans.count(scan)) << scan;
-    EXPECT_FALSE(assigned.count(scan)) << "the practice is in study building " << scan;
-
-    const fs::path own = scratch() / "own_practice.json";
-    ChallengeSet one;
-    one.challenges.push_back(
-        *std::find_if(set.challenges.begin(), set.challenges.end(),
-                      [&](const Challenge& c) { return assigned.count(c.scan); }));
-    writeChallenges(own, one);
-    r = view("pb", all - 1, "--practice " + quoted(own));
-    EXPECT_EQ(r.exitCode, 1) << r.out;
-    EXPECT_NE(r.err.find(own.string()), std::string::npos) << r.err;
-}
-
-}  // namespace

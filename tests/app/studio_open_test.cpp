@@ -1,10 +1,10 @@
-// Opening while the studio runs (the file dialog's open-data / open-field / open-runs): a studio
-// started empty opens a data folder, a field, and (on the tiny world) a run folder of `search`;
-// bad input fails naming the file and the script line; the dialog itself draws headlessly.
+// Opening while the studio runs, end to end (`proreff view --script`): bad input fails naming
+// the file and the script line, with a non-zero exit. What the studio opens (a data folder, a
+// field, a run folder of `search`) and the dialog's drawing are tested in-process in
+// tests/studio/studio_open_inprocess_test.cpp.
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 
 #include "run_cli.h"
 #include "studio_world.h"
@@ -37,40 +37,6 @@ class StudioOpen : public ::testing::Test {
 
 }  // namespace
 
-TEST_F(StudioOpen, AnEmptyStudioOpensDataThenAField) {
-    const CliResult r = view("open-data " + world_.root.string() + "\nquery kettle\nopen-field " +
-                             out("field.safetensors").string() + "\ncolor prediction\n");
-    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    EXPECT_NE(r.out.find("scan " + world_.scan + ": 2 viewpoints"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("query kettle: max similarity"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("field " + out("field.safetensors").string()), std::string::npos) << r.out;
-    // Without the field, colouring by prediction is refused: the field did load.
-    const CliResult none = view("open-data " + world_.root.string() + "\ncolor prediction\n");
-    EXPECT_NE(none.exitCode, 0);
-}
-
-TEST(StudioOpenRuns, AnEmptyStudioOpensTheDataThenARunFolderOfSearch) {
-    TempDir dir("studio_open_runs");
-    const fs::path data = dir.path / "data", runs = dir.path / "runs";
-    makeTinyWorld(data, dir.path);
-    if (HasFatalFailure()) return;
-    makeTinyChallenges(data, dir.path / "c.json", dir.path);
-    if (HasFatalFailure()) return;
-    const CliResult c =
-        runCli("search --data " + quoted(data) + " --challenges " + quoted(dir.path / "c.json") +
-                   " --agents bfs,dfs --seed 1 --out " + quoted(runs),
-               dir.path);
-    ASSERT_EQ(c.exitCode, 0) << c.err;
-    std::ofstream(dir.path / "s.txt")
-        << "open-data " << data.string() << "\nopen-runs " << runs.string() << "\nrun\n";
-    const CliResult r =
-        runCli("view --size 480x320 --script " + quoted(dir.path / "s.txt"), dir.path);
-    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    EXPECT_NE(r.out.find("agents: challenge"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(" bfs path "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(" dfs path "), std::string::npos) << r.out;
-}
-
 TEST_F(StudioOpen, BadInputFailsNamingTheFileAndScriptLine) {
     const CliResult missing = view("open-data " + out("nowhere").string() + "\n");
     EXPECT_NE(missing.exitCode, 0);
@@ -93,17 +59,4 @@ TEST_F(StudioOpen, BadInputFailsNamingTheFileAndScriptLine) {
     EXPECT_NE(kind.exitCode, 0);
     EXPECT_NE(kind.err.find("expected data, field, base or runs, got 'photos'"), std::string::npos)
         << kind.err;
-}
-
-TEST_F(StudioOpen, TheFileDialogDrawsTheFolderListing) {
-    const fs::path with = out("dialog.png"), without = out("plain.png");
-    const CliResult r = view("screenshot " + without.string() + "\ndialog data " +
-                             world_.root.string() + "\nscreenshot " + with.string() + "\n");
-    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    const cv::Mat a = cv::imread(with.string()), b = cv::imread(without.string());
-    ASSERT_FALSE(a.empty());
-    ASSERT_EQ(a.size(), b.size());
-    cv::Mat diff;
-    cv::absdiff(a, b, diff);
-    EXPECT_GT(cv::countNonZero(diff.reshape(1) > 30), 2000) << "the dialog changed few pixels";
 }

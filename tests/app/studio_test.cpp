@@ -1,6 +1,6 @@
-// proreff view, headless and scripted, on a hand-made data folder: screenshots, the text-query
-// heatmap against core similarity, picking, the fields' prediction side by side, script errors
-// with file:line, and a real window under Xvfb.
+// proreff view from the command line, on a hand-made data folder: script errors with file:line,
+// the keyboard shortcuts and their screenshots, and a real window under Xvfb (the studio's state
+// and pixels are checked in-process: tests/studio/studio_inprocess_test.cpp).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,9 +13,6 @@
 #include <regex>
 #include <thread>
 
-#include "core/features/similarity.h"
-#include "core/field/field_io.h"
-#include "core/viz/colormap.h"
 #include "run_cli.h"
 #include "studio_world.h"
 
@@ -51,81 +48,6 @@ cv::Mat readRgb(const fs::path& p) {
     return rgb;
 }
 
-std::optional<Eigen::Vector2f> pixelOf(const std::string& stdoutText) {
-    std::smatch m;
-    static const std::regex re(R"(at pixel ([0-9.]+) ([0-9.]+))");
-    if (!std::regex_search(stdoutText, m, re)) return std::nullopt;
-    return Eigen::Vector2f(std::stof(m[1]), std::stof(m[2]));
-}
-
-long pickedIndex(const std::string& stdoutText) {
-    std::smatch m;
-    static const std::regex re(R"(picked point ([0-9]+))");
-    return std::regex_search(stdoutText, m, re) ? std::stol(m[1]) : -1;
-}
-
-double colorDistance(const cv::Vec3b& a, const Eigen::Vector3f& b) {
-    return (Eigen::Vector3f(a[0], a[1], a[2]) - 255.f * b).norm();
-}
-
-TEST_F(StudioView, KettleQueryChangesThePixelsAndItsPointsAreTheBrightest) {
-    const CliResult r =
-        view("ui off\ncolor pca\nscreenshot " + out("none.png").string() +
-             "\nquery kettle\nrange 0 0.5\nscreenshot " + out("kettle.png").string() + "\n");
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    const cv::Mat none = readRgb(out("none.png")), kettle = readRgb(out("kettle.png"));
-    ASSERT_EQ(kettle.cols, 480);
-    ASSERT_EQ(kettle.rows, 320);
-    ASSERT_EQ(none.size(), kettle.size());
-    cv::Mat diff;
-    cv::absdiff(none, kettle, diff);
-    cv::cvtColor(diff, diff, cv::COLOR_RGB2GRAY);
-    EXPECT_GT(cv::countNonZero(diff > 20), 2000) << "the heatmap did not change the image";
-
-    // The studio's best point is core similarity's best, and it is a kettle point.
-    const StoredFeatureCloud cloud(featureDir(world_.root, world_.scan, "synth-dino"));
-    const auto s = cosineToQueryHalf(cloud.embeddings().data(), cloud.size(),
-                                     createWorldEncoder("synth-dino")->encodeText("kettle"));
-    const size_t best = size_t(std::max_element(s.begin(), s.end()) - s.begin());
-    EXPECT_GE(best, world_.kettleBegin);
-    EXPECT_LT(best, world_.kettleEnd);
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(query kettle: .* at point ([0-9]+))")))
-        << r.out;
-    EXPECT_EQ(std::stoul(m[1]), best);
-
-    // Every pixel in the top colour of the map lies on the kettle, and the kettle shows it.
-    // (ui off as the screenshot: with the panels on, the view starts beside their column)
-    const CliResult where = view("ui off\npick-point " + std::to_string(best) + "\n");
-    ASSERT_EQ(where.exitCode, 0) << where.err;
-    const auto px = pixelOf(where.out);
-    ASSERT_TRUE(px) << where.out;
-    const Eigen::Vector3f top = colormap("viridis", 1.f);
-    int bright = 0, far = 0;
-    for (int y = 0; y < kettle.rows; ++y)
-        for (int x = 0; x < kettle.cols; ++x) {
-            if (colorDistance(kettle.at<cv::Vec3b>(y, x), top) > 30) continue;
-            ++bright;
-            far += (Eigen::Vector2f(float(x), float(y)) - *px).norm() > 30.f;
-        }
-    EXPECT_GT(bright, 20);
-    EXPECT_EQ(far, 0) << "top-colour pixels away from the kettle";
-}
-
-TEST_F(StudioView, PickingTheProjectedMarkerReturnsIt) {
-    const CliResult a = view("pick-point " + std::to_string(world_.marker) + "\n");
-    ASSERT_EQ(a.exitCode, 0) << a.err;
-    const auto px = pixelOf(a.out);
-    ASSERT_TRUE(px) << a.out;
-    const CliResult b = view("pick " + std::to_string(px->x()) + " " + std::to_string(px->y()) +
-                             "\n" + "pick 2 2\n");
-    ASSERT_EQ(b.exitCode, 0) << b.err;
-    EXPECT_EQ(pickedIndex(b.out), long(world_.marker)) << b.out;
-    EXPECT_NE(b.out.find("pick 2 2: no view there"), std::string::npos) << b.out;  // panels
-    const CliResult c = view("ui off\npick 2 2\n");
-    EXPECT_NE(c.out.find("pick 2 2: no point there"), std::string::npos) << c.out;
-}
-
 TEST_F(StudioView, ScriptErrorsNameTheFileAndLine) {
     CliResult r = view("# a comment\nui off\nfrobnicate 3\n");
     EXPECT_NE(r.exitCode, 0);
@@ -145,44 +67,6 @@ TEST_F(StudioView, ScriptErrorsNameTheFileAndLine) {
     r = runCli("view --data " + quoted(world_.root) + " --script " + quoted(dir_.path), dir_.path);
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("is a folder, not a script"), std::string::npos) << r.err;
-}
-
-TEST_F(StudioView, TwoFieldsShowTheirPredictionSideBySide) {
-    FieldFileInfo info;
-    info.encoder = "synth-dino";
-    saveField(out("a.safetensors"), FieldModel(768, 1), nullptr, info);
-    saveField(out("b.safetensors"), FieldModel(768, 2), nullptr, info);
-    const CliResult r =
-        view("ui off\nradius 2\npick-point " + std::to_string(world_.kettleBegin) +
-                 "\nscreenshot " + out("fields.png").string() + "\n",
-             "--model " + quoted(out("a.safetensors")) + " --base " + quoted(out("b.safetensors")));
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    size_t lines = 0;
-    for (size_t at = r.out.find("predicted-vs-observed"); at != std::string::npos;
-         at = r.out.find("predicted-vs-observed", at + 1))
-        ++lines;
-    EXPECT_EQ(lines, 2u) << r.out;
-    const cv::Mat img = readRgb(out("fields.png"));
-    ASSERT_EQ(img.cols, 480);
-    const cv::Mat left = img(cv::Rect(0, 0, 238, 320)), right = img(cv::Rect(242, 0, 238, 320));
-    cv::Mat diff;
-    cv::absdiff(left, right, diff);
-    EXPECT_GT(cv::countNonZero(diff.reshape(1) > 10), 100) << "two fields drew the same";
-}
-
-// The predictions run off the UI thread; a slider drag (several radii before the first result)
-// coalesces: the last radius is the one computed and shown.
-TEST_F(StudioView, ARadiusDragComputesTheLastValue) {
-    FieldFileInfo info;
-    info.encoder = "synth-dino";
-    saveField(out("drag.safetensors"), FieldModel(768, 1), nullptr, info);
-    const CliResult r = view(
-        "ui off\npick-point " + std::to_string(world_.kettleBegin) + "\nradius 1 1.5 2.5 3.5\n",
-        "--model " + quoted(out("drag.safetensors")));
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("within 3.5 m"), std::string::npos) << r.out;
-    for (const char* skipped : {"within 1.0 m", "within 1.5 m", "within 2.5 m"})
-        EXPECT_EQ(r.out.find(skipped), std::string::npos) << skipped << " was computed:\n" << r.out;
 }
 
 TEST_F(StudioView, ARealWindowUnderXvfb) {

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <numeric>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/studio/explore_mode.h"
 #include "app/studio/studio.h"
@@ -84,7 +85,9 @@ TEST_F(StudioInProcess, AQueryColoursTheKettleInTheTopColour) {
     Studio& s = open();
     run("ui off");
     EXPECT_THROW(run("range 0 0.5"), DataError);  // pca shows colours: no range
+    const cv::Mat pca = s.render();
     run("query kettle");
+    const std::string notice = s.state().message;
     run("range 0 0.5");
     EXPECT_EQ(s.state().queryText, "kettle");
     EXPECT_EQ(s.state().color, "similarity");
@@ -100,10 +103,18 @@ TEST_F(StudioInProcess, AQueryColoursTheKettleInTheTopColour) {
     const size_t best = size_t(std::max_element(expect.begin(), expect.end()) - expect.begin());
     ASSERT_GE(best, world_.kettleBegin);
     ASSERT_LT(best, world_.kettleEnd);
+    EXPECT_NE(notice.find(fmt::format("query kettle: max similarity {:.4f} at point {} ",
+                                      expect[best], best)),
+              std::string::npos)
+        << notice;
 
     const auto at = s.pointPixel(best);
     ASSERT_TRUE(at.has_value());
     const cv::Mat px = s.render();
+    cv::Mat diff;
+    cv::absdiff(pca, px, diff);
+    cv::cvtColor(diff, diff, cv::COLOR_RGB2GRAY);
+    EXPECT_GT(cv::countNonZero(diff > 20), 2000) << "the heatmap did not change the image";
     const Eigen::Vector3f top = colormap("viridis", 1.f);
     int bright = 0, far = 0;
     for (int y = 0; y < px.rows; ++y)
@@ -268,6 +279,63 @@ TEST_F(StudioInProcess, EveryFieldHasItsOwnPredictionRange) {
     run("range 0 1");  // a manual range: every view of the colouring
     EXPECT_FLOAT_EQ(p0.range().hi, 1.f);
     EXPECT_FLOAT_EQ(p1.range().hi, 1.f);
+    // Each field's figures, and the two views draw differently.
+    const auto& stats = s.explore().prediction().stats();
+    ASSERT_EQ(stats.size(), 2u);
+    EXPECT_GT(stats[0].points, 0u);
+    EXPECT_EQ(stats[0].points, stats[1].points);  // the same points within the radius
+    EXPECT_NE(stats[0].mean, stats[1].mean);
+    run("ui off");
+    const cv::Mat img = s.render();
+    const auto vps = s.viewports();
+    ASSERT_EQ(vps.size(), 2u);
+    const int w = std::min(vps[0].width, vps[1].width);
+    const cv::Mat left = img(cv::Rect(vps[0].x, 0, w, img.rows)),
+                  right = img(cv::Rect(vps[1].x, 0, w, img.rows));
+    cv::Mat diff;
+    cv::absdiff(left, right, diff);
+    EXPECT_GT(cv::countNonZero(diff.reshape(1) > 10), 100) << "two fields drew the same";
+}
+
+// The predictions run off the UI thread; a slider drag (several radii before the first result)
+// coalesces: the last radius is the one shown, and the ones between are never computed.
+TEST_F(StudioInProcess, ARadiusDragComputesTheLastValue) {
+    FieldFileInfo info;
+    info.encoder = "synth-dino";
+    const fs::path a = dir_ / "drag.safetensors";
+    saveField(a, FieldModel(768, 1), nullptr, info);
+    Studio& s = open(a.string());
+    run("pick-point " + std::to_string(world_.kettleBegin));
+    const PredictionColoring& p = s.explore().prediction();
+    EXPECT_FLOAT_EQ(p.shownRadius(), 3.f);  // the default radius
+    const int before = p.started();
+    run("radius 1 1.5 2.5 3.5");  // one line: four radii, then it settles
+    EXPECT_FLOAT_EQ(p.shownRadius(), 3.5f);
+    EXPECT_LE(p.started() - before, 2) << "the radii between were computed";
+    EXPECT_NE(s.state().message.find("within 3.5 m"), std::string::npos) << s.state().message;
+}
+
+// A pick at the pixel where a point lands picks that point; the panels' column and empty space
+// pick nothing, and say so.
+TEST_F(StudioInProcess, PickingTheProjectedPointReturnsIt) {
+    Studio& s = open();
+    s.render();  // the layout of the frame a click would land in
+    const auto px = s.pointPixel(world_.marker);
+    ASSERT_TRUE(px);
+    EXPECT_TRUE(s.explore().pickPixel(s, px->x(), px->y()));
+    ASSERT_TRUE(s.state().pick);
+    EXPECT_EQ(s.state().pick->index, world_.marker);
+    EXPECT_EQ(s.state().color, "similarity");
+    EXPECT_FALSE(s.explore().pickPixel(s, 2, 2));  // the panels' column
+    EXPECT_NE(s.state().message.find("pick 2 2: no view there"), std::string::npos)
+        << s.state().message;
+    EXPECT_EQ(s.state().pick->index, world_.marker);  // a miss keeps the pick
+    run("ui off");
+    EXPECT_FALSE(s.explore().pickPixel(s, 2, 2));
+    EXPECT_NE(s.state().message.find("pick 2 2: no point there"), std::string::npos)
+        << s.state().message;
+    run("clear-pick");
+    EXPECT_FALSE(s.state().pick);
 }
 
 // A row of the best cells' table flies the camera to that cell: rank 1 is the cell of lowest D
