@@ -5,6 +5,7 @@
 
 #include "app/studio/explore_mode.h"
 #include "app/studio/panels.h"
+#include "app/studio/scene_actions.h"
 #include "app/studio/scene_export.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
@@ -59,13 +60,13 @@ void ExploreMode::pickPoint(Studio& s, size_t index) {
     st.pick = p;
     st.similarityOfPick = true;  // the text query stays the cells colouring's
     similarity_->toPoint(s, index);
-    s.refreshOverlays();  // the marker and its viewpoint
     // The similarity now; with fields, their predictions when they are ready (then shown).
     st.color = similarity_->name();
     prediction_->clear();
     prediction_->request(s);
     std::string pixel = "off screen";
-    if (const auto px = s.pointPixel(index)) pixel = fmt::format("{:.1f} {:.1f}", px->x(), px->y());
+    if (const auto px = pointPixel(s, index))
+        pixel = fmt::format("{:.1f} {:.1f}", px->x(), px->y());
     const std::string place = pickPlace(s);
     s.notify(fmt::format("picked point {} ({:.2f}, {:.2f}, {:.2f}) viewpoint {} at pixel {}{}",
                          index, p.position.x(), p.position.y(), p.position.z(), p.viewpoint, pixel,
@@ -74,7 +75,6 @@ void ExploreMode::pickPoint(Studio& s, size_t index) {
 
 void ExploreMode::clearPick(Studio& s) {
     s.state().pick.reset();
-    s.refreshOverlays();
 }
 
 void ExploreMode::setRadius(Studio& s, float metres) {

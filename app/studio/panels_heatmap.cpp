@@ -10,6 +10,7 @@
 
 #include "app/studio/explore_mode.h"
 #include "app/studio/panels.h"
+#include "app/studio/scene_actions.h"
 #include "app/studio/studio.h"
 #include "core/viz/colormap.h"
 
@@ -30,7 +31,7 @@ void drawHeatmapPanel(Studio& s, const Rect& slot) {
     drawQuantityControls(s);
     float size = st.pointSize;
     if (ImGui::SliderFloat("point size", &size, 1.f, 8.f, "%.0f"))
-        act(s, [&] { s.setPointSize(size); });
+        act(s, [&] { setPointSize(s, size); });
 
     ImGui::Separator();
     static std::array<char, 128> query{};

@@ -80,8 +80,9 @@ void drawStatusBar(Studio& s) {
             s.viewports().size() > 1 ? fmt::format(" in each of {} views", s.viewports().size())
                                      : "");
     const std::string busy = s.busyWith();
-    ImGui::Text("%.1f ms%s | %s | %s%s", s.lastFrameMs(), points.c_str(), s.rendererName().c_str(),
-                busy.empty() ? "" : (busy + "... | ").c_str(), s.state().message.c_str());
+    ImGui::Text("%.1f ms%s | %s | %s%s", s.frameStats().lastMs, points.c_str(),
+                s.frameStats().renderer.c_str(), busy.empty() ? "" : (busy + "... | ").c_str(),
+                s.state().message.c_str());
     ImGui::End();
 }
 

@@ -7,6 +7,7 @@
 #include "app/studio/explore_mode.h"
 #include "app/studio/file_dialog.h"
 #include "app/studio/panels.h"
+#include "app/studio/scene_actions.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_keys.h"
 
@@ -31,11 +32,11 @@ void nameCombo(const char* label, const std::string& current, const std::vector<
 void drawFloorSelector(Studio& s) {
     if (!s.hasData()) return;
     const int floor = s.state().floor;
-    if (ImGui::RadioButton("all floors", floor < 0)) act(s, [&] { s.setFloor(-1); });
+    if (ImGui::RadioButton("all floors", floor < 0)) act(s, [&] { setFloor(s, -1); });
     for (int f = 0; f < s.data().floorCount(); ++f) {
         ImGui::SameLine();
         if (ImGui::RadioButton(fmt::format("{}", f).c_str(), floor == f))
-            act(s, [&] { s.setFloor(f); });
+            act(s, [&] { setFloor(s, f); });
     }
 }
 
@@ -56,7 +57,7 @@ void drawOpenButtons(Studio& s) {
     for (const char* ext : {"ply", "pcd"}) {
         if (ImGui::Button(fmt::format("Export .{}", ext).c_str()) && s.hasData()) {
             const std::string file =
-                fmt::format("proreff_{}_{}.{}", s.data().scan, s.frameCount(), ext);
+                fmt::format("proreff_{}_{}.{}", s.data().scan, s.frameStats().frames, ext);
             act(s, [&] { s.explore().exportCloud(s, file); });
         }
         ImGui::SameLine();
@@ -98,16 +99,16 @@ void drawScenePanel(Studio& s, const Rect& slot) {
                                                ImGui::CalcTextSize("m above floor").x -
                                                ImGui::GetStyle().ItemInnerSpacing.x));
     const bool heightChanged = ImGui::SliderFloat("m above floor", &height, 0.3f, 4.f, "%.1f");
-    if (cutChanged || heightChanged) act(s, [&] { s.setCeilingCut(cut, height); });
+    if (cutChanged || heightChanged) act(s, [&] { setCeilingCut(s, cut, height); });
 
     ImGui::Separator();
     Layers layers = s.state().layers;
     for (const auto& name : layerNames()) {
         bool* on = layerByName(layers, name);
-        if (ImGui::Checkbox(name.c_str(), on)) act(s, [&] { s.setLayer(name, *on); });
+        if (ImGui::Checkbox(name.c_str(), on)) act(s, [&] { setLayer(s, name, *on); });
         if (name != "points" && name != "labels") ImGui::SameLine();
     }
-    if (ImGui::Button("frame all")) act(s, [&] { s.frameAll(); });
+    if (ImGui::Button("frame all")) act(s, [&] { frameAll(s); });
 
     ImGui::Separator();
     ImGui::TextUnformatted("viewpoints (click: fly to)");
@@ -116,7 +117,7 @@ void drawScenePanel(Studio& s, const Rect& slot) {
             const auto& vp = d.viewpoints[i];
             const std::string label = fmt::format("{}  (floor {})", vp.id, d.floors[i]);
             const bool picked = s.state().pick && s.state().pick->viewpoint == vp.id;
-            if (ImGui::Selectable(label.c_str(), picked)) act(s, [&] { s.flyTo(vp.id); });
+            if (ImGui::Selectable(label.c_str(), picked)) act(s, [&] { flyTo(s, vp.id); });
         }
         ImGui::EndListBox();
     }

@@ -20,7 +20,7 @@ namespace proreff::app {
 Studio::Studio(const StudioOptions& options, bool headless) : options_(options) {
     const std::string backend = headless ? "osmesa" : options.backend;
     context_ = createContext(backend, options.width, options.height);
-    renderer_ = context_->description();
+    frameStats_.renderer = context_->description();
     view_ = std::make_unique<SceneView>();
     fileDialog_ = std::make_unique<FileDialog>();
     auto explore = std::make_unique<ExploreMode>();
@@ -105,17 +105,6 @@ void Studio::addViewBox(const std::string& name, const Rect& rect, const std::st
     uiBoxes_.push_back({name, rect, host});
 }
 
-std::optional<Eigen::Vector2f> Studio::pointPixel(size_t index) const {
-    if (index >= data_.positions.size()) return std::nullopt;
-    const Viewport vp = viewports().front();
-    const Eigen::Matrix4f vpm =
-        state_.camera.projection(float(vp.width) / float(vp.height)) * state_.camera.view();
-    const auto w = windowPosition(data_.positions[index], vpm, vp.width, vp.height);
-    if (!w || w->x < 0 || w->y < 0 || w->x >= float(vp.width) || w->y >= float(vp.height))
-        return std::nullopt;
-    return Eigen::Vector2f(w->x + float(vp.x), w->y);
-}
-
 HumanMode& Studio::human() {
     if (!human_) throw UsageError("not in the human mode (proreff view --human)");
     return *human_;
@@ -143,6 +132,7 @@ void Studio::frame() {
     if (state_.ui) drawUi();
     ImGui::Render();
 
+    syncScene();
     const int w = context_->width(), h = context_->height();
     bindDefaultFramebuffer(w, h);
     clearBound({0.12f, 0.12f, 0.14f});
@@ -157,9 +147,9 @@ void Studio::frame() {
         capture_.reset();
     }
     context_->swapBuffers();
-    frameMs_ =
+    frameStats_.lastMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ++frames_;
+    ++frameStats_.frames;
 }
 
 void Studio::runWindow() {

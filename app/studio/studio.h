@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/studio/background_jobs.h"
@@ -78,21 +79,10 @@ class Studio {
     /// The shown colouring: the mode's one named state().color, else its first; null for a mode
     /// without colourings.
     Coloring* coloring() const;
-    /// -1: all floors.
-    void setFloor(int floor);
-    void setLayer(const std::string& name, bool on);
-    void setCamera(float yaw, float pitch, float distance);
-    void flyTo(const std::string& viewpoint);
-    /// Hides points higher than `height` above their floor (on) or shows them all (off).
-    void setCeilingCut(bool on, float height);
-    /// Pixel size of the points (>= 1).
-    void setPointSize(float pixels);
     /// Leaves the current mode and enters `name` (what the user picks). UsageError when unknown.
     void setMode(const std::string& name);
     /// Makes `mode` (one of modes()) the current one; its actions do this before they run.
     void enterMode(StudioMode& mode);
-    /// Fits the camera to the visible points (or the building).
-    void frameAll();
     // Opening at run time (the file dialog and scripts). On failure the studio keeps what it
     // had and the error (DataError naming the file, UsageError) is rethrown.
     /// Opens a data folder (its first scan, the current encoder when the scan has it).
@@ -103,10 +93,6 @@ class Studio {
     void openRuns(const std::filesystem::path& runs);
     /// The file dialog of the scene panel (drawn with the UI).
     FileDialog& fileDialog() { return *fileDialog_; }
-
-    /// Where point i lands in the window (pixels, y down) in the first viewport; nullopt when
-    /// it is off screen.
-    std::optional<Eigen::Vector2f> pointPixel(size_t index) const;
 
     const StudioOptions& options() const { return options_; }
     StudioState& state() { return state_; }
@@ -123,13 +109,18 @@ class Studio {
     /// The human mode. Throws UsageError when the studio was not started with --human.
     HumanMode& human();
     GlContext& context() { return *context_; }
-    const std::string& rendererName() const { return renderer_; }
-    double lastFrameMs() const { return frameMs_; }
-    size_t frameCount() const { return frames_; }
-    /// The floor / ceiling-cut mask of the points (empty: all shown) and a counter bumped on
-    /// every change of it.
-    const std::vector<uint8_t>& visibility() const { return visible_; }
-    size_t visibilityVersion() const { return visibilityVersion_; }
+    /// The GL renderer's name, the last frame's milliseconds and the frames drawn.
+    struct FrameStats {
+        std::string renderer;
+        double lastMs = 0;
+        size_t frames = 0;
+    };
+    const FrameStats& frameStats() const { return frameStats_; }
+    /// The floor / ceiling-cut mask of the points (one byte a point, nonzero: shown), made
+    /// again from the state when the floor, the cut or the scene changed; and a counter bumped
+    /// on every change of it.
+    const std::vector<uint8_t>& visibility() const;
+    size_t visibilityVersion() const;
     /// The window's docked split for the current mode (its dock() needs and view count).
     StudioLayout layout() const;
     /// Viewport rectangles of the current mode, left to right (layout().views in GL's rows).
@@ -150,9 +141,6 @@ class Studio {
     /// The studio's own jobs (a building's load, an export): whatever replaces the cloud waits
     /// for them and for the colourings' (they read the cloud and the fields).
     BackgroundJobs& jobs() { return jobs_; }
-    /// The graph, cells, objects and pick marker overlays made again from the state (after the
-    /// pick, the floor or the layers changed).
-    void refreshOverlays();
     /// What runs in the background ("" when nothing): the status bar shows it.
     std::string busyWith() const;
     bool hasData() const { return !data_.scan.empty(); }
@@ -169,7 +157,10 @@ class Studio {
     /// not fit it is an error, or with dropBadFields dropped with a notice), frames it.
     void showScene(SceneData&& scene, bool dropBadFields = false);
     void uploadScene();
-    void refreshVisibility();
+    /// Brings the floor's mesh and the overlays in step with the state (before a frame draws).
+    void syncScene();
+    /// The graph, cells, objects and pick marker overlays made again from the state.
+    void refreshOverlays();
     /// Brings the shown colouring's first quantity up to date (computes it on first use).
     void refreshColoring();
     void handleMouse();
@@ -195,7 +186,6 @@ class Studio {
     std::unique_ptr<GlContext> context_;
     ImGuiContext* imgui_ = nullptr;
     bool glfwBackend_ = false;
-    std::string renderer_;
     SceneData data_;
     std::unique_ptr<SceneView> view_;
     std::vector<StudioField> fields_;
@@ -205,10 +195,18 @@ class Studio {
     ExploreMode* explore_ = nullptr;  ///< in modes_
     AgentsMode* agents_ = nullptr;    ///< in modes_
     HumanMode* human_ = nullptr;      ///< in modes_ with --human
-    std::vector<uint8_t> visible_;
-    size_t visibilityVersion_ = 0;
-    double frameMs_ = 0;
-    size_t frames_ = 0;
+    FrameStats frameStats_;
+    uint64_t sceneVersion_ = 0;  ///< bumped by every uploadScene()
+    /// What visibility() was made for: the scene, floor, cut and cut height.
+    using SceneKey = std::tuple<uint64_t, int, bool, float>;
+    mutable std::vector<uint8_t> visible_;
+    mutable bool allVisible_ = true;
+    mutable std::optional<SceneKey> visibleFor_;
+    mutable size_t visibilityVersion_ = 0;
+    std::optional<std::pair<uint64_t, int>> meshFor_;  ///< the scene and floor of the mesh
+    /// What the overlays show: the mask's version, the cells and objects layers, the pick.
+    using OverlayKey = std::tuple<size_t, bool, bool, long>;
+    std::optional<OverlayKey> overlaysFor_;
     std::vector<UiBox> uiBoxes_;
     std::chrono::steady_clock::time_point lastFrame_;
     bool dragging_ = false;

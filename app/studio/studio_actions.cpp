@@ -10,6 +10,7 @@
 #include "app/studio/explore_mode.h"
 #include "app/studio/file_dialog.h"
 #include "app/studio/human_mode.h"
+#include "app/studio/scene_actions.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_keys.h"
 #include "app/studio/studio_script.h"
@@ -98,22 +99,22 @@ ActionRegistry makeActions() {
         [](const Args& a) { scriptInteger(a[0], 0, 1000000000L); });
     r.add("clear-pick", 0, 0, "", [](Studio& s, const Args&) { s.explore().clearPick(s); });
     r.add(
-        "floor", 1, 1, "N|all", [](Studio& s, const Args& a) { s.setFloor(floorArg(a[0])); },
+        "floor", 1, 1, "N|all", [](Studio& s, const Args& a) { setFloor(s, floorArg(a[0])); },
         [](const Args& a) { floorArg(a[0]); });
     r.add("layer", 2, 2, "mesh|points|graph|cells|objects|labels on|off",
-          [](Studio& s, const Args& a) { s.setLayer(a[0], scriptOnOff(a[1])); });
+          [](Studio& s, const Args& a) { setLayer(s, a[0], scriptOnOff(a[1])); });
     r.add(
         "camera", 3, 3, "YAW PITCH DISTANCE (degrees, degrees, metres)",
         [](Studio& s, const Args& a) {
-            s.setCamera(radians(yawArg(a[0])), radians(pitchArg(a[1])), metresArg(a[2]));
+            setCamera(s, radians(yawArg(a[0])), radians(pitchArg(a[1])), metresArg(a[2]));
         },
         [](const Args& a) {
             yawArg(a[0]);
             pitchArg(a[1]);
             metresArg(a[2]);
         });
-    r.add("frame-all", 0, 0, "", [](Studio& s, const Args&) { s.frameAll(); });
-    r.add("fly-to", 1, 1, "VIEWPOINT", [](Studio& s, const Args& a) { s.flyTo(a[0]); });
+    r.add("frame-all", 0, 0, "", [](Studio& s, const Args&) { frameAll(s); });
+    r.add("fly-to", 1, 1, "VIEWPOINT", [](Studio& s, const Args& a) { flyTo(s, a[0]); });
     r.add("colormap", 1, 1, "viridis|magma|turbo|coolwarm",
           [](Studio& s, const Args& a) { shownColoring(s).setColormap(s, a[0]); });
     r.add(
@@ -159,8 +160,8 @@ ActionRegistry makeActions() {
     r.add(
         "cut", 1, 2, "on|off [METRES above the floor]",
         [](Studio& s, const Args& a) {
-            s.setCeilingCut(scriptOnOff(a[0]),
-                            a.size() > 1 ? metresArg(a[1]) : s.state().cutHeight);
+            setCeilingCut(s, scriptOnOff(a[0]),
+                          a.size() > 1 ? metresArg(a[1]) : s.state().cutHeight);
         },
         [](const Args& a) {
             scriptOnOff(a[0]);
@@ -168,7 +169,7 @@ ActionRegistry makeActions() {
         });
     r.add(
         "point-size", 1, 1, "PIXELS (1 to 32)",
-        [](Studio& s, const Args& a) { s.setPointSize(pointSizeArg(a[0])); },
+        [](Studio& s, const Args& a) { setPointSize(s, pointSizeArg(a[0])); },
         [](const Args& a) { pointSizeArg(a[0]); });
     r.add("mode", 1, 1, "NAME", [](Studio& s, const Args& a) { s.setMode(a[0]); });
     r.add("ui", 1, 1, "on|off", [](Studio& s, const Args& a) { s.state().ui = scriptOnOff(a[0]); });

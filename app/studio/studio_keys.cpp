@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "app/studio/explore_mode.h"
+#include "app/studio/scene_actions.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
 
@@ -86,7 +87,7 @@ void runShortcut(Studio& s, int key) {
             st.help = !st.help;
             break;
         case 'F':
-            s.frameAll();
+            frameAll(s);
             break;
         case 'P':
             s.requestScreenshot(screenshotName());
@@ -106,10 +107,10 @@ void runShortcut(Studio& s, int key) {
             colour(s, key - '0');
             break;
         case GLFW_KEY_EQUAL:
-            s.setPointSize(st.pointSize + 1);
+            setPointSize(s, st.pointSize + 1);
             break;
         case GLFW_KEY_MINUS:
-            s.setPointSize(st.pointSize - 1);
+            setPointSize(s, st.pointSize - 1);
             break;
         default:
             throw UsageError(fmt::format("no shortcut for key {}", key));

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/studio/explore_mode.h"
+#include "app/studio/scene_actions.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_script.h"
 #include "cells_world.h"
@@ -61,7 +62,7 @@ TEST_F(CellsInProcess, EachLevelDrawsItsOwnBestCellBrightAndUnscoredCellsGrey) {
     for (const auto& [name, i] : {std::pair<std::string, size_t>{"fine", world_.fine},
                                   {"coarse", world_.coarse},
                                   {"unscored", world_.unscored}}) {
-        const auto px = s.pointPixel(i);
+        const auto px = pointPixel(s, i);
         ASSERT_TRUE(px) << name << " is off screen";
         at[name] = *px;
     }

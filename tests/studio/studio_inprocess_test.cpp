@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/studio/explore_mode.h"
+#include "app/studio/scene_actions.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_mode.h"
 #include "app/studio/studio_script.h"
@@ -74,7 +75,7 @@ TEST_F(StudioInProcess, OpensTheWorldAndFramesIt) {
     EXPECT_EQ(s.data().positions.size(), world_.points);
     EXPECT_EQ(std::string(s.mode().name()), "explore");
     // Frame-all puts the marker (a corner of the world) inside the view.
-    ASSERT_TRUE(s.pointPixel(world_.marker).has_value());
+    ASSERT_TRUE(pointPixel(s, world_.marker).has_value());
     const cv::Mat px = s.render();
     ASSERT_EQ(px.cols, 480);
     ASSERT_EQ(px.rows, 320);
@@ -108,7 +109,7 @@ TEST_F(StudioInProcess, AQueryColoursTheKettleInTheTopColour) {
               std::string::npos)
         << notice;
 
-    const auto at = s.pointPixel(best);
+    const auto at = pointPixel(s, best);
     ASSERT_TRUE(at.has_value());
     const cv::Mat px = s.render();
     cv::Mat diff;
@@ -320,7 +321,7 @@ TEST_F(StudioInProcess, ARadiusDragComputesTheLastValue) {
 TEST_F(StudioInProcess, PickingTheProjectedPointReturnsIt) {
     Studio& s = open();
     s.render();  // the layout of the frame a click would land in
-    const auto px = s.pointPixel(world_.marker);
+    const auto px = pointPixel(s, world_.marker);
     ASSERT_TRUE(px);
     EXPECT_TRUE(s.explore().pickPixel(s, px->x(), px->y()));
     ASSERT_TRUE(s.state().pick);
@@ -377,7 +378,7 @@ TEST_F(StudioInProcess, TheViewKeepsDrawingWhileABuildingLoads) {
     Studio& s = *studio_;
     EXPECT_FALSE(s.hasData());
     for (int i = 0; i < 3; ++i) s.frame();
-    EXPECT_EQ(s.frameCount(), 3u);
+    EXPECT_EQ(s.frameStats().frames, 3u);
     EXPECT_NE(s.busyWith().find("loading scan " + world_.scan), std::string::npos) << s.busyWith();
     // Unblocks the reader: not a cloud's meta.json. The reader may close its end before the
     // write lands (it sizes the file first): then the write fails instead of raising SIGPIPE,
