@@ -54,28 +54,30 @@ std::vector<Coloring*> AgentsMode::colorings() const {
 }
 
 const StepRecord* AgentsMode::cellDecision(const Studio& s, size_t i) const {
-    if (s.coloring() != cellsColoring_.get() || i >= tracks_.size()) return nullptr;
-    return lastScoredDecision(tracks_[i].episode(), timeline_);
+    if (s.coloring() != cellsColoring_.get() || i >= session_.runs().size()) return nullptr;
+    return lastScoredDecision(session_.runs()[i].episode(), session_.timeline());
 }
 
 PointQuantity* AgentsMode::trackQuantity(Studio& s, size_t i) {
-    if (i >= tracks_.size()) return nullptr;
-    AgentTrack& t = tracks_[i];
-    if (t.similarity.scalars().size() != similarity_.size()) t.similarity.setScalars(similarity_);
-    PointQuantity* q = &t.similarity;
+    syncViews();
+    if (i >= views_.size()) return nullptr;
+    AgentView& v = views_[i];
+    const std::vector<float>& similarity = session_.similarity();
+    if (v.similarity.scalars().size() != similarity.size()) v.similarity.setScalars(similarity);
+    PointQuantity* q = &v.similarity;
     if (const StepRecord* d = cellDecision(s, i)) {
-        fillCells(s, t, *d);
-        if (t.cells.hasValues()) q = &t.cells;
+        fillCells(s, v, *d);
+        if (v.cells.hasValues()) q = &v.cells;
     }
-    q->prepare(t.mask, t.maskKey);
+    q->prepare(v.mask, v.maskKey);
     return q;
 }
 
-void AgentsMode::fillCells(Studio& s, AgentTrack& t, const StepRecord& d) {
+void AgentsMode::fillCells(Studio& s, AgentView& v, const StepRecord& d) {
     const size_t level = size_t(std::max(0, s.state().level));
     const std::string key = fmt::format("{} {}", d.step, level);
-    if (key == t.cellsShown) return;
-    t.cellsShown = key;
+    if (key == v.cellsShown) return;
+    v.cellsShown = key;
     const std::vector<CellScore>& cells = d.info.cells;
     const std::vector<int> owner =
         cellsOfPoints(cellCentres(cells), s.data().positions, s.cellParams().cellSize);
@@ -83,11 +85,11 @@ void AgentsMode::fillCells(Studio& s, AgentTrack& t, const StepRecord& d) {
     bool scored = false;
     for (const CellScore& c : cells)
         scored |= level < c.score.size() && std::isfinite(c.score[level]);
-    t.cells.setReversed(true);  // the lowest D (the most promising cell) bright
+    v.cells.setReversed(true);  // the lowest D (the most promising cell) bright
     if (scored)
-        t.cells.setScalars(std::move(scores[level]));
+        v.cells.setScalars(std::move(scores[level]));
     else
-        t.cells.clear();  // nothing scored at this level: the similarity
+        v.cells.clear();  // nothing scored at this level: the similarity
 }
 
 }  // namespace proreff::app

@@ -1,43 +1,30 @@
 #pragma once
-// The agents mode: 2-4 agents side by side on one challenge, one viewport each over the shared
-// camera. Live (--challenges): each agent runs through an EpisodeRunner, one decision per Step.
-// Replay (--runs): the episodes of a `proreff search` run folder; no agent runs. Either way a
-// timeline step selects the prefix of each episode log drawn (observed cloud, path, decisions).
-// Colouring: the similarity to the target, or (the "cells" colouring) each ProReFF agent's cell
-// scores of its latest scored decision at the selected level (agents_cells.cpp).
-// From the UI (Step, Run, Play) live decisions run on a worker thread, so the window keeps
-// drawing while an agent thinks; scripts wait for them.
-#include <functional>
-#include <future>
+// The agents mode: the views of an AgentsSession (agents_session.h), 2-4 agents side by side on
+// one challenge, one viewport each over the shared camera. The session holds the challenges or
+// the replayed run, the world, the live agents and the timeline; the mode draws it: per agent
+// the points observed up to the timeline step, the path, the panels, and the colourings (the
+// similarity to the target, or, the "cells" colouring, each ProReFF agent's cell scores of its
+// latest scored decision at the selected level, agents_cells.cpp). From the UI (Step, Run, Play)
+// live decisions run on the session's worker thread, so the window keeps drawing while an agent
+// thinks; scripts wait for them.
 #include <memory>
-#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "app/studio/agents_session.h"
 #include "app/studio/coloring.h"
 #include "app/studio/point_quantity.h"
 #include "app/studio/studio_mode.h"
-#include "core/search/agent.h"
-#include "core/search/challenge.h"
 #include "core/search/episode.h"
-#include "core/search/search_world.h"
-#include "core/search/simulator.h"
 #include "renderer/line_renderer.h"
 
 namespace proreff::app {
 
 class ActionRegistry;
 
-struct AgentTrack {
-    std::string name;
-    std::unique_ptr<Agent> agent;           ///< live only
-    std::unique_ptr<EpisodeRunner> runner;  ///< live only
-    Episode replay;                         ///< replay only
-    /// Live: the runner's log and end as of the last decisions taken in, copied on the UI
-    /// thread when no decision is in flight, so drawing never reads what the worker writes.
-    Episode shown;
-    bool shownDone = false;
+/// What the mode draws of one run of the session: its GL path, its mask and its quantities.
+struct AgentView {
     std::unique_ptr<LineRenderer> path;
     int uploadedStep = -1;          ///< the timeline step of the mask and path
     size_t uploadedVisibility = 0;  ///< the studio's floor mask version they were made with
@@ -46,15 +33,12 @@ struct AgentTrack {
     PointQuantity similarity{"similarity to the target", RangeFit::Manual, {0.f, 0.7f}};
     PointQuantity cells{"cell D"};  ///< of cellsShown (reversed: the lowest D bright)
     std::string cellsShown;         ///< "STEP LEVEL" of the cell scores in `cells`
-    size_t observedPoints = 0;
-
-    const Episode& episode() const { return runner ? shown : replay; }
-    bool done() const { return !runner || shownDone; }
 };
 
 class AgentsMode : public StudioMode {
   public:
-    ~AgentsMode() override;  ///< waits for decisions in flight
+    AgentsMode();
+    ~AgentsMode() override;
     const char* name() const override { return "agents"; }
     void drawPanels(Studio& s) override;
     /// The controls on the left, the colour bar on the right once opened, each agent's panel in
@@ -69,7 +53,10 @@ class AgentsMode : public StudioMode {
     std::string busyWith() const override;
     /// Waits for the challenge being opened and the decisions in flight.
     void settle(Studio& s) override;
-    AgentsMode();
+
+    /// The session the mode draws (its state; the actions below go through it).
+    AgentsSession& session() { return session_; }
+    const AgentsSession& session() const { return session_; }
 
     /// Reads the options' challenges or runs and opens the first (or --challenge) challenge.
     /// Throws UsageError / DataError on bad input.
@@ -77,52 +64,33 @@ class AgentsMode : public StudioMode {
     /// Opens challenge `id`; in another building, once its scan has loaded off the UI thread
     /// (Studio::selectScan; scripts settle). Throws UsageError listing the known ids.
     void selectChallenge(Studio& s, const std::string& id);
-    /// Live: 2-4 agent names; replay: the run's agents to show. Live agents that need another
-    /// encoder's cloud load it off the UI thread (busyWith says so; settle waits), then show.
-    /// Throws UsageError.
+    // As the session's (agents_session.h); the views follow.
     void setAgents(Studio& s, const std::vector<std::string>& names);
-    /// Live: n decisions of every agent not done; the timeline follows the latest step.
-    /// Replay: moves the timeline n steps on. wait = false (the UI): the decisions run on a
-    /// worker thread and are taken in by poll(); ignored (with a notice) while others are in
-    /// flight. A worker's error is rethrown by poll() / wait().
     void step(Studio& s, int n = 1, bool wait = true);
-    /// Live: runs every agent to its end; replay: timeline to the end. wait as for step().
     void runAll(Studio& s, bool wait = true);
-    /// True while live decisions run on the worker thread.
-    bool busy() const { return work_.valid(); }
-    /// Takes in finished worker decisions (the view follows); nothing when none finished.
+    bool busy() const { return session_.busy(); }
+    /// Takes in a built world and finished worker decisions (a building that failed to load ends
+    /// its challenge's opening).
     void poll(Studio& s);
-    /// Blocks until the decisions in flight are done, then poll().
     void wait(Studio& s);
-    /// Shows the first `step` decisions (clamped to [0, maxStep()]).
     void setTimeline(Studio& s, int step);
-    /// Live: restarts the episodes; replay: timeline to 0.
     void reset(Studio& s);
-    /// Live: the run seed of the episodes (as `search --seed`), then restarts them. Default: the
-    /// studio's --seed, or the replayed run's seed after live(). Throws UsageError in replay.
     void setSeed(Studio& s, uint64_t seed);
-    uint64_t seed() const { return seed_; }
-    /// Replay -> live: the shown agents run live on the current challenge with the run's seed
-    /// and ProReFF's tau of the shown episodes, so their decisions are the replayed ones. Throws
-    /// UsageError when fewer than 2 distinct agents are shown (or the agents cannot be made,
-    /// e.g. ProReFF without --model).
+    uint64_t seed() const { return session_.seed(); }
     void live(Studio& s);
-    /// Replay: every agent (and tau) the run holds for the current challenge, in file order.
-    std::vector<std::string> runAgents() const;
+    std::vector<std::string> runAgents() const { return session_.runAgents(); }
 
-    bool opened() const { return world_ != nullptr; }
-    bool replaying() const { return replay_; }
-    int timeline() const { return timeline_; }
-    /// The most decisions any shown agent has logged.
-    int maxStep() const;
-    const std::vector<AgentTrack>& tracks() const { return tracks_; }
-    const std::vector<Challenge>& challenges() const { return challenges_; }
-    const Challenge* challenge() const;
-    /// "step 1 of 3: qf-dino path 2 visited 2 points 340, proreff ..." (stdout and status bar).
-    std::string summary() const;
+    bool opened() const { return session_.opened(); }
+    bool replaying() const { return session_.replaying(); }
+    int timeline() const { return session_.timeline(); }
+    int maxStep() const { return session_.maxStep(); }
+    const std::vector<AgentRun>& tracks() const { return session_.runs(); }
+    const std::vector<Challenge>& challenges() const { return session_.challenges(); }
+    const Challenge* challenge() const { return session_.challenge(); }
+    std::string summary() const { return session_.summary(); }
 
     /// The most agents side by side.
-    static constexpr size_t kMaxAgentsShown = 4;
+    static constexpr size_t kMaxAgentsShown = AgentsSession::kMaxAgents;
     /// One line of the views' legend: a mark's colour, whether it is a disc (else a line) and
     /// what it means.
     struct LegendEntry {
@@ -143,67 +111,36 @@ class AgentsMode : public StudioMode {
     float speed = 2.f;  ///< steps per second while playing. Default 2.
 
   private:
-    void requireOpened() const;
-    /// Runs `work` (live decisions) on the worker thread, or here when wait.
-    void launch(Studio& s, std::function<void()> work, bool wait);
-    /// Copies every live runner's log into its track (UI thread, no decision in flight).
-    void takeIn();
-    /// The encoders of the world challenge c needs (the shown cloud's, the agents') and its key.
-    /// UsageError when c is not in the shown building or it has no cloud.
-    std::pair<std::vector<std::string>, std::string> worldKey(const Studio& s,
-                                                              const Challenge& c) const;
-    /// Builds the world of challenge i off the UI thread (or, when it is built, opens it now).
-    void startWorld(Studio& s, size_t challenge);
-    /// Takes in a built world (with `wait`, waits for it) and opens its challenge.
-    void finishWorld(Studio& s, bool wait);
-    void finishOpening(Studio& s, size_t challenge);
-    /// Builds the world of c here when it is not the one built; the target's similarity.
-    void openWorld(Studio& s, const Challenge& c);
-    /// openWorld() and makeTracks() for the current challenge (agents, seed or replay changed).
-    void reopen(Studio& s);
-    void makeTracks(Studio& s);
-    /// Keeps the first track's colour styles for the next tracks.
-    void rememberStyles();
-    /// Track i's mask (observed and shown) and path for the timeline.
+    /// Connects the session to the studio (its data, model, shown cloud and notices).
+    void connect(Studio& s);
+    /// Ends the session's opening when no world builds and the studio loads no building (the
+    /// challenge's building failed to load).
+    void endFailedOpening(const Studio& s);
+    /// One view per run of the session, made again (keeping the first one's colour styles)
+    /// whenever the session made its runs again.
+    void syncViews();
+    /// View i's mask (observed and shown) and path for the timeline.
     void upload(Studio& s, size_t i);
     /// The decision whose cell scores colour track i in the cells colouring: the latest scored
     /// one up to the timeline (null when not colouring by cells or the agent logs none).
     const StepRecord* cellDecision(const Studio& s, size_t i) const;
-    /// Track i's cell D at the level from decision d, recomputed when d or the level changed.
-    void fillCells(Studio& s, AgentTrack& t, const StepRecord& d);
+    /// View v's cell D at the level from decision d, recomputed when d or the level changed.
+    void fillCells(Studio& s, AgentView& v, const StepRecord& d);
     void drawAgentPanel(Studio& s, size_t i, const Rect& slot);
     void drawControls(Studio& s, const Rect& slot);
     /// The agents' checkboxes (known agents live, the run's in a replay), "Show these", the
     /// live seed and "Run these live".
     void drawAgentPicker(Studio& s);
 
-    bool replay_ = false;
-    uint64_t seed_ = 0;  ///< live episodes' run seed
-    double tau_ = 0.3;   ///< live ProReFF's exploit threshold
-    std::vector<Challenge> challenges_;
-    std::vector<Episode> runEpisodes_;  ///< replay: every episode of the run folder
-    std::vector<std::string> agentNames_;
-    size_t challenge_ = 0;
-    std::unique_ptr<SearchWorld> world_;
-    std::string worldScan_;
-    std::string encoder_;  ///< the drawn cloud's encoder
-    std::vector<AgentTrack> tracks_;
-    std::vector<float> similarity_;  ///< of the drawn cloud to the target
-    int timeline_ = 0;
+    AgentsSession session_;
+    std::vector<AgentView> views_;
+    uint64_t viewsFor_ = 0;  ///< the session's runsVersion() of views_
     float playClock_ = 0.f;
-    uint64_t masks_ = 0;   ///< the last mask key handed out
-    std::string opening_;  ///< the challenge whose building or world loads ("" when none)
-    struct WorldJob {
-        std::future<std::unique_ptr<SearchWorld>> result;
-        size_t challenge = 0;
-        std::string key;
-    };
-    std::optional<WorldJob> worldJob_;
+    uint64_t masks_ = 0;  ///< the last mask key handed out
     std::unique_ptr<Coloring> similarityColoring_, cellsColoring_;
-    /// The colour map and range the next tracks' quantities start with.
+    /// The colour map and range the next views' quantities start with.
     PointQuantity similarityStyle_{"similarity", RangeFit::Manual, {0.f, 0.7f}};
     PointQuantity cellsStyle_{"cell D"};
-    std::future<void> work_;  ///< the decisions in flight (invalid when none)
     /// The picker's ticked agents, by name (never by position: the list's order differs between
     /// replay and live), filled from the shown tracks whenever pickedFor_ changes.
     std::set<std::string> picked_;

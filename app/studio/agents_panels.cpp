@@ -96,14 +96,15 @@ void AgentsMode::drawAgentPicker(Studio& s) {
     // Live: any known agent; replay: every agent the run holds for this challenge.
     const std::vector<std::string> choices = replaying() ? runAgents() : knownAgentNames();
     if (!ImGui::CollapsingHeader(
-            fmt::format("agents ({} of {})###agentpicker", tracks_.size(), choices.size()).c_str(),
+            fmt::format("agents ({} of {})###agentpicker", tracks().size(), choices.size()).c_str(),
             ImGuiTreeNodeFlags_DefaultOpen))
         return;
-    std::string shown = std::to_string(challenge_) + (replaying() ? " replay:" : " live:");
-    for (const AgentTrack& t : tracks_) shown += " " + (replaying() ? t.replay.agent : t.name);
+    std::string shown =
+        std::to_string(session_.challengeIndex()) + (replaying() ? " replay:" : " live:");
+    for (const AgentRun& t : tracks()) shown += " " + (replaying() ? t.replay.agent : t.name);
     if (pickedFor_ != shown) {  // what is shown changed: the ticks say what is shown
         picked_.clear();
-        for (const AgentTrack& t : tracks_) picked_.insert(replaying() ? t.replay.agent : t.name);
+        for (const AgentRun& t : tracks()) picked_.insert(replaying() ? t.replay.agent : t.name);
         pickedFor_ = shown;
     }
     std::vector<std::string> names;
@@ -132,11 +133,11 @@ void AgentsMode::drawAgentPicker(Studio& s) {
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("the shown agents decide again, live, with the run's seed");
     } else {
-        int seed = int(seed_);
+        int runSeed = int(seed());
         ImGui::SetNextItemWidth(100);
-        if (ImGui::InputInt("seed", &seed, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue) &&
-            seed >= 0)
-            act(s, [&] { setSeed(s, uint64_t(seed)); });
+        if (ImGui::InputInt("seed", &runSeed, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue) &&
+            runSeed >= 0)
+            act(s, [&] { setSeed(s, uint64_t(runSeed)); });
     }
 }
 
@@ -157,7 +158,7 @@ void AgentsMode::drawControls(Studio& s, const Rect& slot) {
     }
     const Challenge* c = challenge();
     if (ImGui::BeginCombo("challenge", c ? c->id.c_str() : "")) {
-        for (const Challenge& o : challenges_)
+        for (const Challenge& o : challenges())
             if (ImGui::Selectable(o.id.c_str(), c && o.id == c->id)) {
                 const std::string id = o.id;
                 act(s, [&] { selectChallenge(s, id); });
@@ -179,7 +180,7 @@ void AgentsMode::drawControls(Studio& s, const Rect& slot) {
     ImGui::SameLine();
     if (ImGui::Button("Reset")) act(s, [&] { reset(s); });
     ImGui::SliderFloat("steps/s", &speed, 0.25f, 20.f, "%.2f");
-    int t = timeline_;
+    int t = timeline();
     if (ImGui::SliderInt("timeline", &t, 0, std::max(1, maxStep())))
         act(s, [&] { setTimeline(s, t); });
     ImGui::Separator();
@@ -197,7 +198,7 @@ void AgentsMode::drawControls(Studio& s, const Rect& slot) {
         ImGui::TextDisabled("Wasserstein D: low (bright) = promising");
         ImGui::TextDisabled("grey: cell not scored");
     }
-    if (!tracks_.empty() && ImGui::CollapsingHeader("legend", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (!tracks().empty() && ImGui::CollapsingHeader("legend", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImDrawList* dl = ImGui::GetWindowDrawList();
         for (const LegendEntry& e : legend()) {
             const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -218,16 +219,16 @@ void AgentsMode::drawControls(Studio& s, const Rect& slot) {
     if (playing) {
         playClock_ += ImGui::GetIO().DeltaTime * speed;
         bool allDone = true;
-        for (const AgentTrack& tr : tracks_) allDone &= tr.done();
+        for (const AgentRun& tr : tracks()) allDone &= tr.done();
         while (playClock_ >= 1.f && playing) {
             playClock_ -= 1.f;
-            if (allDone && timeline_ >= maxStep()) {
+            if (allDone && timeline() >= maxStep()) {
                 playing = false;
                 break;
             }
             act(s, [&] {
-                if (replaying() || timeline_ < maxStep())
-                    setTimeline(s, timeline_ + 1);
+                if (replaying() || timeline() < maxStep())
+                    setTimeline(s, timeline() + 1);
                 else if (!busy())
                     step(s, 1, false);
             });
@@ -236,16 +237,16 @@ void AgentsMode::drawControls(Studio& s, const Rect& slot) {
 }
 
 void AgentsMode::drawAgentPanel(Studio& s, size_t i, const Rect& slot) {
-    const AgentTrack& t = tracks_[i];
+    const AgentRun& t = tracks()[i];
     const Episode& e = t.episode();
     beginDocked(fmt::format("{}##agent{}", t.name, i).c_str(), slot);
-    const int shown = clampSteps(e, timeline_);
+    const int shown = clampSteps(e, timeline());
     ImGui::Text("decision %d of %zu, path %zu viewpoints", shown, e.decisions.size(),
-                pathPrefix(e, timeline_).size());
+                pathPrefix(e, timeline()).size());
     if (t.done() && shown >= int(e.decisions.size()))
         ImGui::Text("%s: %s, SPL %.2f", e.success ? "success" : "failed", e.stopReason.c_str(),
                     e.spl);
-    if (const StepRecord* d = lastDecision(e, timeline_)) {
+    if (const StepRecord* d = lastDecision(e, timeline())) {
         const DecisionInfo& info = d->info;
         const bool above = info.bestSimilarity > e.tau;
         ImGui::Text("at %s -> %s", d->at.c_str(), d->to.empty() ? "(stop)" : d->to.c_str());
@@ -264,7 +265,7 @@ void AgentsMode::drawAgentPanel(Studio& s, size_t i, const Rect& slot) {
 }
 
 DockNeeds AgentsMode::dock(const Studio&) const {
-    return {kPanelColumn, opened() ? kBarColumn : 0.f, tracks_.empty() ? 0.f : kAgentStrip};
+    return {kPanelColumn, opened() ? kBarColumn : 0.f, tracks().empty() ? 0.f : kAgentStrip};
 }
 
 void AgentsMode::drawPanels(Studio& s) {
@@ -272,7 +273,8 @@ void AgentsMode::drawPanels(Studio& s) {
     const StudioLayout l = s.layout();
     drawControls(s, l.left);
     if (opened()) drawColorBar(s, l.right);
-    for (size_t i = 0; i < tracks_.size() && i < l.under.size(); ++i)
+    syncViews();
+    for (size_t i = 0; i < tracks().size() && i < l.under.size(); ++i)
         drawAgentPanel(s, i, l.under[i]);
 }
 

@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "core/search/agent_factory.h"
 #include "core/search/challenge_check.h"
+#include "core/search/search_episode.h"
 #include "core/world/data_folder.h"
 
 namespace proreff {
@@ -87,18 +88,12 @@ void Benchmark::run(const std::set<std::string>& done, EpisodeLog& log,
             if (k >= todo.size()) return;
             const BenchmarkJob& job = *todo[k];
             try {
+                const EpisodeSpec spec{job.agent, job.tau, job.seed};
                 auto& agent = agents[{job.agent, job.tau, job.seed}];
-                if (!agent) {
-                    AgentParams p = config_.params;
-                    p.tau = job.tau;
-                    p.seed = job.seed;
-                    agent = createAgent(job.agent, p);
-                }
+                if (!agent) agent = makeEpisodeAgent(spec, config_.params);
                 const Challenge& challenge = config_.challenges.challenges[job.challenge];
-                EpisodeOptions options = config_.episode;
-                options.seed = job.seed;
-                Episode e = runEpisode(*worlds_.at(challenge.scan), challenge, *agent, options);
-                e.tau = job.tau;
+                const Episode e = runSearchEpisode(*worlds_.at(challenge.scan), challenge, spec,
+                                                   *agent, config_.episode);
                 log.append(e);
                 std::lock_guard lock(mutex);
                 if (onEpisode) onEpisode(e);

@@ -4,9 +4,54 @@
 #include <map>
 #include <set>
 
+#include <fmt/core.h>
+
 #include "core/errors.h"
+#include "core/search/episode_io.h"
 
 namespace proreff {
+
+RunReplay readRunReplay(const std::filesystem::path& runs) {
+    if (!std::filesystem::is_directory(runs))
+        throw DataError(runs.string(), "not a run folder of proreff search");
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(runs)) {
+        const std::string n = e.path().filename().string();
+        if (e.is_regular_file() && n.starts_with("episodes") && e.path().extension() == ".jsonl")
+            files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw DataError(runs.string(), "no episodes*.jsonl in the run folder");
+    RunReplay out;
+    std::set<std::string> seen;
+    for (const auto& file : files) {
+        EpisodeFile read = readEpisodeFile(file);
+        if (read.blankLines)
+            out.notes.push_back(fmt::format("{}: {} blank line{} skipped", file.string(),
+                                            read.blankLines, read.blankLines == 1 ? "" : "s"));
+        if (read.badLastLine)
+            out.notes.push_back(
+                fmt::format("{}: {} (left out; a run still writing, or interrupted)", file.string(),
+                            read.lastLineProblem));
+        for (Episode& e : read.episodes) {
+            if (seen.insert(e.challenge).second) out.challenges.push_back(challengeOfEpisode(e));
+            out.episodes.push_back(std::move(e));
+        }
+    }
+    if (out.episodes.empty()) throw DataError(runs.string(), "the run has no episodes");
+    return out;
+}
+
+Challenge challengeOfEpisode(const Episode& episode) {
+    Challenge c;
+    c.id = episode.challenge;
+    c.scan = episode.scan;
+    c.start = episode.start;
+    c.target = episode.target;
+    c.goals = episode.goals;
+    c.multiFloor = episode.multiFloor;
+    return c;
+}
 
 std::vector<std::string> replayOpeningAgents(const std::vector<Episode>& episodes) {
     std::map<std::string, std::pair<double, size_t>> spl;  // agent: (sum, episodes)

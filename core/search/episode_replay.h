@@ -1,15 +1,36 @@
 #pragma once
-// Replaying an episode log (GL-free): after the first `steps` decisions of an episode, the
-// viewpoints passed, the distinct ones visited, and the cloud points those visits observed. The
-// studio's agents mode draws these prefixes to scrub through a run without re-running an agent.
+// Replaying an episode log (GL-free): a run folder's episodes and the challenges they ran, and
+// after the first `steps` decisions of an episode, the viewpoints passed, the distinct ones
+// visited, and the cloud points those visits observed. The studio's agents session
+// (app/studio/agents_session.h) reads a run with these and scrubs through it without re-running
+// an agent.
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "core/search/challenge.h"
 #include "core/search/episode.h"
 #include "core/search/search_world.h"
 
 namespace proreff {
+
+/// A `proreff search` run folder read for a replay.
+struct RunReplay {
+    std::vector<Episode> episodes;      ///< every episode of its files, in file order
+    std::vector<Challenge> challenges;  ///< one per challenge id, in first-episode order
+    /// What was skipped: "FILE: N blank lines skipped", "FILE: PROBLEM (left out; a run still
+    /// writing, or interrupted)" for a partial last line.
+    std::vector<std::string> notes;
+};
+
+/// Reads every episodes*.jsonl of `runs` (sorted: its shards). Throws DataError naming the folder
+/// when it is not a folder, holds no episode file or no episode, and as readEpisodeFile for a
+/// corrupt line that is not a file's last.
+RunReplay readRunReplay(const std::filesystem::path& runs);
+
+/// The challenge an episode ran, as its log records it (id, scan, start, target, goals, floors).
+Challenge challengeOfEpisode(const Episode& episode);
 
 /// The agents a replay opens with when none are asked for: "proreff" and its best baseline (of
 /// the agents that are neither ProReFF nor one of its controls and ceilings, "proreff-*", the one

@@ -1,15 +1,13 @@
-// proreff view's agents mode, headless and scripted on the tiny SynthHouse world: proreff (a
-// random-weight field) and qf-dino stepped side by side, the timeline scrubbing back through the
-// episode logs, and the replay of a `proreff search` run folder without running an agent.
+// proreff view's agents mode end to end, headless and scripted on the tiny SynthHouse world: the
+// colour bar and the cells colouring in the written screenshots, and `--runs` replaying a `proreff
+// search` run folder with what it skipped on stderr and bad input as exit codes. What the mode
+// holds (stepping, scrubbing, replay, live) is tested in-process: tests/studio/agents_*_test.cpp.
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <map>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
 
 #include "core/search/challenge_io.h"
-#include "core/search/episode_io.h"
 #include "run_cli.h"
 
 using namespace proreff;
@@ -17,33 +15,6 @@ using namespace proreff::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Per agent, the path points of the last "step K of N:" summary line that has step `k`.
-std::map<std::string, int> pathPoints(const std::string& out, int k) {
-    std::map<std::string, int> found;
-    const std::regex line("step " + std::to_string(k) + " of [0-9]+:([^\n]*)");
-    const std::regex agent(R"(([a-z-]+) path ([0-9]+) visited)");
-    for (auto it = std::sregex_iterator(out.begin(), out.end(), line); it != std::sregex_iterator();
-         ++it) {
-        found.clear();
-        const std::string rest = (*it)[1];
-        for (auto a = std::sregex_iterator(rest.begin(), rest.end(), agent);
-             a != std::sregex_iterator(); ++a)
-            found[(*a)[1]] = std::stoi((*a)[2]);
-    }
-    return found;
-}
-
-/// The step of the last "step K of N:" line before `marker` (-1 when none).
-int lastStepShown(const std::string& out, const std::string& marker) {
-    const std::string head = out.substr(0, out.find(marker));
-    const std::regex line("step ([0-9]+) of [0-9]+:");
-    int k = -1;
-    for (auto it = std::sregex_iterator(head.begin(), head.end(), line);
-         it != std::sregex_iterator(); ++it)
-        k = std::stoi((*it)[1]);
-    return k;
-}
 
 class StudioAgents : public ::testing::Test {
   protected:
@@ -85,68 +56,6 @@ class StudioAgents : public ::testing::Test {
 TempDir* StudioAgents::dir_ = nullptr;
 
 }  // namespace
-
-TEST_F(StudioAgents, ProreffAndQfDinoStepSideBySideAndTheTimelineScrubsBack) {
-    const std::string id = longChallenge();
-    const fs::path shot = path("agents.png"), back = path("agents_back.png");
-    const CliResult r = view(
-        "step 3\nscreenshot " + shot.string() + "\ntimeline 1\nscreenshot " + back.string() + "\n",
-        "--challenges " + quoted(path("c.json")) + " --challenge " + id +
-            " --agents proreff,qf-dino --model " + quoted(path("field.safetensors")));
-    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    const cv::Mat img = cv::imread(shot.string());
-    ASSERT_FALSE(img.empty());
-    EXPECT_EQ(img.cols, 640);
-    EXPECT_EQ(img.rows, 360);
-
-    const int after3 = lastStepShown(r.out, "wrote");
-    ASSERT_GE(after3, 2) << "an agent should take at least two decisions: " << r.out;
-    ASSERT_LE(after3, 3);
-    const auto full = pathPoints(r.out, after3), one = pathPoints(r.out, 1);
-    ASSERT_EQ(full.size(), 2u) << r.out;
-    ASSERT_EQ(one.size(), 2u) << r.out;
-    EXPECT_TRUE(full.count("proreff") && full.count("qf-dino")) << r.out;
-    int fewer = 0;
-    for (const auto& [agent, n] : one) {
-        EXPECT_LE(n, full.at(agent)) << agent;
-        fewer += n < full.at(agent);
-    }
-    EXPECT_GE(fewer, 1) << "timeline 1 should draw fewer path points than step " << after3;
-    const cv::Mat img1 = cv::imread(back.string());
-    ASSERT_EQ(img1.size(), img.size());
-    cv::Mat diff;
-    cv::absdiff(img, img1, diff);
-    EXPECT_GT(cv::countNonZero(diff.reshape(1) > 20), 50) << "scrubbing changed no pixels";
-}
-
-TEST_F(StudioAgents, BackgroundStepsKeepDrawingAndEndWhereBlockingStepsDo) {
-    const std::string id = longChallenge();
-    const std::string agents = "--challenges " + quoted(path("c.json")) + " --challenge " + id +
-                               " --agents proreff,qf-dino --model " +
-                               quoted(path("field.safetensors"));
-    const fs::path mid = path("background_mid.png"), end = path("background_end.png");
-    const CliResult blocking = view("step 3\n", agents);
-    ASSERT_EQ(blocking.exitCode, 0) << blocking.err << blocking.out;
-    // As the Step button: the decisions run on the worker while frames are drawn from the
-    // tracks' copies; `wait` takes them in.
-    const CliResult background = view("step 3 background\nframes 4\nscreenshot " + mid.string() +
-                                          "\nwait\nscreenshot " + end.string() + "\n",
-                                      agents);
-    ASSERT_EQ(background.exitCode, 0) << background.err << background.out;
-    EXPECT_NE(background.out.find("agents: deciding"), std::string::npos) << background.out;
-    const int steps = lastStepShown(blocking.out + "\nEND", "END");
-    ASSERT_GE(steps, 2) << blocking.out;
-    EXPECT_EQ(lastStepShown(background.out + "\nEND", "END"), steps) << background.out;
-    EXPECT_EQ(pathPoints(background.out, steps), pathPoints(blocking.out, steps))
-        << background.out << "\n---\n"
-        << blocking.out;
-    EXPECT_FALSE(cv::imread(mid.string()).empty());
-    EXPECT_FALSE(cv::imread(end.string()).empty());
-
-    const CliResult bad = view("step 2 later\n", agents);
-    EXPECT_NE(bad.exitCode, 0);
-    EXPECT_NE(bad.err.find("expected 'background', got 'later'"), std::string::npos) << bad.err;
-}
 
 TEST_F(StudioAgents, TheColourBarShowsTheSimilarityRange) {
     const fs::path on = path("bar_on.png"), off = path("bar_off.png");
@@ -200,7 +109,7 @@ TEST_F(StudioAgents, CellsColourOnlyTheProreffViewportByItsLoggedCellScores) {
     EXPECT_GT(changed(b, c, 0, half - 4), 50) << "the levels drew the same cell scores";
 }
 
-TEST_F(StudioAgents, ARunFolderReplaysAndScrubsWithoutRunningAnAgent) {
+TEST_F(StudioAgents, RunsReplayFromTheCommandLineSayingWhatTheySkipped) {
     const fs::path runs = path("runs");
     const std::string id = longChallenge();
     ChallengeSet single = readChallenges(path("c.json"));  // one challenge keeps the run short
@@ -210,23 +119,11 @@ TEST_F(StudioAgents, ARunFolderReplaysAndScrubsWithoutRunningAnAgent) {
                              " --agents bfs,qf-dino --seed 3 --out " + quoted(runs),
                          dir_->path);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    std::map<std::string, int> logged;  // path length per agent in the run's log
-    for (const Episode& e : readEpisodeFile(runs / "episodes.jsonl").episodes)
-        if (e.challenge == id) logged[e.agent] = int(e.path.size());
-    ASSERT_EQ(logged.size(), 2u);
-    r = view("run\ntimeline 1\nscreenshot " + path("replay.png").string() + "\ntimeline 0\n",
+    r = view("run\nscreenshot " + path("replay.png").string() + "\n",
              "--runs " + quoted(runs) + " --challenge " + id);
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    EXPECT_TRUE(fs::exists(path("replay.png")));
-    const std::regex end("step ([0-9]+) of \\1:");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.out, m, end)) << r.out;
-    EXPECT_EQ(pathPoints(r.out, std::stoi(m[1])), logged) << "the end of the log is drawn";
-    const auto zero = pathPoints(r.out, 0), one = pathPoints(r.out, 1);
-    ASSERT_EQ(zero.size(), 2u) << r.out;
-    EXPECT_EQ(zero.at("bfs"), 1) << "step 0 shows the start only";
-    EXPECT_EQ(zero.at("qf-dino"), 1);
-    EXPECT_GT(one.at("bfs"), 1) << r.out;
+    EXPECT_FALSE(cv::imread(path("replay.png").string()).empty());
+    EXPECT_EQ(r.err.find("left out"), std::string::npos) << r.err;
 
     // A run cut mid-line (still writing, or killed) replays what is complete, and says so.
     { std::ofstream(runs / "episodes.jsonl", std::ios::app) << "{\"agent\": \"bf"; }
@@ -241,43 +138,4 @@ TEST_F(StudioAgents, ARunFolderReplaysAndScrubsWithoutRunningAnAgent) {
     r = view("step\n", "");
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("--challenges"), std::string::npos) << r.err;
-}
-
-// "Run these live" re-runs the replayed agents with the run's seed (and tau): the live decisions
-// are the logged ones, the random agent's included.
-TEST_F(StudioAgents, TheReplayedAgentsRunLiveWithTheRunsSeedAndDecideTheSame) {
-    const fs::path runs = path("runs_live");
-    const std::string id = longChallenge();
-    ChallengeSet single = readChallenges(path("c.json"));
-    std::erase_if(single.challenges, [&](const Challenge& c) { return c.id != id; });
-    writeChallenges(path("one_live.json"), single);
-    CliResult r =
-        runCli("search --data " + data() + " --challenges " + quoted(path("one_live.json")) +
-                   " --agents random,bfs,qf-dino --seed 7 --out " + quoted(runs),
-               dir_->path);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    std::map<std::string, int> logged;
-    for (const Episode& e : readEpisodeFile(runs / "episodes.jsonl").episodes)
-        logged[e.agent] = int(e.path.size());
-    ASSERT_EQ(logged.size(), 3u);
-    // The picker's choice (every agent of the run is offered), then live, then to the end.
-    r = view("agents random,qf-dino\nlive\nrun\n", "--runs " + quoted(runs) + " --challenge " + id);
-    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    EXPECT_NE(r.out.find("seed 7"), std::string::npos) << r.out;
-    const std::regex end("step ([0-9]+) of \\1:");
-    std::string last;
-    for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), end);
-         it != std::sregex_iterator(); ++it)
-        last = (*it)[1];
-    ASSERT_FALSE(last.empty()) << r.out;
-    const std::map<std::string, int> live = pathPoints(r.out, std::stoi(last));
-    EXPECT_EQ(live, (std::map<std::string, int>{{"random", logged.at("random")},
-                                                {"qf-dino", logged.at("qf-dino")}}))
-        << r.out;
-    r = view("seed 3\n", "--runs " + quoted(runs) + " --challenge " + id);
-    EXPECT_NE(r.exitCode, 0);
-    EXPECT_NE(r.err.find("go live first"), std::string::npos) << r.err;
-    r = view("agents random\nlive\n", "--runs " + quoted(runs) + " --challenge " + id);
-    EXPECT_NE(r.exitCode, 0);
-    EXPECT_NE(r.err.find("2 to 4 different agents"), std::string::npos) << r.err;
 }

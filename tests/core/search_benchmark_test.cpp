@@ -1,5 +1,6 @@
 // The benchmark: jobs and shards, tables, runs that resume after a truncated file or are merged
-// from shards giving the same tables, challenge making, and bad input found before any episode.
+// from shards giving the same tables, episodes stepped alone (as the studio does) that decide as
+// the benchmark's, challenge making, and bad input found before any episode.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -21,6 +22,7 @@
 #include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/make_challenges.h"
+#include "core/search/search_episode.h"
 #include "search_test_world.h"
 
 using namespace proreff;
@@ -328,6 +330,55 @@ TEST_F(BenchmarkTest, ThreadsResumeAndShardsGiveTheSameTables) {
     }
     EXPECT_EQ(merged.size(), one.jobs().size());
     EXPECT_EQ(formatTablesMarkdown(computeTables(merged)), table);
+}
+
+// The studio steps its live agents through SearchEpisode one decision at a time; the benchmark
+// runs the same factory's episodes: with the run's seed and tau they decide the same.
+TEST_F(BenchmarkTest, EpisodesSteppedAloneDecideAsTheBenchmarksWithTheirSeedAndTau) {
+    BenchmarkConfig c = config({"random", "qf-dino"});
+    c.seeds = {3, 8};
+    const Benchmark b(c);
+    const fs::path file = dir_.path() / "episodes.jsonl";
+    {
+        EpisodeLog log(file);
+        b.run({}, log);
+    }
+    const std::vector<Episode> logged = readEpisodeFile(file).episodes;
+    ASSERT_EQ(logged.size(), b.jobs().size());
+    std::map<std::pair<std::string, std::string>, std::set<std::vector<std::string>>> paths;
+    for (const Episode& e : logged) {
+        ASSERT_TRUE(e.runSeed.has_value());
+        const Challenge* ch = nullptr;
+        for (const Challenge& x : c.challenges.challenges)
+            if (x.id == e.challenge) ch = &x;
+        ASSERT_NE(ch, nullptr);
+        SearchEpisode alone(b.world(ch->scan), *ch, {e.agent, e.tau, *e.runSeed}, c.params,
+                            c.episode);
+        while (!alone.done()) alone.step();
+        const Episode mine = alone.episode();
+        EXPECT_EQ(mine.path, e.path) << e.agent << " " << e.challenge << " seed " << *e.runSeed;
+        EXPECT_EQ(mine.seed, e.seed);
+        EXPECT_EQ(mine.runSeed, e.runSeed);
+        EXPECT_DOUBLE_EQ(mine.tau, e.tau);
+        EXPECT_EQ(mine.success, e.success);
+        EXPECT_EQ(mine.stopReason, e.stopReason);
+        ASSERT_EQ(mine.decisions.size(), e.decisions.size());
+        for (size_t k = 0; k < e.decisions.size(); ++k)
+            EXPECT_EQ(mine.decisions[k].to, e.decisions[k].to);
+        paths[{e.agent, e.challenge}].insert(e.path);
+    }
+    // The seed matters: some random episode goes elsewhere with the other run seed.
+    size_t differ = 0;
+    for (const auto& [key, set] : paths) differ += key.first == "random" && set.size() > 1;
+    EXPECT_GE(differ, 1u);
+
+    // A tau the spec carries is the episode's; an unknown agent is refused as createAgent does.
+    const Challenge& first = c.challenges.challenges.front();
+    const SearchEpisode tau(b.world(first.scan), first, {"random", 0.45, 3}, c.params, c.episode);
+    EXPECT_DOUBLE_EQ(tau.episode().tau, 0.45);
+    EXPECT_EQ(tau.episode().runSeed, std::optional<uint64_t>(3));
+    EXPECT_THROW(SearchEpisode(b.world(first.scan), first, {"nobody", 0.3, 3}, c.params),
+                 UsageError);
 }
 
 TEST_F(BenchmarkTest, SeedsRunEveryJobOncePerSeedAndTablesPoolThemPerChallenge) {

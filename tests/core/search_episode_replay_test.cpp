@@ -1,10 +1,13 @@
-// Episode replay: the prefix of an episode log after k decisions (path, visited viewpoints, last
-// decision) and the cloud points those visits observed, on a run of the simulator.
+// Episode replay: a run folder read for a replay (its shards, the challenges its episodes ran,
+// what it skipped), the prefix of an episode log after k decisions (path, visited viewpoints,
+// last decision) and the cloud points those visits observed, on a run of the simulator.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 
 #include "core/errors.h"
+#include "core/search/episode_io.h"
 #include "core/search/episode_replay.h"
 #include "core/search/search_world.h"
 #include "core/search/simulator.h"
@@ -12,6 +15,7 @@
 
 using namespace proreff;
 using namespace proreff::test;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -152,4 +156,53 @@ TEST(EpisodeReplay, AReplayOpensWithProreffAndItsBestBaseline) {
               (std::vector<std::string>{"proreff-blind", "cow"}));
     EXPECT_EQ(run({{"proreff", 0.3}}), (std::vector<std::string>{"proreff"}));
     EXPECT_TRUE(run({}).empty());
+}
+
+TEST(EpisodeReplay, ARunFolderReadsEveryShardWithItsChallengesAndSaysWhatItSkipped) {
+    TempDir dir;
+    const auto episodeOf = [](const std::string& agent, const std::string& challenge,
+                              const std::string& scan) {
+        Episode e;
+        e.agent = agent;
+        e.challenge = challenge;
+        e.scan = scan;
+        e.start = "s-" + challenge;
+        e.target = "kettle";
+        e.goals = {"g-" + challenge};
+        e.multiFloor = challenge == "c2";
+        return e;
+    };
+    const fs::path runs = dir.path() / "runs";
+    {
+        EpisodeLog a(runs / "episodes.1.jsonl"), b(runs / "episodes.0.jsonl");
+        a.append(episodeOf("bfs", "c2", "b1"));
+        a.append(episodeOf("bfs", "c1", "b0"));
+        b.append(episodeOf("qf-dino", "c1", "b0"));
+        b.append(episodeOf("bfs", "c1", "b0"));
+    }
+    std::ofstream(runs / "notes.jsonl") << "not an episode file\n";
+    std::ofstream(runs / "episodes.1.jsonl", std::ios::app) << "\n{\"agent\": \"bf";
+    const RunReplay run = readRunReplay(runs);
+    ASSERT_EQ(run.episodes.size(), 4u);  // the shards in name order, each in file order
+    EXPECT_EQ(run.episodes[0].agent, "qf-dino");
+    EXPECT_EQ(run.episodes[2].challenge, "c2");
+    ASSERT_EQ(run.challenges.size(), 2u);
+    EXPECT_EQ(run.challenges[0].id, "c1");
+    EXPECT_EQ(run.challenges[0].scan, "b0");
+    EXPECT_EQ(run.challenges[0].start, "s-c1");
+    EXPECT_EQ(run.challenges[0].goals, (std::vector<std::string>{"g-c1"}));
+    EXPECT_FALSE(run.challenges[0].multiFloor);
+    EXPECT_EQ(run.challenges[1].id, "c2");
+    EXPECT_TRUE(run.challenges[1].multiFloor);
+    ASSERT_EQ(run.notes.size(), 2u);
+    EXPECT_NE(run.notes[0].find("episodes.1.jsonl: 1 blank line skipped"), std::string::npos)
+        << run.notes[0];
+    EXPECT_NE(run.notes[1].find("left out"), std::string::npos) << run.notes[1];
+
+    EXPECT_THROW(readRunReplay(runs / "episodes.0.jsonl"), DataError);  // not a folder
+    EXPECT_THROW(readRunReplay(dir.path() / "nowhere"), DataError);
+    fs::create_directories(dir.path() / "empty");
+    EXPECT_THROW(readRunReplay(dir.path() / "empty"), DataError);
+    std::ofstream(dir.path() / "empty" / "episodes.jsonl") << "";
+    EXPECT_THROW(readRunReplay(dir.path() / "empty"), DataError);  // a file, no episode
 }
