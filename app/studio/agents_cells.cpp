@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "app/studio/agents_mode.h"
+#include "app/studio/cells_coloring.h"
 #include "app/studio/studio.h"
 #include "core/search/cell_points.h"
 #include "core/search/episode_replay.h"
@@ -80,7 +81,7 @@ void AgentsMode::fillCells(Studio& s, AgentView& v, const StepRecord& d) {
     v.cellsShown = key;
     const std::vector<CellScore>& cells = d.info.cells;
     const std::vector<int> owner =
-        cellsOfPoints(cellCentres(cells), s.data().positions, s.cellParams().cellSize);
+        cellsOfPoints(cellCentres(cells), s.data().positions, cellParams().cellSize);
     auto scores = pointCellScores(cells, owner, level + 1);
     bool scored = false;
     for (const CellScore& c : cells)

@@ -1,6 +1,7 @@
 // The agents mode's views: the session opened from the studio's options, each run's observed
 // cloud and path on the GPU, the viewports and their titles.
 #include "app/studio/agents_mode.h"
+#include "app/studio/cells_coloring.h"
 
 #include <fmt/core.h>
 
@@ -174,8 +175,8 @@ std::string AgentsMode::viewportTitle(const Studio& s, int i) const {
         const size_t l = size_t(s.state().level);
         if (!d)
             title += " | no cell scores";
-        else if (l < s.levelRadii().size())
-            title += fmt::format(" | D of step {}, r = {:.1f} m", d->step, s.levelRadii()[l]);
+        else if (l < cellParams().radii.size())
+            title += fmt::format(" | D of step {}, r = {:.1f} m", d->step, cellParams().radii[l]);
         else
             title += fmt::format(" | D of step {}, level {}", d->step, l);
     }

@@ -80,8 +80,9 @@ void Studio::initImGui() {
 
 void Studio::notify(const std::string& message) {
     state_.message = message;
-    fmt::print("{}\n", message);
-    std::fflush(stdout);
+    std::FILE* out = options_.noticesOnStderr ? stderr : stdout;
+    fmt::print(out, "{}\n", message);
+    std::fflush(out);
 }
 
 StudioLayout Studio::layout() const {

@@ -146,9 +146,6 @@ class Studio {
     bool hasData() const { return !data_.scan.empty(); }
     /// True while a building loads (selectScan, openData).
     bool loading() const { return jobs_.running("load"); }
-    /// The ProReFF cell parameters (cells_coloring.h's cellParams()) and their levels' radii.
-    const AgentParams& cellParams() const;
-    const std::vector<double>& levelRadii() const { return cellParams().radii; }
 
   private:
     void initImGui();

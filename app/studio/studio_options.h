@@ -23,6 +23,9 @@ struct StudioOptions {
     int width = 1280, height = 720;
     std::filesystem::path screenshot;  ///< written after the script (or a few frames)
     std::filesystem::path script;      ///< one action per line
+    /// Notices go to the status bar and stdout, or (a benchmark keeping stdout for its figures)
+    /// stderr. Default stdout.
+    bool noticesOnStderr = false;
     // The human-baseline mode (--human).
     bool human = false;
     std::string participant;                      ///< given: skip the ID entry

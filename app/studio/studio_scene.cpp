@@ -158,11 +158,3 @@ void Studio::enterMode(StudioMode& next) {
 }
 
 }  // namespace proreff::app
-
-namespace proreff::app {
-
-const AgentParams& Studio::cellParams() const {
-    return proreff::app::cellParams();
-}
-
-}  // namespace proreff::app
