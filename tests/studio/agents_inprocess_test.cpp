@@ -55,46 +55,44 @@ class AgentsInProcess : public ::testing::Test {
         dir_ = nullptr;
     }
     void run(const std::string& line) { runScriptLine(*studio_, line); }
-    /// A studio on the tiny world's challenges with qf-dino and bfs (480 x 320, headless); its
-    /// building and world still loading.
-    Studio& open() {
+    /// The tiny world's data folder at width x height (headless).
+    static StudioOptions options(int width, int height) {
         StudioOptions o;
         o.data = dir_->path / "data";
+        o.width = width;
+        o.height = height;
+        return o;
+    }
+    Studio& start(const StudioOptions& o, bool settle) {
+        studio_.reset();
+        studio_ = std::make_unique<Studio>(o, true);
+        if (settle) studio_->settle();
+        return *studio_;
+    }
+    /// A studio on the tiny world's challenges with qf-dino and bfs (480 x 320); its building
+    /// and world still loading.
+    Studio& open() {
+        StudioOptions o = options(480, 320);
         o.challenges = dir_->path / "c.json";
         o.agents = {"qf-dino", "bfs"};
-        o.width = 480;
-        o.height = 320;
-        studio_ = std::make_unique<Studio>(o, true);
-        return *studio_;
+        return start(o, false);
     }
     /// A studio (640 x 360) on the long challenge with proreff (a random field) and qf-dino,
     /// settled.
     Studio& openProreff() {
-        StudioOptions o;
-        o.data = dir_->path / "data";
+        StudioOptions o = options(640, 360);
         o.challenges = dir_->path / "c.json";
         o.challenge = longChallenge();
         o.agents = {"proreff", "qf-dino"};
         o.model = dir_->path / "field.safetensors";
-        o.width = 640;
-        o.height = 360;
-        studio_.reset();
-        studio_ = std::make_unique<Studio>(o, true);
-        studio_->settle();
-        return *studio_;
+        return start(o, true);
     }
     /// A studio replaying the run folder on the long challenge, settled.
     Studio& openReplay() {
-        StudioOptions o;
-        o.data = dir_->path / "data";
+        StudioOptions o = options(640, 360);
         o.runs = dir_->path / "runs";
         o.challenge = longChallenge();
-        o.width = 640;
-        o.height = 360;
-        studio_.reset();
-        studio_ = std::make_unique<Studio>(o, true);
-        studio_->settle();
-        return *studio_;
+        return start(o, true);
     }
     /// Per shown agent, the viewpoints of its path drawn at the timeline.
     static std::map<std::string, size_t> pathsShown(const AgentsMode& m) {
