@@ -4,7 +4,7 @@
 #   proreff_core_tests   every core test;
 #   proreff_app_tests    the command-line tests, which run the sanitized `proreff` binary, except
 #                        the studio's (Studio*, HumanStudio: OpenGL through OSMesa or a window,
-#                        tested by scripts/test.sh) and BenchRender (a GL benchmark);
+#                        tested by scripts/test.sh), BenchRender and BenchStudio (GL benchmarks);
 #                        ShippedFieldTest is left out too: the shipped fields' world fingerprint
 #                        is GCC's (the generator draws random numbers in function arguments,
 #                        whose order of evaluation clang does not share);
@@ -48,7 +48,7 @@ status=0
 echo "sanitize: running them"
 time ctest --test-dir $dir --output-on-failure -j"$(nproc)" \
   -L '^(proreff_core_tests|proreff_app_tests|fuzz_smoke)$' \
-  -E '^(Studio[A-Za-z]*|HumanStudio|BenchRender|ShippedFieldTest)\.' || status=$?
+  -E '^(Studio[A-Za-z]*|HumanStudio|BenchRender|BenchStudio|ShippedFieldTest)\.' || status=$?
 
 reports=$(find "$logs" -type f | sort)
 if [ -n "$reports" ]; then
