@@ -37,9 +37,9 @@ void cellTable(Studio& s, CellsColoring& cells, const CellLevelScores& scores, i
     const int columns = 3 + int(scores.radii.size());
     const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
                                   ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY |
-                                  ImGuiTableFlags_SizingFixedFit;
+                                  ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
     if (!ImGui::BeginTable("best cells", columns, flags, ImVec2(0, 130))) return;
-    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupScrollFreeze(1, 1);  // the header and the rank stay in view
     ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_DefaultSort);
     ImGui::TableSetupColumn("centre", ImGuiTableColumnFlags_NoSort);
     ImGui::TableSetupColumn("points");

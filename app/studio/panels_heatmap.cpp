@@ -37,6 +37,12 @@ void drawHeatmapPanel(Studio& s, const Rect& slot) {
     static std::array<char, 128> query{};
     if (ImGui::IsWindowAppearing() && !st.queryText.empty())
         std::strncpy(query.data(), st.queryText.c_str(), query.size() - 1);
+    // The box leaves room for its label and the button, so neither is cut at any column width.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float button = ImGui::CalcTextSize("search").x + 2 * style.FramePadding.x;
+    ImGui::SetNextItemWidth(std::max(40.f, ImGui::GetContentRegionAvail().x - button -
+                                               ImGui::CalcTextSize("query").x -
+                                               2 * style.ItemInnerSpacing.x - style.ItemSpacing.x));
     const bool enter =
         ImGui::InputText("query", query.data(), query.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
