@@ -12,6 +12,7 @@
 #include "core/search/challenge_check.h"
 #include "core/search/challenge_io.h"
 #include "core/search/path_figure.h"
+#include "core/search/search_episode.h"
 #include "core/search/simulator.h"
 #include "core/viz/colormap.h"
 #include "core/viz/image_ops.h"
@@ -189,9 +190,11 @@ fs::path writeSearchPathFigure(const SearchPathFigureOptions& o) {
     params.model = o.model;
     params.seed = o.seed;
     std::set<std::string> encoders{kDinoRole};
-    std::vector<std::unique_ptr<Agent>> agents;
+    std::vector<EpisodeSpec> specs;
+    std::vector<std::unique_ptr<Agent>> agents;  // as `search` makes them (search_episode.h)
     for (const std::string& name : o.agents) {
-        agents.push_back(createAgent(name, params));
+        specs.push_back({name, params.tau, o.seed});
+        agents.push_back(makeEpisodeAgent(specs.back(), params));
         for (const std::string& e : agentEncoders(name)) encoders.insert(e);
     }
     SearchWorldOptions wo;
@@ -199,10 +202,10 @@ fs::path writeSearchPathFigure(const SearchPathFigureOptions& o) {
     wo.goals = false;
     const SearchWorld world(o.data, challenge.scan, wo);
     EpisodeOptions eo;
-    eo.seed = o.seed;
     eo.maxSteps = o.maxSteps;
     std::vector<Episode> episodes;
-    for (auto& agent : agents) episodes.push_back(runEpisode(world, challenge, *agent, eo));
+    for (size_t i = 0; i < agents.size(); ++i)
+        episodes.push_back(runSearchEpisode(world, challenge, specs[i], *agents[i], eo));
 
     PathFigureOptions po;
     po.cellSize = params.cellSize;
