@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "app/studio/panels.h"
 #include "app/studio/explore_mode.h"
+#include "app/studio/panels.h"
 #include "app/studio/studio.h"
 #include "app/studio/studio_keys.h"
 
@@ -30,7 +30,8 @@ void Studio::handleMouse() {
     }
     if (dragging_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
         dragging_ = false;
-        if (dragDistance_ < 3.f && !secondClick_) explore_->pickPixel(*this, io.MousePos.x, io.MousePos.y);
+        if (dragDistance_ < 3.f && !secondClick_)
+            explore_->pickPixel(*this, io.MousePos.x, io.MousePos.y);
     }
     if (overUi) return;
     for (ImGuiMouseButton b : {ImGuiMouseButton_Right, ImGuiMouseButton_Middle}) {
