@@ -56,6 +56,8 @@ class Coloring {
     void settle(bool wait = true);
     /// What it computes in the background ("" when nothing): the status bar shows it.
     std::string busyWith() const { return jobs_.labels(); }
+    /// True when none of its jobs runs.
+    bool idle() const { return jobs_.empty(); }
 
     /// The quantities its views show now (nulls left out).
     std::vector<PointQuantity*> shownQuantities(Studio& studio);

@@ -2,6 +2,8 @@
 // colouring's are taken in each frame; settle() waits for them all and the mode's.
 #include <fmt/core.h>
 
+#include <algorithm>
+
 #include "app/studio/studio.h"
 
 namespace proreff::app {
@@ -25,7 +27,11 @@ std::string Studio::busyWith() const {
 }
 
 void Studio::waitBackground() {
-    for (Coloring* c : allColorings()) c->settle(true);
+    // Until every colouring is idle: a callback may start another colouring's job (the rgb
+    // colouring falls back to the PCA colours), whichever comes first in the list.
+    const std::vector<Coloring*> colorings = allColorings();
+    while (!std::all_of(colorings.begin(), colorings.end(), [](Coloring* c) { return c->idle(); }))
+        for (Coloring* c : colorings) c->settle(true);
     jobs_.wait("export");
 }
 
