@@ -45,11 +45,7 @@ void run(const Options& o) {
     j["open_s"] = openS;
     nlohmann::json rows = nlohmann::json::array();
     for (const std::string& text : actions) {
-        const auto words = splitScriptLine(text);
-        ScriptLine line;
-        line.line = 1;
-        line.action = words->front();
-        line.args.assign(words->begin() + 1, words->end());
+        const ScriptLine line = scriptLineOf(text);
         const auto a0 = std::chrono::steady_clock::now();
         studioActions().run(studio, "<bench>", line);
         studio.frame();

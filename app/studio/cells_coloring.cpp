@@ -118,9 +118,8 @@ void setCellLevel(Studio& s, int level) {
         throw UsageError(fmt::format("level {} out of range: the levels are 0..{} ({})", level,
                                      radii.size() - 1, levelList(radii)));
     s.state().level = level;
-    Coloring* c = s.coloring();
-    if (c) c->quantity(s, 0);
-    const auto* cells = dynamic_cast<const CellsColoring*>(c);
+    refreshShownColoring(s);
+    const auto* cells = dynamic_cast<const CellsColoring*>(s.coloring());
     const CellLevelScores* sc = cells ? cells->scores() : nullptr;
     if (sc && size_t(level) < sc->lo.size())
         s.notify(fmt::format("level {}: r = {:.1f} m, Wasserstein D {:.3f} .. {:.3f} over {} cells",

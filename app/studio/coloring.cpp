@@ -30,6 +30,11 @@ Coloring& shownColoring(Studio& studio) {
     return *c;
 }
 
+void refreshShownColoring(Studio& studio) {
+    if (!studio.data().hasCloud()) return;
+    if (Coloring* c = studio.coloring()) c->quantity(studio, 0);
+}
+
 void Coloring::settle(bool wait) {
     if (wait)
         jobs_.wait();

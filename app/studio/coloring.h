@@ -77,5 +77,8 @@ class Coloring {
 /// The studio's shown colouring (Studio::coloring()); UsageError naming the mode when it colours
 /// nothing.
 Coloring& shownColoring(Studio& studio);
+/// Brings the shown colouring's first view up to date (it starts what it computes on first
+/// use); nothing without a cloud or for a mode without colourings.
+void refreshShownColoring(Studio& studio);
 
 }  // namespace proreff::app

@@ -23,7 +23,7 @@ void ExploreMode::setQuery(Studio& s, const std::string& text) {
     st.similarityOfPick = false;
     // In the cells colouring a new query re-scores the cells.
     if (st.color != cells_->name()) st.color = similarity_->name();
-    if (Coloring* c = s.coloring()) c->quantity(s, 0);
+    refreshShownColoring(s);
 }
 
 bool ExploreMode::pickPixel(Studio& s, float x, float y) {

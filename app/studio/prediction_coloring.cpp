@@ -110,7 +110,7 @@ void PredictionColoring::request(Studio& s) {
                     s.fields()[f].label, p.mean, p.points, radius));
             }
             if (st.color == "similarity") st.color = name();
-            if (Coloring* c = s.coloring()) c->quantity(s, 0);
+            refreshShownColoring(s);
         });
 }
 

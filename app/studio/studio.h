@@ -158,8 +158,6 @@ class Studio {
     void syncScene();
     /// The graph, cells, objects and pick marker overlays made again from the state.
     void refreshOverlays();
-    /// Brings the shown colouring's first quantity up to date (computes it on first use).
-    void refreshColoring();
     void handleMouse();
     /// The keyboard shortcuts of studio_keys.h (window backends, when the mode does not own the
     /// keyboard and no text field has it).

@@ -26,7 +26,7 @@ void Studio::openField(const std::filesystem::path& file, bool base) {
         loadFields();
         throw;
     }
-    refreshColoring();
+    refreshShownColoring(*this);
     for (const StudioField& f : fields_)
         if (f.path == file)
             notify(fmt::format("field {}: {}, E = {}", file.string(), f.label,

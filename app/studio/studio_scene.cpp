@@ -1,7 +1,6 @@
 // Studio: loading, floors, layers, camera and colouring (keeps the GPU buffers in step).
 #include <fmt/core.h>
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -9,10 +8,7 @@
 #include "app/studio/scene_actions.h"
 #include "app/studio/studio.h"
 #include "core/errors.h"
-#include "core/geometry/grid_cells.h"
 #include "core/synthhouse/field_provenance.h"
-#include "core/viz/colormap.h"
-#include "core/world/floors.h"
 
 namespace proreff::app {
 
@@ -53,11 +49,6 @@ void Studio::uploadScene() {
     state_.pick.reset();
 }
 
-void Studio::refreshColoring() {
-    if (!data_.hasCloud()) return;
-    if (Coloring* c = coloring()) c->quantity(*this, 0);
-}
-
 Coloring* Studio::coloring() const {
     const std::vector<Coloring*> list = mode().colorings();
     for (Coloring* c : list)
@@ -72,7 +63,7 @@ void Studio::setColoring(const std::string& name) {
         if (name != c->name()) continue;
         if (const std::string why = c->unavailable(*this); !why.empty()) throw UsageError(why);
         state_.color = name;
-        refreshColoring();
+        refreshShownColoring(*this);
         return;
     }
     throw UsageError(fmt::format("unknown colouring '{}' (the {} mode colours by {})", name,
@@ -115,7 +106,7 @@ void Studio::showScene(SceneData&& scene, bool dropBadFields) {
         options_.base.clear();
         notify(fmt::format("fields dropped: {}", e.what()));
     }
-    refreshColoring();
+    refreshShownColoring(*this);
     frameAll(*this);
     notifyLoaded();
 }
@@ -132,7 +123,7 @@ void Studio::selectEncoder(const std::string& encoder) {
     loadCloud(data_, encoder);
     uploadScene();
     loadFields();
-    refreshColoring();
+    refreshShownColoring(*this);
     notify(fmt::format("encoder {}: {} points", encoder, data_.positions.size()));
 }
 
@@ -151,7 +142,7 @@ void Studio::enterMode(StudioMode& next) {
         mode().leave(*this);
         mode_ = int(i);
         next.enter(*this);
-        refreshColoring();
+        refreshShownColoring(*this);
         return;
     }
     throw UsageError(fmt::format("the {} mode is not one of this studio's", next.name()));

@@ -187,15 +187,20 @@ void runScript(Studio& studio, const fs::path& file) {
     }
 }
 
-void runScriptLine(Studio& studio, const std::string& text) {
+ScriptLine scriptLineOf(const std::string& text) {
     const auto words = splitScriptLine(text);
     if (!words) throw DataError("<line>", "unterminated quote");
-    if (words->empty()) return;
     ScriptLine line;
     line.line = 1;
+    if (words->empty()) return line;
     line.action = words->front();
     line.args.assign(words->begin() + 1, words->end());
-    runAndSettle(studio, studioActions(), "<line>", line);
+    return line;
+}
+
+void runScriptLine(Studio& studio, const std::string& text) {
+    const ScriptLine line = scriptLineOf(text);
+    if (!line.action.empty()) runAndSettle(studio, studioActions(), "<line>", line);
 }
 
 }  // namespace proreff::app

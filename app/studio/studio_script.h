@@ -73,6 +73,9 @@ ActionRegistry& studioActions();
 /// Checks every line first (nothing runs when one is wrong), then runs them in order; stops at
 /// `quit`. Throws DataError naming "<file>:<line>".
 void runScript(Studio& studio, const std::filesystem::path& file);
+/// One line of text as a script line (line 1): DataError for an unterminated quote; a blank line
+/// has no action.
+ScriptLine scriptLineOf(const std::string& text);
 /// One action as a script line ("query kettle"), run and settled as runScript does (in-process
 /// tests drive the studio this way). Throws DataError naming "<line>:1".
 void runScriptLine(Studio& studio, const std::string& text);

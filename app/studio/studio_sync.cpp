@@ -2,8 +2,6 @@
 // change StudioState, the studio follows). The floor and ceiling-cut mask is made again when it is
 // read after the floor, the cut or the scene changed; the floor's mesh and the overlays (graph,
 // cells, objects, pick marker) before a frame draws, when what they show changed.
-#include <fmt/core.h>
-
 #include <Eigen/Geometry>
 #include <tuple>
 

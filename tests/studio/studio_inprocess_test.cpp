@@ -21,9 +21,9 @@
 #include "app/studio/studio_script.h"
 #include "core/errors.h"
 #include "core/features/similarity.h"
-#include "core/field/field_io.h"
 #include "core/synthhouse/synth_encoders.h"
 #include "core/viz/colormap.h"
+#include "run_cli.h"
 #include "studio_world.h"
 
 using namespace proreff;
@@ -249,11 +249,9 @@ TEST_F(StudioInProcess, ColouringsBelongToTheMode) {
 }
 
 TEST_F(StudioInProcess, EveryFieldHasItsOwnPredictionRange) {
-    FieldFileInfo info;
-    info.encoder = "synth-dino";
     const fs::path a = dir_ / "a.safetensors", b = dir_ / "b.safetensors";
-    saveField(a, FieldModel(768, 1), nullptr, info);
-    saveField(b, FieldModel(768, 2), nullptr, info);
+    writeRandomField(a, 1);
+    writeRandomField(b, 2);
     StudioOptions o;
     o.data = world_.root;
     o.width = 480;
@@ -301,10 +299,8 @@ TEST_F(StudioInProcess, EveryFieldHasItsOwnPredictionRange) {
 // The predictions run off the UI thread; a slider drag (several radii before the first result)
 // coalesces: the last radius is the one shown, and the ones between are never computed.
 TEST_F(StudioInProcess, ARadiusDragComputesTheLastValue) {
-    FieldFileInfo info;
-    info.encoder = "synth-dino";
     const fs::path a = dir_ / "drag.safetensors";
-    saveField(a, FieldModel(768, 1), nullptr, info);
+    writeRandomField(a, 1);
     Studio& s = open(a.string());
     run("pick-point " + std::to_string(world_.kettleBegin));
     const PredictionColoring& p = s.explore().prediction();
@@ -342,10 +338,8 @@ TEST_F(StudioInProcess, PickingTheProjectedPointReturnsIt) {
 // A row of the best cells' table flies the camera to that cell: rank 1 is the cell of lowest D
 // at the shown level.
 TEST_F(StudioInProcess, TheBestCellsRowFliesTheCameraToItsCell) {
-    FieldFileInfo info;
-    info.encoder = "synth-dino";
     const fs::path a = dir_ / "a.safetensors";
-    saveField(a, FieldModel(768, 1), nullptr, info);
+    writeRandomField(a, 1);
     Studio& s = open(a.string());
     run("color cells");
     run("query kettle");

@@ -11,7 +11,6 @@
 #include "app/studio/studio.h"
 #include "app/studio/studio_layout.h"
 #include "app/studio/studio_script.h"
-#include "core/field/field_io.h"
 #include "core/field/field_model.h"
 #include "core/search/challenge_io.h"
 #include "run_cli.h"
@@ -131,11 +130,9 @@ TEST(StudioLayout, StackedSlotsShareWhatTheFixedOnesLeave) {
 TEST(StudioLayout, NoPanelCoversAViewInTheExploreMode) {
     TempDir dir("layout_explore");
     const StudioWorld world = makeStudioWorld(dir.path / "data");
-    FieldFileInfo info;
-    info.encoder = "synth-dino";
     const fs::path a = dir.path / "a.safetensors", b = dir.path / "b.safetensors";
-    saveField(a, FieldModel(768, 1), nullptr, info);
-    saveField(b, FieldModel(768, 2), nullptr, info);
+    writeRandomField(a, 1);
+    writeRandomField(b, 2);
     StudioOptions o;
     o.data = world.root;
     o.width = kWidth;
